@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(knudsen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# No -march=native and no FMA contraction: the same seed gives the same bits on any x86-64.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+option(KNUDSEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(KNUDSEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The version string: the project version and the git commit, refreshed at every build.
+set(KNUDSEN_GENERATED ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(knudsen_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${KNUDSEN_GENERATED}/common/version.h
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/tools/version.cmake
+  BYPRODUCTS ${KNUDSEN_GENERATED}/common/version.h)
+
+file(GLOB_RECURSE KNUDSEN_CORE_SOURCES CONFIGURE_DEPENDS
+     src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp)
+add_library(knudsen_core STATIC ${KNUDSEN_CORE_SOURCES})
+add_dependencies(knudsen_core knudsen_version)
+target_include_directories(knudsen_core PUBLIC src ${KNUDSEN_GENERATED})
+target_link_libraries(knudsen_core PUBLIC Eigen3::Eigen GSL::gsl nlohmann_json::nlohmann_json Threads::Threads)
+
+# Commands register themselves by static objects, so they live in the executable, not the library.
+file(GLOB KNUDSEN_COMMAND_SOURCES CONFIGURE_DEPENDS src/commands/*.cpp)
+add_executable(knudsen src/main.cpp ${KNUDSEN_COMMAND_SOURCES})
+target_link_libraries(knudsen PRIVATE knudsen_core)
+
+file(GLOB KNUDSEN_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(KNUDSEN_BENCH_SOURCES)
+  add_executable(knudsen-bench ${KNUDSEN_BENCH_SOURCES})
+  target_link_libraries(knudsen-bench PRIVATE knudsen_core)
+endif()
+
+enable_testing()
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+file(GLOB_RECURSE KNUDSEN_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(knudsen-tests ${KNUDSEN_TEST_SOURCES})
+target_link_libraries(knudsen-tests PRIVATE knudsen_core Catch2::Catch2)
+target_include_directories(knudsen-tests PRIVATE tests)
+target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:knudsen>"
+                                                 KNUDSEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(knudsen-tests knudsen)
+catch_discover_tests(knudsen-tests)

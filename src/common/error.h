@@ -1,0 +1,16 @@
+#pragma once
+// Errors a user can cause. main() turns a UsageError into one line on stderr and exit status 2;
+// anything else that escapes is a bug and exits with status 1.
+#include <stdexcept>
+#include <string>
+
+namespace knudsen {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws UsageError("parameter NAME must be ALLOWED (got GOT)") unless ok.
+void require(bool ok, const std::string& name, const std::string& allowed, const std::string& got);
+
+}  // namespace knudsen
