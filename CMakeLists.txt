@@ -41,11 +41,13 @@ file(GLOB KNUDSEN_COMMAND_SOURCES CONFIGURE_DEPENDS src/commands/*.cpp)
 add_executable(knudsen src/main.cpp ${KNUDSEN_COMMAND_SOURCES})
 target_link_libraries(knudsen PRIVATE knudsen_core)
 
+# One benchmark executable per bench/NAME.cpp: build/knudsen-bench-NAME, run by `make bench`.
 file(GLOB KNUDSEN_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-if(KNUDSEN_BENCH_SOURCES)
-  add_executable(knudsen-bench ${KNUDSEN_BENCH_SOURCES})
-  target_link_libraries(knudsen-bench PRIVATE knudsen_core)
-endif()
+foreach(src ${KNUDSEN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(knudsen-bench-${name} ${src})
+  target_link_libraries(knudsen-bench-${name} PRIVATE knudsen_core)
+endforeach()
 
 enable_testing()
 find_package(Catch2 2 REQUIRED)

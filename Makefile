@@ -32,7 +32,7 @@ unit-tests: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BUILD)/knudsen-bench
+	@for b in $(BUILD)/knudsen-bench-*; do echo "== $$b"; $$b || exit 1; done
 
 # The unit tests built with AddressSanitizer and UndefinedBehaviorSanitizer, in their own tree.
 sanitize: deps-build
