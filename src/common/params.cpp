@@ -223,6 +223,13 @@ double Params::real(const std::string& name) const { return value(name).get<doub
 std::string Params::text(const std::string& name) const { return value(name).get<std::string>(); }
 bool Params::on(const std::string& name) const { return value(name).get<bool>(); }
 
+void Params::derive(const std::string& name, const nlohmann::json& value) {
+  spec(name);
+  if (values_.contains(name)) return;
+  values_[name] = value;
+  origins_[name] = "derived";
+}
+
 std::string Params::origin(const std::string& name) const {
   return origins_.contains(name) ? origins_.at(name).get<std::string>() : "unset";
 }

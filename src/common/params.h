@@ -34,6 +34,9 @@ class Params {
   double real(const std::string& name) const;
   std::string text(const std::string& name) const;
   bool on(const std::string& name) const;  // a Switch
+  // Gives an unset parameter the value the command derived for it (e.g. bin = d), so that the
+  // output records what was used; origin "derived".
+  void derive(const std::string& name, const nlohmann::json& value);
   // Every declared parameter with its resolved value (null when unset), plus the scene path.
   nlohmann::json to_json() const;
   // Where a value came from ("flag --e", "scene FILE", "default"), for error messages.

@@ -1,0 +1,116 @@
+#include "engine/chain.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace knudsen::engine {
+
+Chain::Chain(const System& sys, std::uint64_t seed)
+    : sys_(sys),
+      rng_(seed),
+      lf_(sys.free_length()),
+      y_(sys.N),
+      t_(sys.N, 0.0),
+      v_(sys.N, 0.0),
+      offset_(sys.N),
+      g_(sys.N + 1, 0.0),
+      gt_(sys.N + 1, 0.0),
+      rate_(sys.N + 1, 0.0),
+      tree_(sys.N + 1) {
+  sys_.validate();
+  for (int i = 0; i < sys.N; ++i) offset_[i] = 0.5 * sys.d + i * sys.d;
+  // A valid state that draws no random numbers: all rods at rest, rod 0 at the hot wall and the
+  // others packed against the right wall. The init_* functions replace it.
+  y_[0] = 0.0;
+  for (int i = 1; i < sys.N; ++i) y_[i] = lf_;
+  reschedule_all();
+}
+
+double Chain::rate(int k) const {
+  const int N = sys_.N;
+  if (k == 0) return v_[0];
+  if (k == N) return -v_[N - 1];
+  return v_[k] - v_[k - 1];
+}
+
+void Chain::reschedule_all() {
+  const int N = sys_.N;
+  g_[0] = y_[0];
+  for (int k = 1; k < N; ++k) g_[k] = std::max(0.0, y_[k] - y_[k - 1]);
+  g_[N] = std::max(0.0, lf_ - y_[N - 1]);
+  for (int k = 0; k <= N; ++k) {
+    gt_[k] = now_;
+    rate_[k] = rate(k);
+    tree_.set(k, collision_time(k));
+  }
+  std::fill(t_.begin(), t_.end(), now_);
+  tree_.rebuild();
+}
+
+void Chain::new_epoch() {
+  const double shift = kEpoch * std::floor(now_ / kEpoch);
+  for (int k = 0; k <= sys_.N; ++k) {
+    const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
+    g_[k] = g > 0 ? g : 0.0;
+    gt_[k] = now_ - shift;
+  }
+  for (int i = 0; i < sys_.N; ++i) t_[i] -= shift;
+  now_ -= shift;
+  base_ += shift;
+  for (int k = 0; k <= sys_.N; ++k) tree_.set(k, collision_time(k));
+  tree_.rebuild();
+}
+
+void Chain::init_homogeneous() {
+  // Sorted uniform points in [0, L - N d] are exactly the uniform measure on non-overlapping rod
+  // configurations (the rods' excluded length removed).
+  for (auto& y : y_) y = lf_ * rng_.uniform();
+  std::sort(y_.begin(), y_.end());
+  for (auto& v : v_) {
+    const double speed = sample_hot_wall_speed(rng_, sys_.T0);
+    v = rng_.uniform() < 0.5 ? -speed : speed;
+  }
+  reschedule_all();
+}
+
+void Chain::init_cluster() {
+  y_[0] = 0.0;
+  v_[0] = sample_hot_wall_speed(rng_, sys_.T0);
+  for (int i = 1; i < sys_.N; ++i) {
+    y_[i] = lf_;
+    v_[i] = 0.0;
+  }
+  reschedule_all();
+}
+
+void Chain::init_state(const std::vector<double>& centres, const std::vector<double>& velocities) {
+  if (static_cast<int>(centres.size()) != sys_.N || static_cast<int>(velocities.size()) != sys_.N)
+    throw std::invalid_argument("init_state needs N centres and N velocities");
+  for (int i = 0; i < sys_.N; ++i) {
+    y_[i] = std::clamp(centres[i] - offset_[i], 0.0, lf_);
+    if (i > 0 && y_[i] < y_[i - 1]) throw std::invalid_argument("init_state: rods overlap or are out of order");
+    v_[i] = velocities[i];
+  }
+  reschedule_all();
+}
+
+double Chain::centre(int i) const { return x_of(i, std::clamp(y_now(i), 0.0, lf_)); }
+
+double Chain::gap(int k) const {
+  const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
+  return g > 0 ? g : 0.0;
+}
+
+double Chain::kinetic_energy() const {
+  long double ke = 0;
+  for (double v : v_) ke += 0.5L * v * v;
+  return static_cast<double>(ke);
+}
+
+double Chain::sum_centres(int first) const {
+  double s = 0;
+  for (int i = first; i < sys_.N; ++i) s += centre(i);
+  return s;
+}
+
+}  // namespace knudsen::engine

@@ -1,0 +1,220 @@
+#pragma once
+// The event-driven engine: a chain of N rods between a hot wall (left) and an elastic wall
+// (right).
+//
+// How the state is stored, and why. Rods cannot pass each other, so rod i (0-based, centre x_i)
+// is mapped onto a point particle y_i = x_i - d/2 - i d of a point gas in [0, L - N d]. The
+// dynamics is not kept in these positions but in the N + 1 gaps between consecutive points and
+// the walls: g_0 = y_0, g_k = y_k - y_{k-1}, g_N = (L - N d) - y_{N-1}. In a close-packed cluster
+// the gaps fall far below 1e-6 d while positions are of order L, so an event time computed from
+// a difference of positions would carry an absolute round-off of ulp(L) ~ 1e-13 and could come
+// out negative or make two rods overlap. A gap carries its own relative precision instead: it is
+// stored with the time of its last update and its rate of change (the relative velocity), it is
+// set to exactly zero at its own collision and clamped at zero when brought up to date, so no
+// overlap and no event in the past can arise. Positions y_i are kept lazily beside the gaps (with
+// the time of each rod's last event) only for the observables, where round-off is harmless.
+//
+// Time is kept relative to an epoch that is moved forward every kEpoch time units (all stored
+// times are brought up to date and shifted), so that differences of nearby event times keep full
+// precision even after 10^10 time units of simulation.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "engine/collision_rule.h"
+#include "engine/event_tree.h"
+#include "engine/hot_wall.h"
+#include "engine/system.h"
+
+namespace knudsen::engine {
+
+// The observer interface the engine calls (all inline, so an unused hook costs nothing).
+struct NullObserver {
+  double next_stop() const { return std::numeric_limits<double>::infinity(); }
+  template <class C>
+  void stop(const C&) {}
+  // Rod i flew freely from centre x_from to x_to in time dt with velocity v.
+  void segment(int, double, double, double, double) {}
+  // A collision at contact point x gave the right rod the kinetic energy dE (signed).
+  void exchange(double, double) {}
+};
+
+struct Counters {
+  std::uint64_t collisions = 0;
+  std::uint64_t hot_wall_hits = 0;
+  std::uint64_t right_wall_hits = 0;
+  long double energy_injected = 0;    // by the hot wall: sum of (new - old) kinetic energy
+  long double energy_dissipated = 0;  // in collisions
+};
+
+class Chain {
+ public:
+  static constexpr double kEpoch = 256.0;
+
+  Chain(const System& sys, std::uint64_t seed);
+
+  // Initial conditions. homogeneous: positions uniform among non-overlapping configurations,
+  // velocities from the hot-wall distribution with random signs (the paper's). cluster: rod 0 at
+  // the hot wall leaving with a hot-wall speed, rods 1..N-1 close-packed against the right wall
+  // at rest (zero momentum, so the cluster cannot drift as a rigid body).
+  void init_homogeneous();
+  void init_cluster();
+  // Explicit state (reduced positions y_i and velocities), for tests.
+  void init_state(const std::vector<double>& centres, const std::vector<double>& velocities);
+
+  // Runs until the total simulated time reaches t_end, calling the observer's hooks; at each of
+  // the observer's scheduled stops all rods are flushed into it first.
+  template <class Observer>
+  void run_until(double t_end, Observer& obs);
+  // Runs at most `events` further events (or until t_end); returns the number run.
+  template <class Observer>
+  std::uint64_t run_events(std::uint64_t events, double t_end, Observer& obs);
+
+  const System& system() const { return sys_; }
+  int size() const { return sys_.N; }
+  double time() const { return base_ + now_; }
+  const Counters& counters() const { return counters_; }
+  Rng& rng() { return rng_; }
+  const Rng& rng() const { return rng_; }
+
+  // The state at the current time.
+  double centre(int i) const;
+  double velocity(int i) const { return v_[i]; }
+  double gap(int k) const;  // k = 0..N, in the reduced (point gas) frame
+  double kinetic_energy() const;
+  double sum_centres(int first) const;  // sum of x_i over i >= first
+
+  // Flushes every rod's free flight up to now into the observer, without changing the dynamics.
+  template <class Observer>
+  void flush(Observer& obs);
+
+ private:
+  double collision_time(int k) const {
+    const double r = rate_[k];
+    return r < 0 ? gt_[k] + g_[k] / -r : EventTree::kNever;
+  }
+  // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
+  void refresh_gap(int k, double new_rate) {
+    const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
+    g_[k] = g > 0 ? g : 0.0;
+    gt_[k] = now_;
+    rate_[k] = new_rate;
+    tree_.set(k, collision_time(k));
+  }
+  double rate(int k) const;  // from the velocities of the rods on both sides
+  double x_of(int i, double y) const { return y + offset_[i]; }
+  template <class Observer>
+  void fly(int i, double y_end, Observer& obs) {
+    const double dt = now_ - t_[i];
+    obs.segment(i, x_of(i, y_[i]), x_of(i, y_end), dt, v_[i]);
+    y_[i] = y_end;
+    t_[i] = now_;
+  }
+  double y_now(int i) const { return y_[i] + v_[i] * (now_ - t_[i]); }
+  void reschedule_all();
+  void new_epoch();
+
+  System sys_;
+  Rng rng_;
+  double lf_;          // free length L - N d
+  double base_ = 0;    // total time of the current epoch's origin
+  double now_ = 0;     // time since the epoch's origin
+  std::vector<double> y_, t_, v_, offset_;  // per rod: reduced position at t_, velocity
+  std::vector<double> g_, gt_, rate_;       // per gap: value at gt_, rate of change
+  EventTree tree_;
+  Counters counters_;
+};
+
+template <class Observer>
+void Chain::flush(Observer& obs) {
+  for (int i = 0; i < sys_.N; ++i) fly(i, y_now(i), obs);
+}
+
+template <class Observer>
+void Chain::run_until(double t_end, Observer& obs) {
+  run_events(std::numeric_limits<std::uint64_t>::max(), t_end, obs);
+}
+
+template <class Observer>
+std::uint64_t Chain::run_events(std::uint64_t events, double t_end, Observer& obs) {
+  const int N = sys_.N;
+  const double e = sys_.e;
+  std::uint64_t done = 0;
+  while (done < events) {
+    const double next = tree_.min_time();
+    const double stop = obs.next_stop() - base_;
+    const double end = t_end - base_;
+    const double first = std::min(next, std::min(stop, end));
+    if (first >= kEpoch) {  // nothing happens before the next epoch: move the clock's origin
+      now_ = std::max(now_, kEpoch * std::floor(first / kEpoch));
+      new_epoch();
+      continue;
+    }
+    if (stop <= next && stop <= end) {  // an observer's scheduled stop comes first
+      now_ = stop > now_ ? stop : now_;
+      flush(obs);
+      obs.stop(*this);
+      continue;
+    }
+    if (end <= next) {
+      now_ = end > now_ ? end : now_;
+      break;
+    }
+    now_ = next > now_ ? next : now_;
+    const int k = tree_.min_slot();
+    ++done;
+    if (k == 0) {  // rod 0 at the hot wall: it leaves with a fresh speed
+      fly(0, 0.0, obs);
+      const double v_old = v_[0];
+      const double v_new = sample_hot_wall_speed(rng_, sys_.T0);
+      v_[0] = v_new;
+      counters_.energy_injected += 0.5 * (v_new * v_new - v_old * v_old);
+      ++counters_.hot_wall_hits;
+      g_[0] = 0.0;
+      gt_[0] = now_;
+      rate_[0] = v_new;
+      tree_.set(0, EventTree::kNever);
+      if (N > 1) {
+        refresh_gap(1, v_[1] - v_new);
+      } else {
+        refresh_gap(1, -v_new);
+      }
+      tree_.settle(0, 1);
+    } else if (k == N) {  // rod N-1 at the elastic right wall
+      fly(N - 1, lf_, obs);
+      v_[N - 1] = -v_[N - 1];
+      ++counters_.right_wall_hits;
+      g_[N] = 0.0;
+      gt_[N] = now_;
+      rate_[N] = -v_[N - 1];
+      tree_.set(N, EventTree::kNever);
+      refresh_gap(N - 1, N > 1 ? v_[N - 1] - v_[N - 2] : v_[0]);
+      tree_.settle(N - 1, N);
+    } else {  // rods i = k-1 and j = k touch
+      const int i = k - 1, j = k;
+      const double yc = y_now(i);
+      fly(i, yc, obs);
+      fly(j, yc, obs);
+      const double vi = v_[i], vj = v_[j];
+      const PairVelocities out = collide(vi, vj, e);
+      v_[i] = out.left;
+      v_[j] = out.right;
+      const double gain = 0.5 * (out.right * out.right - vj * vj);
+      counters_.energy_dissipated += collision_energy_loss(vi, vj, e);
+      ++counters_.collisions;
+      obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);
+      g_[k] = 0.0;
+      gt_[k] = now_;
+      rate_[k] = out.right - out.left;
+      tree_.set(k, EventTree::kNever);
+      refresh_gap(k - 1, k - 1 == 0 ? out.left : out.left - v_[k - 2]);
+      refresh_gap(k + 1, k + 1 == N ? -out.right : v_[k + 1] - out.right);
+      tree_.settle(k - 1, k + 1);
+    }
+  }
+  return done;
+}
+
+}  // namespace knudsen::engine

@@ -1,0 +1,27 @@
+#include "engine/system.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace knudsen::engine {
+
+double System::t0() const { return L / std::sqrt(T0); }
+
+void System::validate() const {
+  auto s = [](double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  require(N >= 1, "N", "an integer >= 1", std::to_string(N));
+  require(N <= 100000000, "N", "at most 1e8", std::to_string(N));
+  require(std::isfinite(d) && d >= 0, "d", ">= 0 (d = 0: point particles)", s(d));
+  require(std::isfinite(L) && L > 0, "L", "> 0", s(L));
+  require(N * d < L, "L", "> N*d (the rods must fit with room to move)",
+          s(L) + " with N*d = " + s(N * d));
+  require(std::isfinite(e) && e > 0 && e <= 1, "e", "in (0, 1]", s(e));
+  require(std::isfinite(T0) && T0 > 0, "T0", "> 0", s(T0));
+}
+
+}  // namespace knudsen::engine

@@ -1,0 +1,77 @@
+#include "observers/exact_profile.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace knudsen::observers {
+
+ExactProfile::ExactProfile(double length, double bin_width, double batch_length)
+    : length_(length), w_(bin_width), inv_w_(1.0 / bin_width), batch_length_(batch_length) {
+  // A bin width that divides L up to round-off gives exactly L / w bins.
+  nbins_ = static_cast<int>(std::ceil(length / bin_width * (1 - 1e-12)));
+  if (nbins_ < 1) nbins_ = 1;
+  current_.assign(nbins_, BinSums{});
+  diff_.assign(nbins_, BinSums{});
+}
+
+double ExactProfile::bin_size(int k) const {
+  return k == nbins_ - 1 ? length_ - k * w_ : w_;
+}
+
+BinSums ExactProfile::total(int k) const {
+  BinSums s;
+  for (int b = 0; b < batch_count(); ++b) {
+    const BinSums& x = batch(b, k);
+    s.time += x.time;
+    s.vel += x.vel;
+    s.vel2 += x.vel2;
+    s.exchange += x.exchange;
+  }
+  return s;
+}
+
+void ExactProfile::close_batch() {
+  if (batch_count() == kMaxBatches) merge_pairs();
+  BinSums run;
+  const std::size_t start = batches_.size();
+  batches_.resize(start + nbins_);
+  for (int k = 0; k < nbins_; ++k) {
+    run.time += diff_[k].time;
+    run.vel += diff_[k].vel;
+    run.vel2 += diff_[k].vel2;
+    BinSums& out = batches_[start + k];
+    out.time = current_[k].time + run.time;
+    out.vel = current_[k].vel + run.vel;
+    out.vel2 = current_[k].vel2 + run.vel2;
+    out.exchange = current_[k].exchange;
+  }
+  current_.assign(nbins_, BinSums{});
+  diff_.assign(nbins_, BinSums{});
+}
+
+void ExactProfile::merge_pairs() {
+  const int half = batch_count() / 2;
+  for (int b = 0; b < half; ++b)
+    for (int k = 0; k < nbins_; ++k) {
+      const BinSums& x = batch(2 * b, k);
+      const BinSums& y = batch(2 * b + 1, k);
+      batches_[static_cast<std::size_t>(b) * nbins_ + k] = {x.time + y.time, x.vel + y.vel,
+                                                        x.vel2 + y.vel2, x.exchange + y.exchange};
+    }
+  batches_.resize(static_cast<std::size_t>(half) * nbins_);
+  batch_length_ *= 2;
+}
+
+void ExactProfile::reset() {
+  current_.assign(nbins_, BinSums{});
+  diff_.assign(nbins_, BinSums{});
+  batches_.clear();
+}
+
+void ExactProfile::append(const ExactProfile& other) {
+  if (other.nbins_ != nbins_ || other.w_ != w_ || other.batch_length_ != batch_length_)
+    throw std::invalid_argument("profiles with different bins or batch lengths cannot be merged");
+  batches_.insert(batches_.end(), other.batches_.begin(), other.batches_.end());
+}
+
+}  // namespace knudsen::observers

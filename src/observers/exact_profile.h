@@ -1,0 +1,96 @@
+#pragma once
+// Exact time averages of the profiles. Between events a rod flies at constant velocity v, so the
+// time it spends in each bin is known exactly: the whole flight time when it stays in one bin,
+// length / |v| otherwise. The time integrals of 1, v and v^2 are summed per bin; bins crossed
+// completely get the same amount (w / |v|) and are added through a difference array, so a
+// flight across the whole tube costs O(1), not O(bins).
+//
+// The run is cut into batches of equal length; each batch keeps its own bin sums, from which
+// the standard errors are made by blocking (observers/blocking.h). At most kMaxBatches are
+// stored: when they are full, neighbours are merged pairwise and the batch length doubles.
+// Every stored quantity is a plain sum, so runs merge exactly.
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace knudsen::observers {
+
+struct BinSums {
+  double time = 0;      // integral of dt (the time-integrated number of rods in the bin)
+  double vel = 0;       // integral of v dt
+  double vel2 = 0;      // integral of v^2 dt
+  double exchange = 0;  // kinetic energy gained by right partners in collisions here
+};
+
+class ExactProfile {
+ public:
+  static constexpr int kMaxBatches = 1024;
+
+  ExactProfile(double length, double bin_width, double batch_length);
+
+  int bins() const { return nbins_; }
+  double bin_width() const { return w_; }
+  double bin_lo(int k) const { return k * w_; }
+  double bin_size(int k) const;  // w, except a shorter last bin
+  double batch_length() const { return batch_length_; }
+  int batch_count() const { return static_cast<int>(batches_.size() / nbins_); }
+  // Sum over the closed batches of bin k, and one batch's sums.
+  BinSums total(int k) const;
+  const BinSums& batch(int b, int k) const { return batches_[static_cast<std::size_t>(b) * nbins_ + k]; }
+  double averaged_time() const { return batch_count() * batch_length_; }
+
+  void add_segment(double x_a, double x_b, double dt, double v) {
+    if (!(dt > 0)) return;
+    double lo = x_a, hi = x_b;
+    if (hi < lo) std::swap(lo, hi);
+    const int ia = bin_of(lo), ib = bin_of(hi);
+    if (ia == ib) {
+      add(current_[ia], dt, v, dt);
+      return;
+    }
+    const double inv = 1.0 / (v < 0 ? -v : v);
+    add(current_[ia], ((ia + 1) * w_ - lo) * inv, v, dt);
+    add(current_[ib], (hi - ib * w_) * inv, v, dt);
+    if (ib > ia + 1) {
+      const double tau = w_ * inv;
+      diff_[ia + 1].time += tau;
+      diff_[ia + 1].vel += tau * v;
+      diff_[ia + 1].vel2 += tau * v * v;
+      diff_[ib].time -= tau;
+      diff_[ib].vel -= tau * v;
+      diff_[ib].vel2 -= tau * v * v;
+    }
+  }
+  void add_exchange(double x, double dE) { current_[bin_of(x)].exchange += dE; }
+
+  // Closes the current batch (its length is batch_length()).
+  void close_batch();
+  // Forgets everything accumulated (the end of a transient).
+  void reset();
+
+  // Adds another profile's batches (same bins and batch length) after this one's.
+  void append(const ExactProfile& other);
+
+ private:
+  int bin_of(double x) const {
+    int k = static_cast<int>(x * inv_w_);
+    return k < 0 ? 0 : (k >= nbins_ ? nbins_ - 1 : k);
+  }
+  static void add(BinSums& b, double tau, double v, double dt) {
+    // The partial-bin share tau of a flight can exceed dt by round-off only.
+    if (tau > dt) tau = dt;
+    b.time += tau;
+    b.vel += tau * v;
+    b.vel2 += tau * v * v;
+  }
+  void merge_pairs();
+
+  double length_, w_, inv_w_;
+  int nbins_;
+  double batch_length_;
+  std::vector<BinSums> current_, diff_;
+  std::vector<BinSums> batches_;  // batch-major
+};
+
+}  // namespace knudsen::observers

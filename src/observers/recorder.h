@@ -1,0 +1,60 @@
+#pragma once
+// The observer of a production run: exact binned profiles in batches, and the centre of mass of
+// rods 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "observers/exact_profile.h"
+
+namespace knudsen::observers {
+
+class Recorder {
+ public:
+  // Times are total simulated times; the first batch and trace sample start at `start`.
+  Recorder(double length, double bin_width, double batch_length, double trace_every, double start)
+      : profile(length, bin_width, batch_length),
+        start_(start),
+        trace_every_(trace_every),
+        next_trace_(trace_every > 0 ? start : kNone) {
+    schedule();
+  }
+
+  ExactProfile profile;
+  std::vector<double> trace_t, trace_x_cm;
+
+  double next_stop() const { return next_stop_; }
+  // The total time at which batch b (counted from 1) of the current batch length ends.
+  double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
+  void segment(int, double x_a, double x_b, double dt, double v) { profile.add_segment(x_a, x_b, dt, v); }
+  void exchange(double x, double dE) { profile.add_exchange(x, dE); }
+
+  template <class Chain>
+  void stop(const Chain& chain) {
+    const double now = chain.time();
+    if (now >= next_batch_) profile.close_batch();
+    if (now >= next_trace_) {
+      if (chain.size() > 1) {
+        trace_t.push_back(now);
+        trace_x_cm.push_back(chain.sum_centres(1) / (chain.size() - 1));
+      }
+      ++trace_count_;
+      next_trace_ = start_ + trace_count_ * trace_every_;
+    }
+    schedule();
+  }
+
+ private:
+  static constexpr double kNone = std::numeric_limits<double>::infinity();
+  void schedule() {
+    // Batch ends are counted from the start so that they do not drift by round-off.
+    next_batch_ = batch_end(profile.batch_count() + 1);
+    next_stop_ = std::min(next_batch_, next_trace_);
+  }
+  double start_, trace_every_;
+  double next_trace_;
+  long long trace_count_ = 0;
+  double next_batch_ = kNone, next_stop_ = kNone;
+};
+
+}  // namespace knudsen::observers
