@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "common/params.h"
+#include "common/scene_keys.h"
 #include "observers/profile_statistics.h"
 #include "runs/md_run.h"
 
@@ -15,7 +16,7 @@ namespace {
 
 const std::vector<ParamSpec>& md_specs() {
   using K = ParamKind;
-  static const std::vector<ParamSpec> specs = {
+  static const std::vector<ParamSpec> specs = with_foreign_scene_keys({
       {"N", K::Integer, 187, "number of rods"},
       {"L", K::Real, 1000.0, "tube length"},
       {"d", K::Real, 1.0, "rod diameter (0: point particles)"},
@@ -30,7 +31,8 @@ const std::vector<ParamSpec>& md_specs() {
       {"out", K::Text, nullptr, "output JSON file", {}, false, false},
       {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
       {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},
-  };
+      {"duration-scale", K::Real, 1.0, "multiplies the duration (the pipeline's fidelity levels)", {}, false, false},
+  });
   return specs;
 }
 
@@ -58,9 +60,11 @@ int run_md_command(int argc, char** argv) {
   c.system.T0 = p.real("T0");
   c.system.validate();
   p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
-  p.derive("trace-every", p.real("duration") / 4096);
+  p.derive("trace-every", p.real("duration") * p.real("duration-scale") / 4096);
   const double t0 = c.system.t0();
-  const double duration = p.real("duration"), transient = p.real("transient");
+  const double scale = p.real("duration-scale");
+  require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", num(scale));
+  const double duration = p.real("duration") * scale, transient = p.real("transient");
   const double bin = p.real("bin"), trace = p.real("trace-every");
   require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", num(duration));
   require(std::isfinite(transient) && transient >= 0, "transient", ">= 0 (in t0)", num(transient));

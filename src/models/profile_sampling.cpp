@@ -35,4 +35,18 @@ std::vector<double> arclength_positions(const std::function<std::pair<double, do
   return out;
 }
 
+std::vector<ProfilePoint> sample_profile(const std::function<ProfilePoint(double)>& at, double L,
+                                         int points) {
+  const auto xs = arclength_positions(
+      [&](double x) {
+        const ProfilePoint pt = at(x);
+        return std::make_pair(pt.n, pt.T);
+      },
+      L, points);
+  std::vector<ProfilePoint> out;
+  out.reserve(xs.size());
+  for (double x : xs) out.push_back(at(x));
+  return out;
+}
+
 }  // namespace knudsen::models
