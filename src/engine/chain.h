@@ -51,7 +51,7 @@ struct Counters {
 
 class Chain {
  public:
-  static constexpr double kEpoch = 256.0;
+  static constexpr double kEpoch = 2048.0;
 
   Chain(const System& sys, std::uint64_t seed);
 

@@ -4,7 +4,7 @@ namespace knudsen::engine {
 
 EventTree::EventTree(int slots) : slots_(slots), leaves_(1) {
   while (leaves_ < slots) leaves_ *= 2;
-  node_.assign(2 * leaves_, Node{kNever, 0});
+  node_.assign(2 * leaves_, Node{key_of(kNever), 0});
   for (int k = 0; k < leaves_; ++k) node_[leaves_ + k].slot = k;
   rebuild();
 }
