@@ -2,6 +2,8 @@
 // The scene keys of the continuum commands (hydro, hybrid). They are the keys of `knudsen md`,
 // so one scene file drives the simulation and both models; the MD-only keys are accepted and
 // recorded but play no part in the continuum physics.
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "common/error.h"
@@ -23,19 +25,27 @@ inline std::vector<ParamSpec> continuum_scene_specs() {
       {"seed", ParamKind::Integer, nullptr, md_only, {}, true},
       {"bin", ParamKind::Real, nullptr, md_only, {}, true},
       {"trace-every", ParamKind::Real, nullptr, md_only, {}, true},
-      {"points", ParamKind::Integer, 400, "number of profile samples, denser where it changes fast"},
+      {"points", ParamKind::Integer, 400,
+       "number of profile samples, denser where it changes fast"},
       {"out", ParamKind::Text, nullptr, "output JSON file", {}, false, false},
       {"csv", ParamKind::Text, nullptr, "also write the profile as CSV", {}, true, false},
   };
 }
 
+inline std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
 // The checks common to hydro and hybrid; each names the parameter and its allowed values.
 inline void check_continuum_scene(const Params& p) {
   require(p.integer("N") >= 1, "N", "an integer >= 1", std::to_string(p.integer("N")));
-  require(p.real("L") > 0, "L", "> 0", std::to_string(p.real("L")));
-  require(p.real("d") > 0, "d", "> 0", std::to_string(p.real("d")));
-  require(p.real("e") >= 0 && p.real("e") <= 1, "e", "in [0, 1]", std::to_string(p.real("e")));
-  require(p.real("T0") > 0, "T0", "> 0", std::to_string(p.real("T0")));
+  require(p.real("L") > 0, "L", "> 0", num(p.real("L")));
+  require(p.real("d") > 0, "d", "> 0", num(p.real("d")));
+  require(p.real("e") >= 0 && p.real("e") <= 1, "e", "in [0, 1]", num(p.real("e")));
+  require(p.real("T0") > 0, "T0", "> 0", num(p.real("T0")));
   require(p.integer("points") >= 2 && p.integer("points") <= 1000000, "points",
           "an integer in [2, 1000000]", std::to_string(p.integer("points")));
 }

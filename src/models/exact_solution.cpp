@@ -16,11 +16,6 @@ double log_sinh(double y) {
   return y + std::log1p(-std::exp(-2.0 * y)) - M_LN2;
 }
 
-namespace {
-// tanh(u)/s with u = sN/2, continuous at s = 0 where it is N/2.
-double tanh_over_s(double u, double s, double N) { return u == 0 ? N / 2 : std::tanh(u) / s; }
-}  // namespace
-
 ExactSolution::ExactSolution(const HydroProblem& problem) : pb_(problem) {
   const double N = static_cast<double>(pb_.N);
   s_ = pb_.s();
@@ -29,9 +24,13 @@ ExactSolution::ExactSolution(const HydroProblem& problem) : pb_(problem) {
   p_ = integral_T(N) / (pb_.L - pb_.excluded() * N);
 }
 
-double ExactSolution::T_L() const { return std::exp(lnT_L_); }
+double ExactSolution::T_L() const {
+  return std::exp(lnT_L_);
+}
 
-double ExactSolution::Phi0() const { return s_ * p_ * std::tanh(u_); }
+double ExactSolution::Phi0() const {
+  return s_ * p_ * std::tanh(u_);
+}
 
 double ExactSolution::integral_T(double m) const {
   const double N = static_cast<double>(pb_.N);

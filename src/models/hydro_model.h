@@ -16,10 +16,10 @@ const char* model_name(Model m);
 
 struct HydroProblem {
   Model model = Model::Vdw;
-  long long N = 187;    // number of particles
-  double L = 1000;      // tube length in units of d (L̃ = L/d)
-  double epsilon = 0;   // 1 - e², the energy lost per collision
-  double C = 0;         // C2/C1 of Eq. (10), the model's only fit parameter
+  long long N = 187;   // number of particles
+  double L = 1000;     // tube length in units of d (L̃ = L/d)
+  double epsilon = 0;  // 1 - e², the energy lost per collision
+  double C = 0;        // C2/C1 of Eq. (10), the model's only fit parameter
 
   double excluded() const { return model == Model::Vdw ? 1.0 : 0.0; }
   // s = sqrt(2Cε): the first integral reads Φ̃² = s²p̃²(T̃ - T̃_L).
@@ -30,8 +30,8 @@ struct HydroProblem {
 double epsilon_of(double e);
 
 // The local laws, as functions of the constant pressure p̃ and the temperature T̃.
-double density(Model m, double p, double T);           // ñ(T̃), Eq. (12)
-double conductivity(Model m, double p, double T);      // κ̃, Eq. (15)
-double pressure(Model m, double n, double T);          // p̃(ñ, T̃), Eq. (9)
+double density(Model m, double p, double T);       // ñ(T̃), Eq. (12)
+double conductivity(Model m, double p, double T);  // κ̃, Eq. (15)
+double pressure(Model m, double n, double T);      // p̃(ñ, T̃), Eq. (9)
 
 }  // namespace knudsen::models

@@ -24,9 +24,8 @@ namespace knudsen::models {
 // θ <= 0, GSL shrinks the step towards the singular point, and the point where no step can be
 // made is taken as the crossing. Either way the trajectory ends at x̃1 and, as in the paper, the
 // flux is frozen at Φ̃ = 0 beyond it (T̃ and ñ keep the values they have at x̃1: 0 and 1 for vdw).
-// A trajectory with too small a Φ̃(0) turns Φ̃ negative with T̃ > 0, a regular point, so the
-// shooting residual Φ̃(L̃) can be followed through zero smoothly; only a guard at Φ̃ = -G stops
-// runaway growth (T̃ rises exponentially once Φ̃ < 0).
+// A trajectory with too small a Φ̃(0) reaches Φ̃ = 0 with T̃ > 0 before the wall; it ends there
+// too (continuing would send heat from the cold side, Φ̃ < 0) and is frozen at its T̃.
 struct ShootingSolution::Impl {
   struct Node {
     double x;
@@ -43,11 +42,11 @@ struct ShootingSolution::Impl {
   double p = 1, Ceps = 0;
   SolverWork work;
   gsl_odeiv2_system sys{};
-  gsl_odeiv2_step* step = nullptr;     // used by the adaptive evolution
-  gsl_odeiv2_step* probe = nullptr;    // single steps for event location and evaluation
+  gsl_odeiv2_step* step = nullptr;   // used by the adaptive evolution
+  gsl_odeiv2_step* probe = nullptr;  // single steps for event location and evaluation
   gsl_odeiv2_control* control = nullptr;
   gsl_odeiv2_evolve* evolve = nullptr;
-  std::vector<Node> nodes;             // the accepted steps of the final trajectory
+  std::vector<Node> nodes;  // the accepted steps of the final trajectory
 
   Impl(const HydroProblem& problem, double tol) : pb(problem), rtol(tol) {
     Ceps = pb.C * pb.epsilon;
@@ -91,11 +90,11 @@ struct ShootingSolution::Impl {
            GSL_SUCCESS;
   }
 
-  // The first point in (x0, x0 + h] where min(θ, Φ̃ - floor) reaches 0, by Brent on the step length.
-  Outcome locate(double x0, const std::array<double, 3>& y0, double h, double flux_floor) {
+  // The first point in (x0, x0 + h] where min(θ, Φ̃) reaches 0, by Brent on the step length.
+  Outcome locate(double x0, const std::array<double, 3>& y0, double h) {
     auto g_of = [&](double t, std::array<double, 3>& y) {
       if (!single_step(x0, y0, t, y)) return -1.0;
-      return std::min(y[0], y[1] - flux_floor);
+      return std::min(y[0], y[1]);
     };
     struct Ctx {
       decltype(g_of)* g;
@@ -112,7 +111,8 @@ struct ShootingSolution::Impl {
       gsl_root_fsolver_iterate(solver);
       lo = gsl_root_fsolver_x_lower(solver);
       hi = gsl_root_fsolver_x_upper(solver);
-      if (gsl_root_test_interval(lo, hi, 0.0, 4 * std::numeric_limits<double>::epsilon()) != GSL_CONTINUE)
+      if (gsl_root_test_interval(lo, hi, 0.0, 4 * std::numeric_limits<double>::epsilon()) !=
+          GSL_CONTINUE)
         break;
     }
     gsl_root_fsolver_free(solver);
@@ -120,22 +120,23 @@ struct ShootingSolution::Impl {
     Outcome out;
     out.x = x0 + lo;
     g_of(lo, out.y);
-    out.reason = out.y[0] <= out.y[1] - flux_floor ? StopReason::TemperatureZero : StopReason::FluxZero;
+    out.reason = out.y[0] <= out.y[1] ? StopReason::TemperatureZero : StopReason::FluxZero;
     return out;
   }
 
   // Integrates from x̃ = 0 with Φ̃(0) = phi0 until the wall or the first event.
-  Outcome integrate(double phi0, double flux_floor, bool record) {
+  Outcome integrate(double phi0, bool record) {
     double x = 0, h = std::min(1.0, pb.L) * 1e-3;
     std::array<double, 3> y{1.0, phi0, 0.0};
-    set_control(phi0 > 0 ? phi0 : -flux_floor);
+    set_control(phi0);
     if (record) nodes.assign(1, Node{x, y});
     gsl_odeiv2_evolve_reset(evolve);
     gsl_odeiv2_step_reset(step);
     while (x < pb.L) {
       const double x_prev = x;
       const std::array<double, 3> y_prev = y;
-      const int status = gsl_odeiv2_evolve_apply(evolve, control, step, &sys, &x, pb.L, &h, y.data());
+      const int status =
+          gsl_odeiv2_evolve_apply(evolve, control, step, &sys, &x, pb.L, &h, y.data());
       if (status != GSL_SUCCESS) {
         // Only the singular ideal closure gets here: no step can approach θ = 0 any further.
         x = x_prev;
@@ -144,8 +145,8 @@ struct ShootingSolution::Impl {
         return Outcome{StopReason::TemperatureZero, x, y};
       }
       ++work.steps;
-      if (std::min(y[0], y[1] - flux_floor) <= 0) {
-        Outcome out = locate(x_prev, y_prev, x - x_prev, flux_floor);
+      if (std::min(y[0], y[1]) <= 0) {
+        Outcome out = locate(x_prev, y_prev, x - x_prev);
         if (record) nodes.push_back(Node{out.x, out.y});
         return out;
       }
@@ -161,35 +162,32 @@ struct ShootingSolution::Impl {
     return density(pb.model, p, T);
   }
 
-  // The residual of the inner problem: Φ̃ where the trajectory ends, made continuous across the
-  // cases (see the comment at the top).
-  double flux_residual(double phi0, double guard) {
-    const Outcome o = integrate(phi0, -guard, false);
-    if (o.reason == StopReason::FluxZero) return -guard * (1 + (pb.L - o.x) / pb.L);
-    return o.y[1];
-  }
-
-  // Error control relative to each component's own scale: θ <= 1, |Φ̃| ~ Φ̃(0), m <= N.
+  // Error control relative to each component's own scale: θ <= 1, |Φ̃| <= Φ̃(0), m <= N.
   void set_control(double phi_scale) {
     if (control) gsl_odeiv2_control_free(control);
-    const double scale[3] = {1.0, phi_scale > 0 ? phi_scale : 1e-300, std::max<double>(1.0, pb.N)};
+    const double scale[3] = {1.0, phi_scale > 0 ? phi_scale : 1.0, std::max<double>(1.0, pb.N)};
     control = gsl_odeiv2_control_scaled_new(rtol, rtol, 1.0, 0.0, scale, 3);
   }
 
-  // Φ̃(0) such that Φ̃(L̃) = 0 for the current p̃; `guess` seeds the upper bracket.
-  double shoot(double guess) {
+  // ∫ñ dx̃ over the tube for the trajectory `o`, with the frozen part beyond its end.
+  double mass(const Outcome& o) const {
+    return o.y[2] + (o.reason == StopReason::Wall ? 0.0 : frozen_density(o) * (pb.L - o.x));
+  }
+
+  // Inner problem: Φ̃(0) such that the tube holds N particles, for the current p̃. The mass
+  // grows monotonically with Φ̃(0) (a larger flux cools the gas, and a colder gas is denser), so
+  // the root is unique; `guess` seeds the upper bracket. Returns nullopt if even Φ̃(0) = 0 (a
+  // uniform gas at T̃ = 1) holds more than N: then p̃ is too high.
+  std::optional<double> shoot(double guess) {
+    const double N = static_cast<double>(pb.N);
+    auto excess = [&](double phi0) { return mass(integrate(phi0, false)) - N; };
+    if (excess(0.0) >= 0) return std::nullopt;
     double hi = guess > 0 ? 2 * guess : 1.0;
-    for (int k = 0; k < 200 && flux_residual(hi, hi) <= 0; ++k) hi *= 4;
-    const double guard = hi;
+    for (int k = 0; k < 200 && excess(hi) <= 0; ++k) hi *= 4;
     struct Ctx {
-      Impl* self;
-      double guard;
-    } ctx{this, guard};
-    gsl_function F{[](double phi0, void* c) {
-                     auto* k = static_cast<Ctx*>(c);
-                     return k->self->flux_residual(phi0, k->guard);
-                   },
-                   &ctx};
+      decltype(excess)* f;
+    } ctx{&excess};
+    gsl_function F{[](double phi0, void* c) { return (*static_cast<Ctx*>(c)->f)(phi0); }, &ctx};
     gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     gsl_root_fsolver_set(solver, &F, 0.0, hi);
     double root = hi;
@@ -204,8 +202,30 @@ struct ShootingSolution::Impl {
     gsl_root_fsolver_free(solver);
     return root;
   }
+
+  // Outer residual: where the zero-flux point of the trajectory lies relative to the wall, made
+  // dimensionless and continuous through the root: (x̃ - L̃)/L̃ < 0 if Φ̃ vanishes early,
+  // Φ̃(L̃)/Φ̃(0) >= 0 if flux is left at the wall, above 1 if T̃ reaches 0 first.
+  double wall_flux_residual(const Outcome& o, double phi0) const {
+    switch (o.reason) {
+      case StopReason::FluxZero:
+        return (o.x - pb.L) / pb.L;
+      case StopReason::Wall:
+        return o.y[1] / phi0;
+      case StopReason::TemperatureZero:
+        return 1 + (pb.L - o.x) / pb.L;
+    }
+    return 0;
+  }
 };
 
+// Why the nesting differs from the paper's. The paper fixes ñ(0), shoots Φ̃(0) for Φ̃(L̃) = 0,
+// and then adjusts ñ(0) for ∫ñ = N. For dilute systems (p̃ below about 0.07) that inner problem
+// has up to three roots Φ̃(0) at one p̃ (the position where Φ̃ vanishes is not monotone in Φ̃(0)),
+// the particle count jumps between them, and root finding on ñ(0) can converge onto a jump: for
+// N = 187, L̃ = 1000, e = 0.9999, C = 10 it returned a profile holding 40 particles. With the two
+// conditions swapped, both roots are unique: for fixed ñ(0) the particle count is monotone in
+// Φ̃(0), and along that one-parameter family the zero-flux point moves monotonically with ñ(0).
 ShootingSolution::ShootingSolution(const HydroProblem& problem, const ShootingOptions& options)
     : pb_(problem), impl_(std::make_unique<Impl>(problem, options.rtol)) {
   const std::clock_t start = std::clock();
@@ -214,29 +234,28 @@ ShootingSolution::ShootingSolution(const HydroProblem& problem, const ShootingOp
   const double N = static_cast<double>(pb_.N);
   double phi_guess = 0;
 
-  // ∫ñ dx̃ for p̃ = e^q, after shooting; the result of the last call stays in the Impl.
-  auto mass_of = [&](double q) {
+  // Shoots at p̃ = e^q and leaves that trajectory recorded; returns the outer residual.
+  auto residual = [&](double q) {
     I.p = std::exp(q);
-    Phi0_ = I.shoot(phi_guess);
-    phi_guess = Phi0_;
-    const Impl::Outcome o = I.integrate(Phi0_, 0.0, true);
+    const std::optional<double> phi0 = I.shoot(phi_guess);
+    Phi0_ = phi0.value_or(0.0);
+    if (phi0) phi_guess = *phi0;
+    const Impl::Outcome o = I.integrate(Phi0_, true);
     x_stop_ = o.x;
     stop_ = o.reason;
-    const double frozen = o.reason == StopReason::Wall ? 0.0 : I.frozen_density(o) * (pb_.L - o.x);
-    mass_ = o.y[2] + frozen;
-    return mass_ - N;
+    mass_ = I.mass(o);
+    return phi0 ? I.wall_flux_residual(o, Phi0_) : -1.0;
   };
 
-  // Bracket ln p̃: the uniform elastic state p̃ = N/(L̃ - bN) holds at least N particles once
-  // dissipation cools the gas, so search downwards from it.
+  // Bracket ln p̃ below the uniform elastic state p̃ = N/(L̃ - bN), which dissipation only lowers.
   double q_hi = std::log(N / (pb_.L - pb_.excluded() * N));
-  for (int k = 0; k < 60 && mass_of(q_hi) < 0; ++k) q_hi += std::log(4.0);
+  for (int k = 0; k < 60 && residual(q_hi) > 0; ++k) q_hi += std::log(4.0);
   double q_lo = q_hi - std::log(4.0);
-  for (int k = 0; k < 400 && mass_of(q_lo) > 0; ++k) q_lo -= std::log(4.0);
+  for (int k = 0; k < 400 && residual(q_lo) < 0; ++k) q_lo -= std::log(4.0);
 
   struct Ctx {
-    decltype(mass_of)* f;
-  } ctx{&mass_of};
+    decltype(residual)* f;
+  } ctx{&residual};
   gsl_function F{[](double q, void* c) { return (*static_cast<Ctx*>(c)->f)(q); }, &ctx};
   gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   gsl_root_fsolver_set(solver, &F, q_lo, q_hi);
@@ -245,12 +264,13 @@ ShootingSolution::ShootingSolution(const HydroProblem& problem, const ShootingOp
     ++I.work.outer_iterations;
     gsl_root_fsolver_iterate(solver);
     q = gsl_root_fsolver_root(solver);
+    // ln p̃ to a few ulps; |q| may be near 0, hence the small absolute part.
     if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver), gsl_root_fsolver_x_upper(solver),
-                               2 * std::numeric_limits<double>::epsilon(), 0.0) != GSL_CONTINUE)
+                               1e-15, 4 * std::numeric_limits<double>::epsilon()) != GSL_CONTINUE)
       break;
   }
   gsl_root_fsolver_free(solver);
-  mass_of(q);  // leaves the final trajectory recorded at the converged p̃
+  residual(q);  // leaves the final trajectory recorded at the converged p̃
   p_ = std::exp(q);
   gsl_set_error_handler(old_handler);
   work_ = I.work;

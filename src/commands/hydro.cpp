@@ -1,0 +1,160 @@
+// knudsen hydro: the steady state of the hydrodynamic model (paper Sec. III), by the closed form
+// or by the paper's shooting method, for the paper's vdw closure or Du–Li–Kadanoff's ideal gas.
+#include <cmath>
+#include <ctime>
+#include <optional>
+
+#include "commands/continuum_scene.h"
+#include "common/command.h"
+#include "common/output.h"
+#include "models/exact_solution.h"
+#include "models/fit_c.h"
+#include "models/profile_sampling.h"
+#include "models/shooting_solver.h"
+
+namespace knudsen::commands {
+namespace {
+
+using models::ProfilePoint;
+
+std::vector<ParamSpec> hydro_specs() {
+  auto specs = continuum_scene_specs();
+  specs.push_back({"C",
+                   ParamKind::Real,
+                   nullptr,
+                   "dissipation constant C = C2/C1 of Eq. (10) (or --fit)",
+                   {},
+                   true});
+  specs.push_back({"fit",
+                   ParamKind::Text,
+                   nullptr,
+                   "fit C to the density profile of this `knudsen md` JSON",
+                   {},
+                   true});
+  specs.push_back({"model",
+                   ParamKind::Choice,
+                   "vdw",
+                   "closure: vdw (the paper) or ideal (Du-Li-Kadanoff)",
+                   {"vdw", "ideal"}});
+  specs.push_back({"method",
+                   ParamKind::Choice,
+                   "exact",
+                   "closed-form solution or the paper's shooting",
+                   {"exact", "shooting"}});
+  specs.push_back({"rtol", ParamKind::Real, 1e-10, "integrator tolerance of the shooting method"});
+  return specs;
+}
+
+nlohmann::json profile_json(const std::vector<ProfilePoint>& pts,
+                            std::vector<std::vector<double>>& cols) {
+  cols.assign(6, {});
+  for (const auto& pt : pts) {
+    for (auto [k, v] :
+         {std::pair{0, pt.x}, {1, pt.n}, {2, pt.T}, {3, pt.Phi}, {4, pt.kappa}, {5, pt.lnT}})
+      cols[k].push_back(v);
+  }
+  return {{"x", cols[0]},   {"n", cols[1]},     {"T", cols[2]},
+          {"Phi", cols[3]}, {"kappa", cols[4]}, {"lnT", cols[5]}};
+}
+
+int run_hydro(int argc, char** argv) {
+  const Params params = Params::parse("hydro", hydro_specs(), argc, argv);
+  check_continuum_scene(params);
+  const models::Model model = models::parse_model(params.text("model"));
+  const double L = params.real("L") / params.real("d");
+  const long long N = params.integer("N");
+  if (model == models::Model::Vdw)
+    require(static_cast<double>(N) < L, "N",
+            "< L/d = " + num(L) + " for the vdw model (room to move)", std::to_string(N));
+  require(params.has("C") != params.has("fit"), "C",
+          "given, or else --fit MD.json (exactly one of them)",
+          params.has("C") ? "both" : "neither");
+  if (params.has("C")) require(params.real("C") >= 0, "C", ">= 0", num(params.real("C")));
+  const double rtol = params.real("rtol");
+  require(rtol >= 1e-14 && rtol <= 1e-2, "rtol", "in [1e-14, 1e-2]", num(rtol));
+  std::optional<models::MdProfile> md;
+  if (params.has("fit")) {
+    try {
+      md = models::read_md_profile(params.text("fit"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(
+          std::string("parameter fit must be a `knudsen md` JSON with a density profile: ") +
+          e.what());
+    }
+  }
+  check_writable(params.text("out"), "--out");
+  if (params.has("csv")) check_writable(params.text("csv"), "--csv");
+
+  models::HydroProblem pb;
+  pb.model = model;
+  pb.N = N;
+  pb.L = L;
+  pb.epsilon = models::epsilon_of(params.real("e"));
+  nlohmann::json meta = provenance("hydro", params, argc, argv);
+  if (md) {
+    const models::FitResult fit = models::fit_C(pb, *md);
+    pb.C = fit.C;
+    meta["fit"] = models::to_json(fit);
+  } else {
+    pb.C = params.real("C");
+  }
+
+  const int points = static_cast<int>(params.integer("points"));
+  std::vector<ProfilePoint> pts;
+  const std::clock_t start = std::clock();
+  if (params.text("method") == "exact") {
+    const models::ExactSolution sol(pb);
+    pts = models::sample_profile([&](double x) { return sol.at_position(x); }, L, points);
+    meta["n0"] = sol.n0();
+    meta["Phi0"] = sol.Phi0();
+    meta["p"] = sol.p();
+    meta["T_L"] = sol.T_L();
+    meta["lnT_L"] = sol.lnT_L();
+    meta["x1"] = nullptr;  // T̃ > 0 up to the wall (see paper/exact_solution.tex)
+    if (auto xr = sol.x_below_roundoff()) meta["x_T_below_roundoff"] = *xr;
+    meta["steps"] = 0;
+    meta["function_evaluations"] = 0;
+  } else {
+    const models::ShootingSolution sol(pb, models::ShootingOptions{rtol});
+    pts = models::sample_profile([&](double x) { return sol.at_position(x); }, L, points);
+    meta["n0"] = sol.n0();
+    meta["Phi0"] = sol.Phi0();
+    meta["p"] = sol.p();
+    meta["T_L"] = sol.T_L();
+    meta["lnT_L"] = std::log(sol.T_L());
+    if (auto x1 = sol.x1()) {
+      meta["x1"] = *x1;
+      meta["x1_reason"] =
+          sol.stop_reason() == models::StopReason::TemperatureZero ? "T=0" : "Phi=0";
+    } else {
+      meta["x1"] = nullptr;
+    }
+    meta["mass"] = sol.total_mass();
+    meta["steps"] = sol.work().steps;
+    meta["function_evaluations"] = sol.work().function_evaluations;
+    meta["outer_iterations"] = sol.work().outer_iterations;
+    meta["inner_iterations"] = sol.work().inner_iterations;
+  }
+  meta["cpu_seconds"] = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  meta["C"] = pb.C;
+  meta["s"] = pb.s();
+  meta["epsilon"] = pb.epsilon;
+  meta["L_over_d"] = L;
+
+  std::vector<std::vector<double>> cols;
+  nlohmann::json out = {{"meta", meta}, {"profile", profile_json(pts, cols)}};
+  if (params.has("csv"))
+    write_file_atomically(
+        params.text("csv"),
+        csv_table({"knudsen hydro: x in d, n in 1/d, T in T0", "C = " + num(pb.C)},
+                  {"x", "n", "T", "Phi", "kappa", "lnT"},
+                  {&cols[0], &cols[1], &cols[2], &cols[3], &cols[4], &cols[5]}));
+  write_file_atomically(params.text("out"), dump_json(out));
+  return 0;
+}
+
+CommandRegistration reg{"hydro", "steady state of the hydrodynamic model (exact or shooting)",
+                        &run_hydro};
+
+}  // namespace
+}  // namespace knudsen::commands

@@ -1,0 +1,174 @@
+#include "models/fit_c.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "models/exact_solution.h"
+
+namespace knudsen::models {
+
+MdProfile read_md_profile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + " cannot be read");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error&) {
+    throw std::invalid_argument(path + " is not valid JSON");
+  }
+  if (!j.is_object() || !j.contains("profile") || !j["profile"].is_object())
+    throw std::invalid_argument(path + " has no \"profile\" object");
+  MdProfile md;
+  md.path = path;
+  const auto& prof = j["profile"];
+  auto column = [&](const char* key) {
+    if (!prof.contains(key) || !prof[key].is_array())
+      throw std::invalid_argument(path + ": profile has no array \"" + key + "\"");
+    std::vector<double> v;
+    for (const auto& e : prof[key]) {
+      if (!e.is_number())
+        throw std::invalid_argument(path + ": profile." + key + " holds a non-number");
+      v.push_back(e.get<double>());
+    }
+    return v;
+  };
+  md.x = column("x");
+  md.n = column("n");
+  md.n_err = column("n_err");
+  if (md.x.size() < 2 || md.n.size() != md.x.size() || md.n_err.size() != md.x.size())
+    throw std::invalid_argument(path + ": profile x, n, n_err must have one equal length >= 2");
+  if (!std::is_sorted(md.x.begin(), md.x.end()))
+    throw std::invalid_argument(path + ": profile.x must be increasing");
+  if (j.contains("meta") && j["meta"].contains("params") && j["meta"]["params"].is_object()) {
+    const auto& p = j["meta"]["params"];
+    if (p.contains("N") && p["N"].is_number_integer()) md.N = p["N"].get<long long>();
+    if (p.contains("L") && p["L"].is_number()) md.L = p["L"].get<double>();
+    if (p.contains("d") && p["d"].is_number()) md.d = p["d"].get<double>();
+    if (p.contains("e") && p["e"].is_number()) md.e = p["e"].get<double>();
+  }
+  return md;
+}
+
+std::vector<double> bin_edges(const std::vector<double>& c, double L) {
+  std::vector<double> e(c.size() + 1);
+  for (size_t i = 1; i < c.size(); ++i) e[i] = 0.5 * (c[i - 1] + c[i]);
+  e.front() = std::max(0.0, c.front() - (e[1] - c.front()));
+  e.back() = std::min(L, c.back() + (c.back() - e[c.size() - 1]));
+  return e;
+}
+
+std::vector<double> bin_averaged_density(const HydroProblem& pb, const std::vector<double>& edges) {
+  const ExactSolution sol(pb);
+  std::vector<double> out(edges.size() - 1);
+  double m_lo = sol.mass_left_of(edges[0]);
+  for (size_t i = 0; i + 1 < edges.size(); ++i) {
+    const double m_hi = sol.mass_left_of(edges[i + 1]);
+    out[i] = (m_hi - m_lo) / (edges[i + 1] - edges[i]);
+    m_lo = m_hi;
+  }
+  return out;
+}
+
+FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
+  HydroProblem pb = base;
+  if (md.N) pb.N = *md.N;
+  if (md.L) pb.L = *md.L / md.d.value_or(1.0);
+  if (md.e) pb.epsilon = epsilon_of(*md.e);
+  if (pb.model == Model::Vdw && static_cast<double>(pb.N) >= pb.L)
+    throw std::invalid_argument(md.path + ": its N must be < L/d for the vdw model");
+
+  // All bins are averaged over their edges; only those with a usable error bar enter χ².
+  const auto edges = bin_edges(md.x, pb.L);
+  FitResult fit;
+  std::vector<size_t> used;
+  for (size_t i = 0; i < md.x.size(); ++i) {
+    if (md.n_err[i] > 0 && std::isfinite(md.n[i]) && edges[i + 1] > edges[i]) used.push_back(i);
+  }
+  fit.bins_skipped = static_cast<long long>(md.x.size() - used.size());
+  if (used.size() < 2) throw std::invalid_argument(md.path + ": fewer than 2 bins have n_err > 0");
+  auto model_of = [&](double C) {
+    HydroProblem q = pb;
+    q.C = C;
+    return bin_averaged_density(q, edges);
+  };
+  auto chi2_of = [&](double lnC) {
+    const auto m = model_of(std::exp(lnC));
+    double s = 0;
+    for (size_t i : used) s += std::pow((md.n[i] - m[i]) / md.n_err[i], 2);
+    return s;
+  };
+
+  // A coarse scan over 10 decades brackets the minimum; Brent refines it in ln C.
+  const double lo = std::log(1e-4), hi = std::log(1e6);
+  const int grid = 41;
+  int best = 0;
+  std::vector<double> val(grid);
+  for (int k = 0; k < grid; ++k) {
+    val[k] = chi2_of(lo + (hi - lo) * k / (grid - 1));
+    if (val[k] < val[best]) best = k;
+  }
+  double lnC = lo + (hi - lo) * best / (grid - 1);
+  if (best > 0 && best < grid - 1) {
+    struct Ctx {
+      decltype(chi2_of)* f;
+    } ctx{&chi2_of};
+    gsl_function F{[](double q, void* c) { return (*static_cast<Ctx*>(c)->f)(q); }, &ctx};
+    gsl_error_handler_t* old = gsl_set_error_handler_off();
+    gsl_min_fminimizer* m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    const double a = lo + (hi - lo) * (best - 1) / (grid - 1),
+                 b = lo + (hi - lo) * (best + 1) / (grid - 1);
+    if (gsl_min_fminimizer_set_with_values(m, &F, lnC, val[best], a, val[best - 1], b,
+                                           val[best + 1]) == GSL_SUCCESS) {
+      for (int it = 0; it < 100; ++it) {
+        gsl_min_fminimizer_iterate(m);
+        if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(m), gsl_min_fminimizer_x_upper(m),
+                                  1e-10, 0) != GSL_CONTINUE)
+          break;
+      }
+      lnC = gsl_min_fminimizer_x_minimum(m);
+    }
+    gsl_min_fminimizer_free(m);
+    gsl_set_error_handler(old);
+  }
+
+  fit.C = std::exp(lnC);
+  fit.problem = pb;
+  fit.problem.C = fit.C;
+  fit.bins_used = static_cast<long long>(used.size());
+  fit.dof = fit.bins_used - 1;
+  fit.chi2 = chi2_of(lnC);
+  fit.chi2_reduced = fit.dof > 0 ? fit.chi2 / fit.dof : 0;
+  // Standard error from the linearised model: 1/σ_C² = Σ (∂ñ_i/∂C / σ_i)².
+  const double h = 1e-4;
+  const auto up = model_of(fit.C * (1 + h)), down = model_of(fit.C * (1 - h)), at = model_of(fit.C);
+  double info = 0, rss = 0;
+  for (size_t i : used) {
+    info += std::pow((up[i] - down[i]) / (2 * h * fit.C) / md.n_err[i], 2);
+    rss += std::pow(md.n[i] - at[i], 2);
+  }
+  fit.C_err = info > 0 ? 1 / std::sqrt(info) : INFINITY;
+  fit.rms_residual = std::sqrt(rss / static_cast<double>(used.size()));
+  return fit;
+}
+
+nlohmann::json to_json(const FitResult& f) {
+  return {{"C", f.C},
+          {"C_err", std::isfinite(f.C_err) ? nlohmann::json(f.C_err) : nlohmann::json(nullptr)},
+          {"chi2", f.chi2},
+          {"chi2_reduced", f.chi2_reduced},
+          {"rms_residual", f.rms_residual},
+          {"bins_used", f.bins_used},
+          {"bins_skipped", f.bins_skipped},
+          {"dof", f.dof},
+          {"N", f.problem.N},
+          {"L_over_d", f.problem.L},
+          {"epsilon", f.problem.epsilon},
+          {"model", model_name(f.problem.model)}};
+}
+
+}  // namespace knudsen::models

@@ -1,0 +1,43 @@
+#pragma once
+// The fit of the model's one free parameter C to an MD density profile: weighted least squares
+// over the bins, χ²(C) = Σ [(ñ_MD - ñ_model)/σ]², where ñ_model is the closed-form density
+// averaged over each bin (the mass between the bin edges over its width) and σ is the MD's
+// n_err. Bins with n_err <= 0 carry no usable weight and are skipped.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/hydro_model.h"
+
+namespace knudsen::models {
+
+struct MdProfile {
+  std::string path;
+  std::vector<double> x, n, n_err;  // bin centres in d, densities in 1/d
+  std::optional<long long> N;       // the run's parameters from meta.params, when present
+  std::optional<double> L, d, e;
+};
+
+// Reads the "profile" of a `knudsen md` JSON; throws std::invalid_argument saying what is wrong.
+MdProfile read_md_profile(const std::string& path);
+
+struct FitResult {
+  double C = 0, C_err = 0;  // best C and its standard error from the weights
+  double chi2 = 0, chi2_reduced = 0, rms_residual = 0;
+  long long bins_used = 0, bins_skipped = 0, dof = 0;
+  HydroProblem problem;  // the scene the fit was made in (the MD run's own N, L/d, e)
+};
+
+// `base` gives the model and the scene parameters that the MD file does not state.
+FitResult fit_C(const HydroProblem& base, const MdProfile& md);
+
+// Bin averages of the closed-form ñ over [edges[i], edges[i+1]].
+std::vector<double> bin_averaged_density(const HydroProblem& pb, const std::vector<double>& edges);
+
+// Bin edges halfway between centres, the outer ones mirrored and clipped to [0, L].
+std::vector<double> bin_edges(const std::vector<double>& centres, double L);
+
+nlohmann::json to_json(const FitResult& fit);
+
+}  // namespace knudsen::models
