@@ -10,8 +10,13 @@ ExactProfile::ExactProfile(double length, double bin_width, double batch_length)
   // A bin width that divides L up to round-off gives exactly L / w bins.
   nbins_ = static_cast<int>(std::ceil(length / bin_width * (1 - 1e-12)));
   if (nbins_ < 1) nbins_ = 1;
+  clear_current();
+}
+
+void ExactProfile::clear_current() {
   current_.assign(nbins_, BinSums{});
   diff_.assign(nbins_, BinSums{});
+  crossings_.assign(nbins_, 0);
 }
 
 double ExactProfile::bin_size(int k) const {
@@ -33,20 +38,22 @@ BinSums ExactProfile::total(int k) const {
 void ExactProfile::close_batch() {
   if (batch_count() == kMaxBatches) merge_pairs();
   BinSums run;
+  std::int64_t crossing = 0;
   const std::size_t start = batches_.size();
   batches_.resize(start + nbins_);
   for (int k = 0; k < nbins_; ++k) {
+    crossing += crossings_[k];
     run.time += diff_[k].time;
     run.vel += diff_[k].vel;
     run.vel2 += diff_[k].vel2;
+    if (crossing == 0) run = BinSums{};
     BinSums& out = batches_[start + k];
     out.time = current_[k].time + run.time;
     out.vel = current_[k].vel + run.vel;
     out.vel2 = current_[k].vel2 + run.vel2;
     out.exchange = current_[k].exchange;
   }
-  current_.assign(nbins_, BinSums{});
-  diff_.assign(nbins_, BinSums{});
+  clear_current();
 }
 
 void ExactProfile::merge_pairs() {
@@ -63,8 +70,7 @@ void ExactProfile::merge_pairs() {
 }
 
 void ExactProfile::reset() {
-  current_.assign(nbins_, BinSums{});
-  diff_.assign(nbins_, BinSums{});
+  clear_current();
   batches_.clear();
 }
 

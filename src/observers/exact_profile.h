@@ -54,6 +54,8 @@ class ExactProfile {
     add(current_[ib], (hi - ib * w_) * inv, v, dt);
     if (ib > ia + 1) {
       const double tau = w_ * inv;
+      ++crossings_[ia + 1];
+      --crossings_[ib];
       diff_[ia + 1].time += tau;
       diff_[ia + 1].vel += tau * v;
       diff_[ia + 1].vel2 += tau * v * v;
@@ -85,11 +87,16 @@ class ExactProfile {
     b.vel2 += tau * v * v;
   }
   void merge_pairs();
+  void clear_current();
 
   double length_, w_, inv_w_;
   int nbins_;
   double batch_length_;
   std::vector<BinSums> current_, diff_;
+  // How many flights begin crossing bins completely at k, minus how many stop: its prefix sum is
+  // exact, and where it is zero the running float sum is reset, so that bins no rod crossed get
+  // exactly zero and not the round-off of additions and subtractions elsewhere.
+  std::vector<std::int64_t> crossings_;
   std::vector<BinSums> batches_;  // batch-major
 };
 

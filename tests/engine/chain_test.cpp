@@ -1,0 +1,110 @@
+#include "engine/chain.h"
+
+#include <cmath>
+
+#include "approx.h"
+
+using namespace knudsen::engine;
+using knudsen::test::approx;
+
+namespace {
+
+// Ordering and bounds of the rods at the chain's current time; returns the smallest contact
+// distance x_{i+1} - x_i - d found.
+double check_ordering(const Chain& chain) {
+  const System& s = chain.system();
+  double smallest = s.L;
+  for (int i = 0; i < s.N; ++i) {
+    const double x = chain.centre(i);
+    REQUIRE(x >= 0.5 * s.d);
+    REQUIRE(x <= s.L - 0.5 * s.d);
+    if (i + 1 < s.N) smallest = std::min(smallest, chain.centre(i + 1) - x - s.d);
+  }
+  for (int k = 0; k <= s.N; ++k) REQUIRE(chain.gap(k) >= 0);
+  return smallest;
+}
+
+// Energy in by the hot wall minus energy lost in collisions equals the change of kinetic energy.
+void check_energy_budget(const Chain& chain, double ke_start) {
+  const auto& c = chain.counters();
+  const double budget = static_cast<double>(c.energy_injected - c.energy_dissipated);
+  const double change = chain.kinetic_energy() - ke_start;
+  const double scale = static_cast<double>(c.energy_injected) + ke_start;
+  CAPTURE(budget, change, scale, c.collisions);
+  CHECK(std::fabs(budget - change) <= 1e-9 * scale);
+}
+
+}  // namespace
+
+TEST_CASE("A close-packed cluster keeps its order through 1e8 collisions", "[engine][long]") {
+  // N = 900 rods in L = 1000 d: the cluster's gaps fall far below 1e-6 d.
+  System sys{900, 1000.0, 1.0, 0.9999, 1.0};
+  Chain chain(sys, 3);
+  chain.init_cluster();
+  const double ke0 = chain.kinetic_energy();
+  NullObserver none;
+  double smallest_gap = sys.L;
+  while (chain.counters().collisions < 100000000) {
+    chain.run_events(10000000, 1e300, none);
+    smallest_gap = std::min(smallest_gap, check_ordering(chain));
+    check_energy_budget(chain, ke0);
+  }
+  INFO("smallest contact distance seen " << smallest_gap << ", time " << chain.time());
+  CHECK(smallest_gap > -1e-9);
+  CHECK(chain.time() > 0);
+}
+
+TEST_CASE("A single rod bounces between the walls", "[engine]") {
+  System sys{1, 10.0, 1.0, 0.5, 1.0};
+  Chain chain(sys, 9);
+  chain.init_cluster();
+  NullObserver none;
+  chain.run_until(1e5, none);
+  CHECK(chain.counters().collisions == 0);
+  CHECK(chain.counters().hot_wall_hits > 1000);
+  // Each round trip is one hit on each wall.
+  CHECK(std::abs(static_cast<long long>(chain.counters().hot_wall_hits) -
+                 static_cast<long long>(chain.counters().right_wall_hits)) <= 1);
+  check_ordering(chain);
+}
+
+TEST_CASE("Rods at rest stay at rest: no event is ever scheduled", "[engine]") {
+  System sys{5, 10.0, 1.0, 0.9, 1.0};
+  Chain chain(sys, 1);
+  chain.init_state({1.0, 3.0, 5.0, 7.0, 9.0}, {0, 0, 0, 0, 0});
+  NullObserver none;
+  chain.run_until(1e6, none);
+  CHECK(chain.counters().collisions + chain.counters().hot_wall_hits == 0);
+  CHECK(chain.centre(2) == approx(5.0));
+  CHECK(chain.time() == 1e6);
+}
+
+TEST_CASE("Point particles (d = 0) and rods near close packing keep the energy budget", "[engine]") {
+  for (auto [N, L, d, e] : {std::tuple{20, 1000.0, 0.0, 0.99}, std::tuple{2, 10.0, 1.0, 0.9},
+                            std::tuple{99, 100.0, 1.0, 0.99999}, std::tuple{50, 1000.0, 1.0, 1.0 - 1e-9}}) {
+    System sys{N, L, d, e, 1.0};
+    Chain chain(sys, 17);
+    chain.init_homogeneous();
+    const double ke0 = chain.kinetic_energy();
+    NullObserver none;
+    chain.run_events(2000000, 1e300, none);
+    CAPTURE(N, L, d, e, chain.time());
+    check_ordering(chain);
+    check_energy_budget(chain, ke0);
+  }
+}
+
+TEST_CASE("An elastic collision sequence conserves kinetic energy without a wall", "[engine]") {
+  // Two rods in the middle, approaching; the walls are out of reach during the run.
+  System sys{2, 100.0, 1.0, 1.0, 1.0};
+  Chain chain(sys, 5);
+  chain.init_state({40.0, 60.0}, {1.0, -0.5});
+  NullObserver none;
+  chain.run_until(20.0, none);
+  CHECK(chain.counters().collisions == 1);
+  CHECK(chain.velocity(0) == -0.5);
+  CHECK(chain.velocity(1) == 1.0);
+  // Contact at t = (60 - 40 - 1) / 1.5; then each flies with the other's velocity.
+  const double tc = 19.0 / 1.5;
+  CHECK(chain.centre(0) == approx(40.0 + tc - 0.5 * (20.0 - tc), 1e-12));
+}

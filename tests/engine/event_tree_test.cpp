@@ -1,0 +1,31 @@
+#include "engine/event_tree.h"
+
+#include <random>
+
+#include "approx.h"
+
+using knudsen::engine::EventTree;
+
+TEST_CASE("The event tree always yields the earliest slot, the lowest one on ties", "[engine]") {
+  for (int slots : {1, 2, 3, 188, 568}) {
+    EventTree tree(slots);
+    std::vector<double> t(slots, EventTree::kNever);
+    std::mt19937_64 gen(slots);
+    for (int step = 0; step < 20000; ++step) {
+      const int k = static_cast<int>(gen() % slots);
+      const int lo = std::max(0, k - 1), hi = std::min(slots - 1, k + 1);
+      for (int j = lo; j <= hi; ++j) {
+        // Coarse times so that ties are frequent; some slots have no event.
+        t[j] = gen() % 5 == 0 ? EventTree::kNever : static_cast<double>(gen() % 50);
+        tree.set(j, t[j]);
+      }
+      tree.settle(lo, hi);
+      int best = 0;
+      for (int j = 1; j < slots; ++j)
+        if (t[j] < t[best]) best = j;
+      CAPTURE(slots, step);
+      REQUIRE(tree.min_time() == t[best]);
+      if (t[best] < EventTree::kNever) REQUIRE(tree.min_slot() == best);
+    }
+  }
+}

@@ -1,0 +1,143 @@
+#include "runs/md_run.h"
+
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "approx.h"
+#include "observers/profile_statistics.h"
+
+using namespace knudsen;
+using knudsen::test::approx;
+
+namespace {
+
+runs::MdConfig config(int N, double L, double d, double e, double duration_t0, std::uint64_t seed) {
+  runs::MdConfig c;
+  c.system = {N, L, d, e, 1.0};
+  c.duration = duration_t0 * c.system.t0();
+  c.seed = seed;
+  c.bin = d;
+  c.trace_every = c.duration / 4096;
+  return c;
+}
+
+// The exact one-body density of N hard rods in [0, L] at equilibrium, averaged over [a, b].
+// Rods map onto N independent uniform points in [0, L - N d] (sorted); rod i's centre is the
+// i-th order statistic plus d/2 + i d, and the i-th order statistic of N uniforms is
+// Beta(i + 1, N - i) distributed.
+double hard_rod_density(int N, double L, double d, double a, double b) {
+  const double lf = L - N * d;
+  double mass = 0;
+  for (int i = 0; i < N; ++i) {
+    const double o = 0.5 * d + i * d;
+    auto F = [&](double x) { return gsl_cdf_beta_P(std::clamp((x - o) / lf, 0.0, 1.0), i + 1, N - i); };
+    mass += F(b) - F(a);
+  }
+  return mass / (b - a);
+}
+
+}  // namespace
+
+TEST_CASE("At e = 1 the rods are in equilibrium at the wall temperature", "[runs][physics]") {
+  // Dense enough (free length 5 d for 10 rods) for the layering at the walls to be pronounced,
+  // with bins of d/4.
+  runs::MdConfig c = config(10, 15.0, 1.0, 1.0, 20000, 2024);
+  c.init = "homogeneous";
+  c.bin = 0.25;
+  const runs::MdRun run = runs::run_md(c);
+  const auto st = observers::profile_statistics(run.recorder.profile);
+  double chi2 = 0, contrast = 0;
+  int visited = 0;
+  for (size_t k = 0; k < st.x.size(); ++k) {
+    const double lo = k * c.bin, exact = hard_rod_density(10, 15.0, 1.0, lo, lo + c.bin);
+    contrast = std::max(contrast, exact);
+    INFO("bin " << k << " x = " << st.x[k] << ": n = " << st.n[k] << " +- " << st.n_err[k]
+                << ", exact " << exact << "; T = " << st.T[k] << " +- " << st.T_err[k]);
+    if (exact == 0) {  // beyond the reach of the rods' centres
+      CHECK(st.n[k] == 0);
+      continue;
+    }
+    const double z = (st.n[k] - exact) / st.n_err[k];
+    CHECK(std::fabs(z) < 5);
+    CHECK(std::fabs(st.T[k] - 1.0) < 5 * st.T_err[k]);
+    chi2 += z * z;
+    ++visited;
+  }
+  const double K = visited;
+  INFO("chi^2 per bin " << chi2 / K << ", peak density " << contrast);
+  // The error bars are neither too small nor far too large.
+  CHECK(chi2 / K < 2.0);
+  CHECK(chi2 / K > 0.3);
+  // The layering is really there: the density peaks well above its mean N / L.
+  CHECK(contrast > 1.5 * 10 / 15.0);
+}
+
+TEST_CASE("The time-averaged density integrates to N to round-off", "[runs]") {
+  for (auto [N, d, e] : {std::tuple{1, 1.0, 0.9}, std::tuple{2, 1.0, 0.99}, std::tuple{20, 1.0, 0.99},
+                         std::tuple{20, 0.0, 0.99}}) {
+    runs::MdConfig c = config(N, 1000.0, d, e, 200, 5);
+    c.bin = 1.0;
+    const runs::MdRun run = runs::run_md(c);
+    const auto st = observers::profile_statistics(run.recorder.profile);
+    double integral = 0;
+    for (size_t k = 0; k < st.n.size(); ++k) integral += st.n[k] * run.recorder.profile.bin_size(k);
+    CAPTURE(N, d, e, integral);
+    CHECK(integral == approx(N, 1e-10));
+  }
+}
+
+TEST_CASE("The paper's steady state: one rod commutes between the hot wall and the cluster",
+          "[runs][physics]") {
+  // N = 187, e = 0.9999, L = 1000 d, from a cluster start.
+  runs::MdConfig c = config(187, 1000.0, 1.0, 0.9999, 3000, 11);
+  c.transient = 200 * c.system.t0();
+  const runs::MdRun run = runs::run_md(c);
+  const auto st = observers::profile_statistics(run.recorder.profile);
+
+  SECTION("the density next to the hot wall is one rod in the free length L/d - (N - 1)") {
+    // Average over x < 200 d, with the error of the average from the same blocking analysis.
+    std::vector<double> series(st.batches, 0.0);
+    const auto& p = run.recorder.profile;
+    for (int b = 0; b < st.batches; ++b)
+      for (int k = 0; k < 200; ++k) series[b] += p.batch(b, k).time / (p.batch_length() * 200.0);
+    const auto r = observers::blocking_error(series);
+    const double expected = 1.0 / (1000.0 - 186.0);
+    INFO("dilute density " << r.mean << " +- " << r.error << " (converged " << r.converged
+                           << "), expected " << expected);
+    CHECK(std::fabs(r.mean - expected) < 4 * r.error);
+    CHECK(r.error < 0.02 * expected);
+  }
+  SECTION("the centre of mass of the cluster never exceeds L - d (N - 1) / 2") {
+    const double bound = c.system.max_x_cm();
+    const double top = *std::max_element(run.recorder.trace_x_cm.begin(), run.recorder.trace_x_cm.end());
+    INFO("max x_CM " << top << ", bound " << bound);
+    CHECK(top <= bound * (1 + 1e-12));
+    CHECK(top > bound - 5.0);
+  }
+  SECTION("energy is exchanged only at the cluster, most at its edge") {
+    const int edge = 1000 - 186;
+    int peak = 0;
+    for (int k = 0; k < 1000; ++k)
+      if (st.E[k] > st.E[peak]) peak = k;
+    double dilute = 0;
+    for (int k = 0; k < 600; ++k) dilute = std::max(dilute, std::fabs(st.E[k]));
+    INFO("E_exch peaks at x = " << st.x[peak] << " with " << st.E[peak] << " +- " << st.E_err[peak]
+                                << "; cluster edge at " << edge << "; max |E_exch| in x < 600: " << dilute);
+    CHECK(std::abs(peak - edge) <= 10);
+    CHECK(st.E[peak] > 10 * st.E_err[peak]);
+    CHECK(dilute < 1e-3 * st.E[peak]);
+  }
+}
+
+TEST_CASE("The same seed gives the same run bit for bit", "[runs]") {
+  runs::MdConfig c = config(20, 1000.0, 1.0, 0.99, 100, 77);
+  const runs::MdRun a = runs::run_md(c), b = runs::run_md(c);
+  REQUIRE(a.chain.counters().collisions == b.chain.counters().collisions);
+  for (int i = 0; i < 20; ++i) CHECK(a.chain.velocity(i) == b.chain.velocity(i));
+  for (int k = 0; k < a.recorder.profile.bins(); ++k) CHECK(a.recorder.profile.total(k).time == b.recorder.profile.total(k).time);
+  c.seed = 78;
+  const runs::MdRun other = runs::run_md(c);
+  CHECK(other.chain.counters().collisions != a.chain.counters().collisions);
+}
