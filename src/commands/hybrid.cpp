@@ -2,6 +2,7 @@
 #include "commands/continuum_scene.h"
 #include "common/command.h"
 #include "common/output.h"
+#include "common/scene_keys.h"
 #include "models/hybrid_model.h"
 
 namespace knudsen::commands {
@@ -15,7 +16,7 @@ int run_hybrid(int argc, char** argv) {
                    "temperature of the commuting particle: wall (T0, Eq. 16), footnote "
                    "([1-(1-e)/2]^{2(N-1)} T0) or leading ([1-(N-1)(1-e)] T0)",
                    {"wall", "footnote", "leading"}});
-  const Params params = Params::parse("hybrid", specs, argc, argv);
+  const Params params = Params::parse("hybrid", with_foreign_scene_keys(specs), argc, argv);
   check_continuum_scene(params);
   const double L = params.real("L") / params.real("d");
   const long long N = params.integer("N");

@@ -7,6 +7,7 @@
 #include "commands/continuum_scene.h"
 #include "common/command.h"
 #include "common/output.h"
+#include "common/scene_keys.h"
 #include "models/exact_solution.h"
 #include "models/fit_c.h"
 #include "models/profile_sampling.h"
@@ -58,7 +59,7 @@ nlohmann::json profile_json(const std::vector<ProfilePoint>& pts,
 }
 
 int run_hydro(int argc, char** argv) {
-  const Params params = Params::parse("hydro", hydro_specs(), argc, argv);
+  const Params params = Params::parse("hydro", with_foreign_scene_keys(hydro_specs()), argc, argv);
   check_continuum_scene(params);
   const models::Model model = models::parse_model(params.text("model"));
   const double L = params.real("L") / params.real("d");

@@ -40,14 +40,16 @@ HybridProfile hybrid_profile(long long N, double L, double T_plateau, int points
     h.n.push_back(cluster ? 1.0 : h.n_dilute);
     h.T.push_back(cluster ? 0.0 : T_plateau);
   };
+  // With a cluster both plateaus need their two ends, hence at least 4 samples.
   const bool has_cluster = N > 1;
+  if (has_cluster) points = std::max(points, 4);
   const int left = has_cluster
-                       ? std::max(1, static_cast<int>(std::lround((points - 2) * h.x1 / L)) + 1)
+                       ? std::clamp(static_cast<int>(std::lround(points * h.x1 / L)), 2, points - 2)
                        : points;
   for (int i = 0; i < left; ++i) add(left == 1 ? 0.0 : h.x1 * i / (left - 1), false);
   if (has_cluster) {
-    const int right = std::max(1, points - left);
-    for (int i = 0; i < right; ++i) add(h.x1 + (L - h.x1) * i / std::max(1, right - 1), true);
+    const int right = points - left;
+    for (int i = 0; i < right; ++i) add(h.x1 + (L - h.x1) * i / (right - 1), true);
   }
   return h;
 }

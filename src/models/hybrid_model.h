@@ -20,7 +20,8 @@ struct HybridProfile {
 };
 
 // `points` samples; the jump at x̃1 appears as two samples there (its left and right values),
-// the rest shared between the two plateaus in proportion to their lengths.
+// the rest shared between the two plateaus in proportion to their lengths (at least 4 samples
+// when there is a cluster).
 HybridProfile hybrid_profile(long long N, double L, double T_plateau, int points);
 
 }  // namespace knudsen::models
