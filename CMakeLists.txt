@@ -30,7 +30,7 @@ add_custom_target(knudsen_version
   BYPRODUCTS ${KNUDSEN_GENERATED}/common/version.h)
 
 file(GLOB_RECURSE KNUDSEN_CORE_SOURCES CONFIGURE_DEPENDS
-     src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp src/runs/*.cpp)
+     src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp src/runs/*.cpp src/pipeline/*.cpp)
 add_library(knudsen_core STATIC ${KNUDSEN_CORE_SOURCES})
 add_dependencies(knudsen_core knudsen_version)
 target_include_directories(knudsen_core PUBLIC src ${KNUDSEN_GENERATED})

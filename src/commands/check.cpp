@@ -1,0 +1,42 @@
+// knudsen check: the figure-data checks of `make check` (plan in paper/checks.json).
+#include <cstdio>
+
+#include "common/command.h"
+#include "common/params.h"
+#include "pipeline/checks.h"
+#include "pipeline/run_data.h"
+
+namespace knudsen {
+namespace {
+
+int run_check_command(int argc, char** argv) {
+  using K = ParamKind;
+  const Params p = Params::parse(
+      "check",
+      {{"plan", K::Text, "paper/checks.json", "the list of checks", {}, false, false},
+       {"data", K::Text, "data", "directory of the data files", {}, false, false},
+       {"suffix", K::Text, "", "fidelity suffix of the data files (e.g. -quick)", {}, false, false},
+       {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false}},
+      argc, argv);
+  nlohmann::json plan = pipeline::read_json(p.text("plan"));
+  if (p.has("figure") && plan.contains("checks")) {
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& c : plan["checks"])
+      if (c.value("figure", "") == p.text("figure")) kept.push_back(c);
+    plan["checks"] = kept;
+  }
+  const auto results = pipeline::run_plan(plan, {p.text("data"), p.text("suffix")});
+  int passed = 0, failed = 0;
+  for (const auto& r : results) {
+    std::printf("%s\n", pipeline::describe(r).c_str());
+    (r.passed ? passed : failed)++;
+  }
+  std::printf("check: %d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}
+
+const CommandRegistration reg{"check", "figure-data checks against the physics (make check)",
+                              &run_check_command};
+
+}  // namespace
+}  // namespace knudsen

@@ -1,0 +1,82 @@
+// knudsen extract: values out of a knudsen JSON for make and gnuplot, which cannot read JSON:
+// one value (--key /meta/C, printed) or columns of arrays (--columns /trace/t,/trace/x_cm --out F).
+#include <cstdio>
+#include <sstream>
+
+#include "common/command.h"
+#include "common/error.h"
+#include "common/output.h"
+#include "common/params.h"
+#include "pipeline/run_data.h"
+
+namespace knudsen {
+namespace {
+
+int run_extract_command(int argc, char** argv) {
+  using K = ParamKind;
+  const Params p =
+      Params::parse("extract",
+                    {{"in", K::Text, nullptr, "a knudsen JSON output", {}, false, false},
+                     {"key",
+                      K::Text,
+                      nullptr,
+                      "JSON pointer of one value to print, e.g. /meta/C",
+                      {},
+                      true,
+                      false},
+                     {"columns",
+                      K::Text,
+                      nullptr,
+                      "comma-separated JSON pointers of equally long arrays",
+                      {},
+                      true,
+                      false},
+                     {"out",
+                      K::Text,
+                      nullptr,
+                      "table file for --columns (whitespace separated, NaN for null)",
+                      {},
+                      true,
+                      false}},
+                    argc, argv);
+  const std::string in = p.text("in");
+  const nlohmann::json j = pipeline::read_json(in);
+  require(p.has("key") != p.has("columns"), "key/columns", "exactly one of --key and --columns",
+          "both or neither");
+  if (p.has("key")) {
+    const nlohmann::json v = pipeline::value_at(j, p.text("key"), in);
+    std::printf("%s\n", v.is_string() ? v.get<std::string>().c_str() : dump_json(v).c_str());
+    return 0;
+  }
+  require(p.has("out"), "out", "a file name (with --columns)", "unset");
+  std::vector<std::string> names;
+  std::vector<nlohmann::json> cols;
+  std::stringstream list(p.text("columns"));
+  for (std::string key; std::getline(list, key, ',');) {
+    cols.push_back(pipeline::value_at(j, key, in));
+    if (!cols.back().is_array() || (!cols.empty() && cols.back().size() != cols.front().size()))
+      throw UsageError(in + ": " + key + " is not an array as long as the first column");
+    names.push_back(key);
+  }
+  std::string text = "# " + in + ":";
+  for (const auto& n : names) text += " " + n;
+  text += "\n";
+  char b[40];
+  for (std::size_t r = 0; r < cols.front().size(); ++r) {
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const auto& v = cols[c][r];
+      std::snprintf(b, sizeof b, "%s%.12g", c ? " " : "", v.is_number() ? v.get<double>() : NAN);
+      text += b;
+    }
+    text += "\n";
+  }
+  write_file_atomically(p.text("out"), text);
+  return 0;
+}
+
+const CommandRegistration reg{
+    "extract", "print a value or write columns of a knudsen JSON (for make, gnuplot)",
+    &run_extract_command};
+
+}  // namespace
+}  // namespace knudsen

@@ -1,0 +1,38 @@
+#pragma once
+// The figure-data checks of `make check`: each compares a quantity measured on a data file with
+// what the physics requires, within a tolerance made from the data's own error bars (or, for a
+// model profile, its own discretisation error). The plan (paper/checks.json) lists them:
+//   {"checks": [{"figure": "fig5", "kind": "dilute-density", "md": "fig5-N187"}, ...]}
+// where "md", "model", "other" and "models" name data files by their stem; the file read is
+// DIR/STEM SUFFIX.json, so one plan serves every fidelity.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace knudsen::pipeline {
+
+struct CheckResult {
+  std::string figure, quantity, file;
+  double value = 0, expected = 0, tolerance = 0;
+  bool passed = false;
+  std::string relation;  // how value, expected and tolerance relate, e.g. "|value - expected| <= tol"
+};
+
+struct DataLocation {
+  std::string dir, suffix;
+  std::string path(const std::string& stem) const { return dir + "/" + stem + suffix + ".json"; }
+};
+
+// The kinds a plan may name, for the usage message.
+std::vector<std::string> check_kinds();
+
+// Runs one entry of the plan; an unknown kind or a missing field is a UsageError naming it.
+std::vector<CheckResult> run_check(const nlohmann::json& entry, const DataLocation& where);
+
+// Every entry; a data file that cannot be read fails its checks instead of stopping the rest.
+std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation& where);
+
+// "PASS fig5 dilute density ñ (data/x.json): 0.00123 vs 0.00123, |value - expected| <= 2e-06".
+std::string describe(const CheckResult& r);
+
+}  // namespace knudsen::pipeline

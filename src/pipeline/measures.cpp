@@ -1,0 +1,122 @@
+#include "pipeline/measures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace knudsen::pipeline {
+
+double commuter_density(const System& s) { return 1.0 / s.x1_packed(); }
+
+double commuter_centre_density(const System& s) { return 1.0 / (s.L_over_d() - s.N); }
+
+double footnote27_temperature(const System& s) { return std::pow(1.0 - (1.0 - s.e) / 2.0, 2.0 * (s.N - 1)); }
+
+double footnote27_ambiguity(const System& s) {
+  const double a = footnote27_temperature(s);
+  return std::abs(a - (1.0 + a * a) / 2.0);
+}
+
+Window dilute_window(const System& s) { return {2.0, 0.1 * s.x1_packed()}; }
+
+Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& err,
+                     Window w) {
+  double sum = 0, worst = 0;
+  int k = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] < w.lo || x[i] > w.hi || !std::isfinite(v[i])) continue;
+    sum += v[i];
+    worst = std::max(worst, std::isfinite(err[i]) ? err[i] : std::numeric_limits<double>::infinity());
+    ++k;
+  }
+  if (k == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  return {sum / k, worst};
+}
+
+Estimate md_mass(const MdData& m) {
+  Estimate r;
+  for (std::size_t i = 0; i < m.n.size(); ++i) {
+    r.value += m.n[i] * m.bin;
+    r.err += m.n_err[i] * m.bin;
+  }
+  return r;
+}
+
+namespace {
+
+// Trapezoid rule of f over the samples with x in [0, b], the last interval cut at b.
+double trapezoid_to(const std::vector<double>& x, const std::vector<double>& f, double b) {
+  double s = 0;
+  for (std::size_t i = 1; i < x.size() && x[i - 1] < b; ++i) {
+    const double hi = std::min(x[i], b);
+    const double fhi = x[i] > b ? interpolate(x, f, b) : f[i];
+    s += 0.5 * (f[i - 1] + fhi) * (hi - x[i - 1]);
+  }
+  return s;
+}
+
+}  // namespace
+
+double model_mass(const ModelData& m) { return trapezoid_to(m.x, m.n, m.x.back()); }
+
+Estimate md_spread(const MdData& m) {
+  const double x1 = m.sys.x1_packed(), nk = commuter_density(m.sys);
+  Estimate r;
+  for (std::size_t i = 0; i < m.x.size(); ++i) {
+    const double lo = m.x[i] - m.bin / 2, hi = std::min(m.x[i] + m.bin / 2, x1);
+    if (hi <= lo) continue;
+    const double f = (hi - lo) / m.bin;
+    r.value += (m.n[i] - nk) * (hi - lo);
+    r.err += m.n_err[i] * m.bin * f;
+  }
+  return r;
+}
+
+double model_spread(const ModelData& m) {
+  std::vector<double> excess(m.n.size());
+  const double nk = commuter_density(m.sys);
+  for (std::size_t i = 0; i < m.n.size(); ++i) excess[i] = m.n[i] - nk;
+  return trapezoid_to(m.x, excess, m.sys.x1_packed());
+}
+
+std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n, double level) {
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (n[i] >= level) return x[i];
+  return std::nullopt;
+}
+
+double argmax_position(const std::vector<double>& x, const std::vector<double>& v) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i] > v[best]) best = i;
+  return x.empty() ? std::numeric_limits<double>::quiet_NaN() : x[best];
+}
+
+double max_x_cm(const MdData& m) {
+  double r = -std::numeric_limits<double>::infinity();
+  for (double v : m.trace_x_cm) r = std::max(r, v / m.sys.d);
+  return r;
+}
+
+double x_cm_bound(const System& s) { return s.L_over_d() - (s.N - 1) / 2.0; }
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& v, double xq) {
+  if (xq <= x.front()) return v.front();
+  if (xq >= x.back()) return v.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin());
+  const double w = (xq - x[i - 1]) / (x[i] - x[i - 1]);
+  return v[i - 1] + w * (v[i] - v[i - 1]);
+}
+
+Estimate replica_mean(const std::vector<double>& values) {
+  const double k = static_cast<double>(values.size());
+  if (values.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  double mean = 0;
+  for (double v : values) mean += v / k;
+  if (values.size() < 2) return {mean, std::numeric_limits<double>::infinity()};
+  double ss = 0;
+  for (double v : values) ss += (v - mean) * (v - mean);
+  return {mean, std::sqrt(ss / (k - 1) / k)};
+}
+
+}  // namespace knudsen::pipeline

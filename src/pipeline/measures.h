@@ -1,0 +1,66 @@
+#pragma once
+// The physical quantities the checks and the report read off a profile. All lengths in d,
+// densities in 1/d, temperatures in T0.
+#include <optional>
+#include <vector>
+
+#include "pipeline/run_data.h"
+
+namespace knudsen::pipeline {
+
+struct Estimate {
+  double value = 0, err = 0;
+};
+
+// The Knudsen-gas predictions for the region next to the hot wall: one rod spread over the free
+// length, ñ = 1/(L/d - (N - 1)) (Eq. (17)), and footnote 27's temperature
+// [1 - (1 - e)/2]^{2(N-1)}, with its leading-order ambiguity |a - (1 + a²)/2| (a returning speed
+// ratio a gives T = (1 + a²)/2 exactly, which equals a only to first order in 1 - a).
+double commuter_density(const System& s);
+// The same for the rod's centre, which ranges over L/d - N when the cluster is close packed.
+double commuter_centre_density(const System& s);
+double footnote27_temperature(const System& s);
+double footnote27_ambiguity(const System& s);
+
+// The window of bins next to the hot wall used for "the dilute region": centres in
+// [2, 0.1 x̃1], away from the half-bin at the wall and from the cluster's deepest expansions.
+struct Window {
+  double lo = 0, hi = 0;
+};
+Window dilute_window(const System& s);
+
+// Mean over the window's bins; the error is the largest bin error, since every bin there sees the
+// same single rod and the bin errors are fully correlated.
+Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& err,
+                     Window w);
+
+// ∫ñ dx̃: a sum over MD bins, the trapezoid rule over a model's samples. The MD error adds the
+// bin errors linearly (the bins are correlated, so this bounds the true error).
+Estimate md_mass(const MdData& m);
+double model_mass(const ModelData& m);
+
+// The spread of the cluster towards the hot wall: the number of rods, beyond the commuter's
+// uniform share, found to the left of the close-packed boundary x̃1,
+//   S = ∫_0^{x̃1} (ñ - ñ_K) dx̃,   ñ_K = commuter_density.
+// A close-packed immobile cluster has S = 0; S is the width (in d) of a close-packed slab
+// holding the same rods, the transition-width measure of the report.
+Estimate md_spread(const MdData& m);
+double model_spread(const ModelData& m);
+
+// First bin centre, scanning from the hot wall, where ñ reaches `level`; nullopt if never.
+std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n, double level);
+
+// Position of the largest E_exch.
+double argmax_position(const std::vector<double>& x, const std::vector<double>& v);
+
+// The largest x_CM of the trace and its bound L - d(N - 1)/2, both in d.
+double max_x_cm(const MdData& m);
+double x_cm_bound(const System& s);
+
+// Linear interpolation of (x, v) at xq (clamped to the ends); x increasing.
+double interpolate(const std::vector<double>& x, const std::vector<double>& v, double xq);
+
+// Mean and standard error of the mean of independent replicas.
+Estimate replica_mean(const std::vector<double>& values);
+
+}  // namespace knudsen::pipeline
