@@ -1,0 +1,50 @@
+#include "models/fit_c.h"
+
+#include <cmath>
+
+#include "approx.h"
+#include "hydro_fixtures.h"
+
+using knudsen::test::approx;
+using knudsen::test::problem;
+using namespace knudsen::models;
+
+namespace {
+const std::string kSynthetic =
+    std::string(KNUDSEN_SOURCE_DIR) + "/tests/models/data/md_synthetic.json";
+}
+
+TEST_CASE("Bin averages of the closed form add up to N", "[fit]") {
+  const auto pb = problem(50, 200, 0.999, 20.0);
+  std::vector<double> edges;
+  for (int i = 0; i <= 40; ++i) edges.push_back(5.0 * i);
+  double total = 0;
+  for (double n : bin_averaged_density(pb, edges)) total += 5.0 * n;
+  CHECK(total == approx(50.0, 1e-12));
+}
+
+TEST_CASE("The fit recovers C from a synthetic MD profile made at C = 20", "[fit]") {
+  // The file holds the closed-form bin averages at C = 20 displaced by ±σ/2 alternately, so
+  // each bin adds 1/4 to χ² at the true C and the fitted C lies well within its error.
+  const MdProfile md = read_md_profile(kSynthetic);
+  REQUIRE(md.N);
+  CHECK(*md.N == 50);
+  const FitResult fit = fit_C(problem(187, 1000, 0.9999, 0.0), md);  // the file's scene wins
+  INFO("C = " << fit.C << " ± " << fit.C_err << ", chi2 = " << fit.chi2);
+  CHECK(fit.problem.N == 50);
+  CHECK(fit.problem.L == 200.0);
+  CHECK(std::fabs(fit.C - 20.0) < 2 * fit.C_err);
+  CHECK(fit.C_err < 0.05 * fit.C);
+  CHECK(fit.chi2 <= 40 * 0.25 * 1.001);
+  CHECK(fit.bins_used == 40);
+  CHECK(fit.dof == 39);
+}
+
+TEST_CASE("Bins without an error bar are skipped and a profile without any is refused", "[fit]") {
+  MdProfile md = read_md_profile(kSynthetic);
+  md.n_err[3] = 0;
+  CHECK(fit_C(problem(50, 200, 0.999, 0.0), md).bins_skipped == 1);
+  for (auto& s : md.n_err) s = 0;
+  CHECK_THROWS_AS(fit_C(problem(50, 200, 0.999, 0.0), md), std::invalid_argument);
+  CHECK_THROWS_AS(read_md_profile(kSynthetic + ".missing"), std::invalid_argument);
+}
