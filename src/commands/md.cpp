@@ -1,4 +1,5 @@
 // knudsen md: event-driven molecular dynamics of the horizontal array (paper Sec. II).
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,8 +9,8 @@
 #include "common/output.h"
 #include "common/params.h"
 #include "common/scene_keys.h"
-#include "observers/profile_statistics.h"
-#include "runs/md_run.h"
+#include "runs/ensemble.h"
+#include "runs/md_output.h"
 
 namespace knudsen {
 namespace {
@@ -32,6 +33,12 @@ const std::vector<ParamSpec>& md_specs() {
       {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
       {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},
       {"duration-scale", K::Real, 1.0, "multiplies the duration (the pipeline's fidelity levels)", {}, false, false},
+      {"replicas", K::Integer, 1, "independent replicas, seeds derived from --seed, merged exactly"},
+      {"first-replica", K::Integer, 0, "index of the first replica (for shards merged later)", {}, false, false},
+      {"threads", K::Integer, 1, "threads running the replicas (the result does not depend on it)", {}, false, false},
+      {"target-error", K::Real, nullptr, "run until the observable's standard error is at most this (duration doubles each round)", {}, true},
+      {"observable", K::Choice, "dilute-n", "what --target-error aims at", {"dilute-n", "plateau-T", "profile-n"}},
+      {"max-duration", K::Real, nullptr, "with --target-error: the longest averaging time, in t0", {}, true},
   });
   return specs;
 }
@@ -42,28 +49,23 @@ std::string num(double v) {
   return b;
 }
 
-nlohmann::json finite_or_null(const std::vector<double>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
-  return a;
-}
-
 int run_md_command(int argc, char** argv) {
   Params p = Params::parse("md", md_specs(), argc, argv);
-  runs::MdConfig c;
-  c.system.N = static_cast<int>(std::min<long long>(p.integer("N"), std::numeric_limits<int>::max()));
+  runs::EnsembleConfig e;
+  runs::MdConfig& c = e.md;
   require(p.integer("N") >= 1 && p.integer("N") <= 100000000, "N", "an integer in [1, 1e8]",
           std::to_string(p.integer("N")));
+  c.system.N = static_cast<int>(p.integer("N"));
   c.system.L = p.real("L");
   c.system.d = p.real("d");
   c.system.e = p.real("e");
   c.system.T0 = p.real("T0");
   c.system.validate();
-  p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
-  p.derive("trace-every", p.real("duration") * p.real("duration-scale") / 4096);
-  const double t0 = c.system.t0();
   const double scale = p.real("duration-scale");
   require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", num(scale));
+  p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
+  p.derive("trace-every", p.real("duration") * scale / 4096);
+  const double t0 = c.system.t0();
   const double duration = p.real("duration") * scale, transient = p.real("transient");
   const double bin = p.real("bin"), trace = p.real("trace-every");
   require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", num(duration));
@@ -73,6 +75,28 @@ int run_md_command(int argc, char** argv) {
   require(std::isfinite(trace) && trace > 0, "trace-every", "> 0 (in t0)", num(trace));
   require(duration / trace <= 1e7, "trace-every", "at least duration/1e7 (at most 1e7 samples)", num(trace));
   require(p.integer("seed") >= 0, "seed", "a non-negative integer", std::to_string(p.integer("seed")));
+  require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
+          std::to_string(p.integer("replicas")));
+  require(p.integer("first-replica") >= 0 && p.integer("first-replica") <= 1000000000, "first-replica",
+          "in [0, 1e9]", std::to_string(p.integer("first-replica")));
+  require(p.integer("threads") >= 1 && p.integer("threads") <= 256, "threads", "in [1, 256]",
+          std::to_string(p.integer("threads")));
+  if (p.has("target-error")) {
+    const double te = p.real("target-error");
+    require(std::isfinite(te) && te > 0, "target-error", "> 0", num(te));
+    require(p.has("max-duration"), "max-duration",
+            "given with --target-error (the longest averaging time, in t0)", "unset");
+    const double longest = p.real("max-duration");
+    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)", num(longest));
+    e.target_error = te;
+    e.max_duration = longest * t0;
+  } else if (p.has("max-duration")) {
+    throw UsageError("parameter max-duration must be given only with --target-error");
+  }
+  e.observable = p.text("observable");
+  e.replicas = static_cast<int>(p.integer("replicas"));
+  e.first_replica = static_cast<int>(p.integer("first-replica"));
+  e.threads = static_cast<int>(p.integer("threads"));
   c.init = p.text("init");
   c.transient = transient * t0;
   c.duration = duration * t0;
@@ -85,62 +109,36 @@ int run_md_command(int argc, char** argv) {
 
   const bool quiet = p.on("quiet");
   double last = 0;
-  auto progress = [&](double f, const runs::MdRun& r) {
-    if (quiet || r.wall_seconds < last + 2.0) return;
-    last = r.wall_seconds;
-    const double rate = r.chain.counters().collisions / std::max(r.wall_seconds, 1e-9);
-    std::fprintf(stderr, "md: t = %.4g / %.4g t0 (%5.1f%%), %.3g collisions/s, ETA %.0f s\n",
-                 r.chain.time() / t0, transient + duration, 100 * f, rate,
-                 f > 0 ? r.wall_seconds * (1 - f) / f : 0.0);
+  auto progress = [&](double f, double collisions, double wall) {
+    if (quiet || wall < last + 2.0) return;
+    last = wall;
+    std::fprintf(stderr, "md: %5.1f%% of %s, %.3g collisions, %.3g collisions/s, ETA %.0f s\n", 100 * f,
+                 e.target_error > 0 ? "max-duration" : "the run", collisions,
+                 collisions / std::max(wall, 1e-9), f > 0 ? wall * (1 - f) / f : 0.0);
   };
-  const runs::MdRun run = runs::run_md(c, progress);
-  const observers::ProfileStatistics st = observers::profile_statistics(run.recorder.profile);
+  const auto w0 = std::chrono::steady_clock::now();
+  const runs::EnsembleResult res = runs::run_ensemble(e, progress);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
 
   nlohmann::json j;
   j["meta"] = provenance("md", p, argc, argv);
+  runs::write_results(j, res.records, c.system, bin);
   auto& m = j["meta"];
-  const auto& cnt = run.chain.counters();
   m["seed"] = c.seed;
-  m["t0"] = t0;
-  m["epsilon"] = c.system.epsilon();
-  m["N_epsilon"] = c.system.N * c.system.epsilon();
-  m["wall_seconds"] = run.wall_seconds;
-  m["collisions"] = run.collisions();
-  m["wall_hits"] = run.hot_wall_hits();
-  m["collisions_total"] = cnt.collisions;
-  m["collisions_per_second"] = cnt.collisions / std::max(run.wall_seconds, 1e-9);
-  m["simulated_time_t0"] = run.chain.time() / t0;
-  m["averaged_time_t0"] = run.recorder.profile.averaged_time() / t0;
-  m["energy"] = {{"injected", static_cast<double>(cnt.energy_injected)},
-                 {"dissipated", static_cast<double>(cnt.energy_dissipated)},
-                 {"kinetic_now", run.chain.kinetic_energy()}};
-  m["errors"] = {{"method", "batch means with automatic blocking (Flyvbjerg-Petersen levels, Jonsson's test)"},
-                 {"batches", st.batches},
-                 {"batch_length_t0", st.batch_length / t0},
-                 {"bins_visited", st.bins_considered},
-                 {"plateau_reached", {{"n", st.n_converged}, {"T", st.T_converged}, {"E_exch", st.E_converged}}},
-                 {"all_converged", st.n_converged == st.bins_considered && st.T_converged == st.bins_considered}};
-  j["profile"] = {{"x", st.x},           {"n", st.n},
-                  {"n_err", st.n_err},   {"T", finite_or_null(st.T)},
-                  {"T_err", finite_or_null(st.T_err)}, {"u", finite_or_null(st.u)},
-                  {"u_err", finite_or_null(st.u_err)}, {"E_exch", st.E},
-                  {"E_exch_err", st.E_err}};
-  std::vector<double> trace_t0;
-  for (double t : run.recorder.trace_t) trace_t0.push_back(t / t0);
-  j["trace"] = {{"t", trace_t0}, {"x_cm", run.recorder.trace_x_cm}};
-
-  if (p.has("csv")) {
-    write_file_atomically(
-        p.text("csv"),
-        csv_table({std::string("knudsen md ") + version(), "params " + p.to_json().dump()},
-                  {"x", "n", "n_err", "T", "T_err", "u", "u_err", "E_exch", "E_exch_err"},
-                  {&st.x, &st.n, &st.n_err, &st.T, &st.T_err, &st.u, &st.u_err, &st.E, &st.E_err}));
-  }
+  m["wall_seconds"] = wall;
+  m["collisions_per_second"] = m["collisions"].get<double>() / std::max(wall, 1e-9);
+  m["simulated_time_t0"] = res.records.front().simulated_time / t0;
+  m["averaged_time_per_replica_t0"] = res.averaged_time / t0;
+  m["stop"] = {{"reason", res.stop_reason}, {"rounds", res.rounds}};
+  if (e.target_error > 0)
+    m["stop"]["target"] = {{"observable", e.observable}, {"target_error", e.target_error},
+                           {"value", res.target.value}, {"error", res.target.error},
+                           {"converged", res.target.converged}};
+  if (p.has("csv")) write_file_atomically(p.text("csv"), runs::profile_csv(j));
   write_file_atomically(out, dump_json(j));
   if (!quiet)
-    std::fprintf(stderr, "md: %llu collisions in %.2f s (%.3g /s), wrote %s\n",
-                 static_cast<unsigned long long>(cnt.collisions), run.wall_seconds,
-                 cnt.collisions / std::max(run.wall_seconds, 1e-9), out.c_str());
+    std::fprintf(stderr, "md: %s; %.4g collisions in %.2f s (%.3g /s); wrote %s\n", res.stop_reason.c_str(),
+                 m["collisions"].get<double>(), wall, m["collisions_per_second"].get<double>(), out.c_str());
   return 0;
 }
 

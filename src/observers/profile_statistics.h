@@ -24,4 +24,13 @@ struct ProfileStatistics {
 
 ProfileStatistics profile_statistics(const ExactProfile& profile);
 
+// The velocity moments of a region from its per-batch sums (bins added together): the mean
+// velocity u and the temperature T as ratios of the summed integrals, with the blocking errors
+// of their linearisations.
+struct VelocityMoments {
+  double u = 0, T = 0;
+  BlockingResult u_err, T_err;
+};
+VelocityMoments velocity_moments(const std::vector<BinSums>& per_batch);
+
 }  // namespace knudsen::observers

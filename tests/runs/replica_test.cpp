@@ -1,4 +1,4 @@
-#include "runs/md_run.h"
+#include "runs/replica.h"
 
 #include <gsl/gsl_cdf.h>
 
@@ -46,7 +46,7 @@ TEST_CASE("At e = 1 the rods are in equilibrium at the wall temperature", "[runs
   runs::MdConfig c = config(10, 15.0, 1.0, 1.0, 20000, 2024);
   c.init = "homogeneous";
   c.bin = 0.25;
-  const runs::MdRun run = runs::run_md(c);
+  const runs::Replica run = runs::run_md(c);
   const auto st = observers::profile_statistics(run.recorder.profile);
   double chi2 = 0, contrast = 0;
   int visited = 0;
@@ -79,7 +79,7 @@ TEST_CASE("The time-averaged density integrates to N to round-off", "[runs]") {
                          std::tuple{20, 0.0, 0.99}}) {
     runs::MdConfig c = config(N, 1000.0, d, e, 200, 5);
     c.bin = 1.0;
-    const runs::MdRun run = runs::run_md(c);
+    const runs::Replica run = runs::run_md(c);
     const auto st = observers::profile_statistics(run.recorder.profile);
     double integral = 0;
     for (size_t k = 0; k < st.n.size(); ++k) integral += st.n[k] * run.recorder.profile.bin_size(k);
@@ -93,7 +93,7 @@ TEST_CASE("The paper's steady state: one rod commutes between the hot wall and t
   // N = 187, e = 0.9999, L = 1000 d, from a cluster start.
   runs::MdConfig c = config(187, 1000.0, 1.0, 0.9999, 3000, 11);
   c.transient = 200 * c.system.t0();
-  const runs::MdRun run = runs::run_md(c);
+  const runs::Replica run = runs::run_md(c);
   const auto st = observers::profile_statistics(run.recorder.profile);
 
   SECTION("the density next to the hot wall is one rod in the free length L/d - (N - 1)") {
@@ -133,11 +133,11 @@ TEST_CASE("The paper's steady state: one rod commutes between the hot wall and t
 
 TEST_CASE("The same seed gives the same run bit for bit", "[runs]") {
   runs::MdConfig c = config(20, 1000.0, 1.0, 0.99, 100, 77);
-  const runs::MdRun a = runs::run_md(c), b = runs::run_md(c);
+  const runs::Replica a = runs::run_md(c), b = runs::run_md(c);
   REQUIRE(a.chain.counters().collisions == b.chain.counters().collisions);
   for (int i = 0; i < 20; ++i) CHECK(a.chain.velocity(i) == b.chain.velocity(i));
   for (int k = 0; k < a.recorder.profile.bins(); ++k) CHECK(a.recorder.profile.total(k).time == b.recorder.profile.total(k).time);
   c.seed = 78;
-  const runs::MdRun other = runs::run_md(c);
+  const runs::Replica other = runs::run_md(c);
   CHECK(other.chain.counters().collisions != a.chain.counters().collisions);
 }

@@ -1,0 +1,271 @@
+#include "runs/ensemble.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "observers/profile_statistics.h"
+
+namespace knudsen::runs {
+
+ReplicaRecord make_record(const Replica& r) {
+  ReplicaRecord rec;
+  const auto& p = r.recorder.profile;
+  const auto st = observers::profile_statistics(p);
+  const auto& c = r.chain.counters();
+  rec.index = r.index;
+  rec.seed = r.seed;
+  rec.averaged_time = p.averaged_time();
+  rec.simulated_time = r.chain.time();
+  rec.cpu_seconds = r.cpu_seconds;
+  rec.collisions = r.collisions();
+  rec.hot_wall_hits = r.hot_wall_hits();
+  rec.collisions_total = c.collisions;
+  rec.energy_injected = static_cast<double>(c.energy_injected);
+  rec.energy_dissipated = static_cast<double>(c.energy_dissipated);
+  rec.kinetic_energy = r.chain.kinetic_energy();
+  rec.batches = st.batches;
+  rec.batch_length = st.batch_length;
+  for (int k = 0; k < p.bins(); ++k) rec.totals.push_back(p.total(k));
+  rec.n_err = st.n_err;
+  rec.u_err = st.u_err;
+  rec.T_err = st.T_err;
+  rec.E_err = st.E_err;
+  rec.bins_visited = st.bins_considered;
+  rec.n_converged = st.n_converged;
+  rec.T_converged = st.T_converged;
+  rec.E_converged = st.E_converged;
+  if (r.index == 0) {
+    rec.trace_t = r.recorder.trace_t;
+    rec.trace_x_cm = r.recorder.trace_x_cm;
+  }
+  return rec;
+}
+
+Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<double>& x,
+                 const std::vector<double>& width) {
+  Combined c;
+  c.x = x;
+  const std::size_t K = x.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& r : records) {
+    c.averaged_time += r.averaged_time;
+    c.n_converged += r.n_converged;
+    c.T_converged += r.T_converged;
+    c.E_converged += r.E_converged;
+    c.bins_visited += r.bins_visited;
+  }
+  const double T = c.averaged_time;
+  for (std::size_t k = 0; k < K; ++k) {
+    observers::BinSums s;
+    double vn = 0, vE = 0;
+    for (const auto& r : records) {
+      const auto& t = r.totals[k];
+      s.time += t.time;
+      s.vel += t.vel;
+      s.vel2 += t.vel2;
+      s.exchange += t.exchange;
+      const double w = r.averaged_time / T;
+      vn += w * w * r.n_err[k] * r.n_err[k];
+      vE += w * w * r.E_err[k] * r.E_err[k];
+    }
+    c.n.push_back(s.time / (T * width[k]));
+    c.n_err.push_back(std::sqrt(vn));
+    c.E.push_back(s.exchange / (T * width[k]));
+    c.E_err.push_back(std::sqrt(vE));
+    if (!(s.time > 0)) {
+      for (auto* v : {&c.u, &c.u_err, &c.T, &c.T_err}) v->push_back(nan);
+      continue;
+    }
+    const double u = s.vel / s.time;
+    double vu = 0, vT = 0;
+    for (const auto& r : records) {
+      if (!(r.totals[k].time > 0)) continue;
+      const double w = r.totals[k].time / s.time;
+      vu += w * w * r.u_err[k] * r.u_err[k];
+      vT += w * w * r.T_err[k] * r.T_err[k];
+    }
+    c.u.push_back(u);
+    c.u_err.push_back(std::sqrt(vu));
+    c.T.push_back(s.vel2 / s.time - u * u);
+    c.T_err.push_back(std::sqrt(vT));
+  }
+  return c;
+}
+
+const std::vector<std::string>& target_observables() {
+  static const std::vector<std::string> names = {"dilute-n", "plateau-T", "profile-n"};
+  return names;
+}
+
+namespace {
+
+// The bins of the dilute region: those lying wholly in [0, (L - (N - 1) d) / 4].
+int dilute_bins(const Replica& r) {
+  const auto& s = r.chain.system();
+  const double edge = 0.25 * (s.L - (s.N - 1) * s.d);
+  const auto& p = r.recorder.profile;
+  int k = 0;
+  while (k < p.bins() && p.bin_lo(k) + p.bin_size(k) <= edge) ++k;
+  return std::max(k, 1);
+}
+
+std::vector<observers::BinSums> region_series(const Replica& r, int bins) {
+  const auto& p = r.recorder.profile;
+  std::vector<observers::BinSums> series(p.batch_count());
+  for (int b = 0; b < p.batch_count(); ++b)
+    for (int k = 0; k < bins; ++k) {
+      const auto& x = p.batch(b, k);
+      series[b].time += x.time;
+      series[b].vel += x.vel;
+      series[b].vel2 += x.vel2;
+    }
+  return series;
+}
+
+}  // namespace
+
+TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::string& observable) {
+  TargetEstimate est;
+  est.converged = true;
+  if (observable == "profile-n") {
+    std::vector<ReplicaRecord> recs;
+    for (const auto& r : replicas) recs.push_back(make_record(r));
+    const auto& p = replicas.front().recorder.profile;
+    std::vector<double> x, w;
+    for (int k = 0; k < p.bins(); ++k) {
+      w.push_back(p.bin_size(k));
+      x.push_back(p.bin_lo(k) + 0.5 * w.back());
+    }
+    const Combined c = combine(recs, x, w);
+    est.value = *std::max_element(c.n.begin(), c.n.end());
+    est.error = *std::max_element(c.n_err.begin(), c.n_err.end()) / est.value;
+    for (const auto& r : recs) est.converged = est.converged && r.n_converged == r.bins_visited;
+    return est;
+  }
+  double total_weight = 0, variance = 0, value = 0;
+  std::vector<double> values, errors, weights;
+  for (const auto& r : replicas) {
+    const int bins = dilute_bins(r);
+    const auto series = region_series(r, bins);
+    const auto& p = r.recorder.profile;
+    double width = 0;
+    for (int k = 0; k < bins; ++k) width += p.bin_size(k);
+    if (observable == "dilute-n") {
+      std::vector<double> n(series.size());
+      for (std::size_t b = 0; b < series.size(); ++b) n[b] = series[b].time / (p.batch_length() * width);
+      const auto res = observers::blocking_error(n);
+      values.push_back(res.mean);
+      errors.push_back(res.error);
+      weights.push_back(p.averaged_time());
+      est.converged = est.converged && res.converged;
+    } else {
+      const auto m = observers::velocity_moments(series);
+      double occupation = 0;
+      for (const auto& s : series) occupation += s.time;
+      values.push_back(m.T / r.chain.system().T0);
+      errors.push_back(m.T_err.error / r.chain.system().T0);
+      weights.push_back(occupation);
+      est.converged = est.converged && m.T_err.converged;
+    }
+  }
+  for (double w : weights) total_weight += w;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double w = weights[i] / total_weight;
+    value += w * values[i];
+    variance += w * w * errors[i] * errors[i];
+  }
+  est.value = value;
+  est.error = std::sqrt(variance) / (observable == "dilute-n" ? value : 1.0);
+  return est;
+}
+
+namespace {
+
+// Runs job(i) for i = 0..n-1 on `threads` threads; the calling thread calls poll() every
+// second meanwhile. The first exception of a job is rethrown here.
+template <class Job>
+void parallel_for(int n, int threads, const Job& job, const std::function<void()>& poll) {
+  std::atomic<int> next{0}, running{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<std::thread> pool;
+  const int T = std::max(1, std::min(threads, n));
+  running = T;
+  for (int t = 0; t < T; ++t)
+    pool.emplace_back([&] {
+      for (int i; (i = next++) < n;) {
+        try {
+          job(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+      --running;
+    });
+  while (running > 0) {
+    for (int s = 0; s < 20 && running > 0; ++s) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (poll && running > 0) poll();
+  }
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  std::vector<Replica> replicas;
+  for (int r = 0; r < cfg.replicas; ++r) replicas.emplace_back(cfg.md, cfg.first_replica + r);
+  const int R = cfg.replicas;
+  std::vector<std::atomic<double>> time_done(R);
+  std::vector<std::atomic<std::uint64_t>> collisions_done(R);
+  for (int r = 0; r < R; ++r) time_done[r] = 0, collisions_done[r] = 0;
+  const double planned = cfg.md.transient + (cfg.target_error > 0 ? cfg.max_duration : cfg.md.duration);
+  auto report = [&](const Replica& r) {
+    const int i = r.index - cfg.first_replica;
+    time_done[i] = r.chain.time();
+    collisions_done[i] = r.chain.counters().collisions;
+  };
+  auto poll = [&] {
+    if (!progress) return;
+    double t = 0, n = 0;
+    for (int r = 0; r < R; ++r) t += time_done[r], n += collisions_done[r];
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    progress(t / (planned * R), n, wall);
+  };
+
+  parallel_for(R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
+  EnsembleResult res;
+  double averaging = cfg.md.duration;
+  for (;;) {
+    parallel_for(R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
+    ++res.rounds;
+    if (!(cfg.target_error > 0)) {
+      res.stop_reason = "duration reached";
+      break;
+    }
+    res.target = target_estimate(replicas, cfg.observable);
+    if (res.target.converged && res.target.error <= cfg.target_error) {
+      res.stop_reason = "target error reached";
+      break;
+    }
+    const double next = std::min(2 * averaging, cfg.max_duration);
+    if (!(next > averaging * (1 + 1e-12))) {
+      res.stop_reason = res.target.converged ? "max-duration reached before the target error"
+                                             : "max-duration reached before the error estimate converged";
+      break;
+    }
+    averaging = next;
+  }
+  for (const auto& r : replicas) res.records.push_back(make_record(r));
+  res.averaged_time = replicas.front().recorder.profile.averaged_time();
+  return res;
+}
+
+}  // namespace knudsen::runs

@@ -1,0 +1,80 @@
+#pragma once
+// Independent replicas of one run, on several threads, merged exactly.
+//
+// What a replica contributes is kept as a ReplicaRecord: its plain bin sums (time integrals of
+// 1, v, v^2 and the exchanged energy) and its own blocking error of each profile. Merging adds
+// the sums in replica order, so the means of R replicas are the same bits whether they ran in
+// one process on any number of threads or as shards merged afterwards. The errors of the merged
+// means combine the replicas' errors as independent estimates: for n and E_exch, which are
+// time-weighted means of the replicas', var = sum_i (w_i)^2 var_i with w_i = T_i / T; for u and
+// T, ratios of sums, the weights are the replicas' shares of the time-integrated occupation of
+// the bin.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "observers/exact_profile.h"
+#include "runs/replica.h"
+
+namespace knudsen::runs {
+
+struct ReplicaRecord {
+  int index = 0;
+  std::uint64_t seed = 0;
+  double averaged_time = 0, simulated_time = 0, cpu_seconds = 0;
+  std::uint64_t collisions = 0, hot_wall_hits = 0, collisions_total = 0;
+  double energy_injected = 0, energy_dissipated = 0, kinetic_energy = 0;
+  int batches = 0;
+  double batch_length = 0;
+  std::vector<observers::BinSums> totals;
+  std::vector<double> n_err, u_err, T_err, E_err;
+  int bins_visited = 0, n_converged = 0, T_converged = 0, E_converged = 0;
+  std::vector<double> trace_t, trace_x_cm;  // total time units; kept for replica 0 only
+};
+
+ReplicaRecord make_record(const Replica& replica);
+
+struct Combined {
+  std::vector<double> x, n, n_err, u, u_err, T, T_err, E, E_err;
+  double averaged_time = 0;
+  int bins_visited = 0, n_converged = 0, T_converged = 0, E_converged = 0;
+};
+
+// Bin geometry: the centres and widths of the bins (as ExactProfile makes them).
+Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<double>& x,
+                 const std::vector<double>& width);
+
+// Observables a run can aim its accuracy at (--observable). The dilute region is the first
+// quarter of the free length L - (N - 1) d next to the hot wall, where one rod commutes.
+//   dilute-n   relative standard error of the mean density in the dilute region
+//   plateau-T  standard error of the temperature in the dilute region (in units of T0)
+//   profile-n  the largest standard error of n(x) over the bins, relative to the largest n(x)
+struct TargetEstimate {
+  double value = 0, error = 0;  // the observable and its error as the target compares it
+  bool converged = false;       // every replica's estimate reached its blocking plateau
+};
+const std::vector<std::string>& target_observables();
+TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::string& observable);
+
+struct EnsembleConfig {
+  MdConfig md;
+  int replicas = 1, first_replica = 0, threads = 1;
+  double target_error = 0;  // 0: run for md.duration exactly
+  std::string observable = "dilute-n";
+  double max_duration = 0;  // time units, with a target
+};
+
+struct EnsembleResult {
+  std::vector<ReplicaRecord> records;
+  std::string stop_reason;
+  TargetEstimate target;
+  int rounds = 0;
+  double averaged_time = 0;  // per replica
+};
+
+// Progress: (fraction done, collisions so far, seconds) from the calling thread every second.
+using EnsembleProgress = std::function<void(double, double, double)>;
+
+EnsembleResult run_ensemble(const EnsembleConfig& config, const EnsembleProgress& progress = {});
+
+}  // namespace knudsen::runs

@@ -1,0 +1,24 @@
+#pragma once
+// The JSON of a molecular-dynamics result, shared by `knudsen md` and `knudsen merge`: the merged
+// "profile", the x_CM "trace" of replica 0, every replica's record under "replicas" (so that
+// shards can be merged again), and the run's statistics for "meta".
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "engine/system.h"
+#include "runs/ensemble.h"
+
+namespace knudsen::runs {
+
+nlohmann::json record_to_json(const ReplicaRecord& record);
+// Throws UsageError (naming `source`) when the record is malformed.
+ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source);
+
+// Fills j["profile"], j["trace"], j["replicas"] and the statistics in j["meta"].
+void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
+                   const engine::System& system, double bin);
+
+// The profile as CSV (the columns of j["profile"]).
+std::string profile_csv(const nlohmann::json& j);
+
+}  // namespace knudsen::runs

@@ -1,0 +1,73 @@
+#include "runs/replica.h"
+
+#include <ctime>
+
+namespace knudsen::runs {
+
+namespace {
+constexpr int kSlices = 200;  // progress granularity; a slice ends between events
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+}  // namespace
+
+std::uint64_t replica_seed(std::uint64_t seed, int index) {
+  if (index == 0) return seed;
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+Replica::Replica(const MdConfig& c, int i)
+    : index(i),
+      seed(replica_seed(c.seed, i)),
+      chain(c.system, seed),
+      recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
+               c.transient),
+      transient_(c.transient) {
+  if (c.init == "homogeneous") {
+    chain.init_homogeneous();
+  } else {
+    chain.init_cluster();
+  }
+}
+
+void Replica::run_transient(const Progress& progress) {
+  const double cpu0 = thread_cpu_seconds();
+  engine::NullObserver none;
+  for (int s = 1; s <= kSlices && transient_ > 0; ++s) {
+    chain.run_until(transient_ * s / kSlices, none);
+    if (progress) progress(*this);
+  }
+  chain.run_until(transient_, none);
+  chain.flush(none);  // flights before this point are not averaged
+  at_start = chain.counters();
+  cpu_seconds += thread_cpu_seconds() - cpu0;
+}
+
+void Replica::advance_to(double averaging, const Progress& progress) {
+  const double cpu0 = thread_cpu_seconds();
+  const double from = chain.time();
+  // The last slice ends exactly where a batch does (batch_end counts from the transient's
+  // end), so that batch is closed.
+  const long long batches = static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
+  const double to = recorder.batch_end(batches);
+  for (int s = 1; s <= kSlices; ++s) {
+    chain.run_until(s == kSlices ? to : from + (to - from) * s / kSlices, recorder);
+    if (progress) progress(*this);
+  }
+  cpu_seconds += thread_cpu_seconds() - cpu0;
+}
+
+Replica run_md(const MdConfig& config, int index) {
+  Replica r(config, index);
+  r.run_transient();
+  r.advance_to(config.duration);
+  return r;
+}
+
+}  // namespace knudsen::runs

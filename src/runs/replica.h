@@ -1,0 +1,57 @@
+#pragma once
+// One replica of a molecular-dynamics run: an initial condition, a transient that is simulated
+// and discarded, then the averaging period with the Recorder observing. Replicas of one run
+// differ only in their seeds, derived from the run's seed and the replica's index.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "engine/chain.h"
+#include "observers/recorder.h"
+
+namespace knudsen::runs {
+
+struct MdConfig {
+  engine::System system;
+  std::string init = "cluster";  // cluster | homogeneous
+  double transient = 0;          // simulated time units (not t0)
+  double duration = 0;           // averaging time of the first (or only) round, time units
+  std::uint64_t seed = 1;
+  double bin = 1;
+  double trace_every = 0;  // time units; 0: no trace
+  double tc = 0;           // TC model time (0: off), time units
+};
+
+// Replica 0 runs with the seed itself, so one replica is the plain run of that seed; the others
+// get well-separated seeds by a SplitMix64 step over (seed, index).
+std::uint64_t replica_seed(std::uint64_t seed, int index);
+
+class Replica {
+ public:
+  Replica(const MdConfig& config, int index);
+
+  // Called by the thread running the replica after each slice.
+  using Progress = std::function<void(const Replica&)>;
+
+  void run_transient(const Progress& progress = {});
+  // Averages until `averaging` time units after the transient (the end of a batch).
+  void advance_to(double averaging, const Progress& progress = {});
+
+  int index;
+  std::uint64_t seed;
+  engine::Chain chain;
+  observers::Recorder recorder;
+  engine::Counters at_start;  // the counters when averaging began
+  double cpu_seconds = 0;
+
+  std::uint64_t collisions() const { return chain.counters().collisions - at_start.collisions; }
+  std::uint64_t hot_wall_hits() const { return chain.counters().hot_wall_hits - at_start.hot_wall_hits; }
+
+ private:
+  double transient_;
+};
+
+// A single replica run for its whole duration (the md command with one replica).
+Replica run_md(const MdConfig& config, int index = 0);
+
+}  // namespace knudsen::runs

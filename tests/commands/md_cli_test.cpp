@@ -1,0 +1,74 @@
+// The md and merge commands from the outside: bad input is refused with exit status 2, one line
+// that names the parameter, and no output file.
+#include <nlohmann/json.hpp>
+
+#include "approx.h"
+#include "cli.h"
+
+using namespace knudsen::test;
+
+namespace {
+const std::string kOut = "md_cli_out.json";
+
+void expect_refused(const std::string& args, const std::string& named) {
+  std::remove(kOut.c_str());
+  const CliRun r = run_cli("md " + args + " --out " + kOut + " --quiet");
+  INFO("knudsen md " << args << "\n  -> status " << r.status << ", stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(named) != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(file_exists(kOut));
+}
+}  // namespace
+
+TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]") {
+  expect_refused("--N 0 --duration 1", "N");
+  expect_refused("--N 2.5 --duration 1", "N");
+  expect_refused("--d -1 --duration 1", "d");
+  expect_refused("--N 1000 --L 1000 --duration 1", "L");
+  expect_refused("--e 0 --duration 1", "e");
+  expect_refused("--e 1.5 --duration 1", "e");
+  expect_refused("--e nan --duration 1", "e");
+  expect_refused("--T0 0 --duration 1", "T0");
+  expect_refused("--duration 0", "duration");
+  expect_refused("", "duration");
+  expect_refused("--duration 1 --bin 0", "bin");
+  expect_refused("--duration 1 --init hot", "init");
+  expect_refused("--duration 1 --bogus 3", "--bogus");
+  expect_refused("--duration 1 --replicas 0", "replicas");
+  expect_refused("--duration 1 --target-error 0.01", "max-duration");
+  expect_refused("--scene /nonexistent/scene.json", "/nonexistent/scene.json");
+  expect_refused("--scene " + write_temp("md_cli_bad.json", "{\"N\": 20, \"duraton\": 5}"), "duraton");
+  expect_refused("--scene " + write_temp("md_cli_bad.json", "{\"N\": 20, "), "not valid JSON");
+  expect_refused("--scene " + write_temp("md_cli_bad.json", "[1, 2]"), "JSON object");
+  std::remove("md_cli_bad.json");
+}
+
+TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
+  const std::string scene = write_temp("md_cli_scene.json", "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
+  const CliRun r = run_cli("md --scene " + scene + " --e 0.8 --out " + kOut + " --quiet");
+  REQUIRE(r.status == 0);
+  std::ifstream in(kOut);
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["meta"]["params"]["N"] == 5);
+  CHECK(j["meta"]["params"]["e"] == 0.8);
+  CHECK(j["meta"]["params"]["bin"] == 1.0);  // derived from d, and recorded
+  CHECK(j["profile"]["n"].size() == 50);
+  std::remove(kOut.c_str());
+  std::remove(scene.c_str());
+}
+
+TEST_CASE("merge refuses shards of different runs and repeated replicas", "[cli][merge]") {
+  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --out md_cli_a.json --quiet").status == 0);
+  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --e 0.5 --out md_cli_b.json --quiet").status == 0);
+  CliRun r = run_cli("merge md_cli_a.json md_cli_b.json --out " + kOut);
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("other parameters") != std::string::npos);
+  r = run_cli("merge md_cli_a.json md_cli_a.json --out " + kOut);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("more than one input") != std::string::npos);
+  CHECK_FALSE(file_exists(kOut));
+  std::remove("md_cli_a.json");
+  std::remove("md_cli_b.json");
+}

@@ -1,0 +1,81 @@
+#include "runs/ensemble.h"
+
+#include <cmath>
+
+#include "approx.h"
+#include "runs/md_output.h"
+
+using namespace knudsen;
+
+namespace {
+runs::EnsembleConfig small_run(int replicas, int threads) {
+  runs::EnsembleConfig e;
+  e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
+  e.md.duration = 200 * e.md.system.t0();
+  e.md.transient = 20 * e.md.system.t0();
+  e.md.seed = 99;
+  e.md.bin = 1.0;
+  e.md.trace_every = e.md.duration / 256;
+  e.replicas = replicas;
+  e.threads = threads;
+  return e;
+}
+
+nlohmann::json results(const std::vector<runs::ReplicaRecord>& records) {
+  nlohmann::json j;
+  runs::write_results(j, records, small_run(1, 1).md.system, 1.0);
+  return j;
+}
+}  // namespace
+
+TEST_CASE("Replicas give the same result on any number of threads", "[runs]") {
+  const auto one = runs::run_ensemble(small_run(4, 1));
+  const auto two = runs::run_ensemble(small_run(4, 2));
+  CHECK(results(one.records)["profile"] == results(two.records)["profile"]);
+  CHECK(results(one.records)["trace"] == results(two.records)["trace"]);
+}
+
+TEST_CASE("Shards merged from their JSON records equal one run of all replicas", "[runs]") {
+  const auto all = runs::run_ensemble(small_run(4, 2));
+  auto first = small_run(2, 1), second = small_run(2, 1);
+  second.first_replica = 2;
+  std::vector<runs::ReplicaRecord> merged;
+  for (const auto* part : {&second, &first})
+    for (const auto& r : runs::run_ensemble(*part).records)
+      merged.push_back(runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test"));
+  std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+  CHECK(results(merged)["profile"] == results(all.records)["profile"]);
+}
+
+TEST_CASE("Four replicas halve the error of one", "[runs][physics]") {
+  // The dilute density's error from blocking, one replica against four.
+  const auto one = results(runs::run_ensemble(small_run(1, 2)).records);
+  const auto four = results(runs::run_ensemble(small_run(4, 2)).records);
+  double e1 = 0, e4 = 0;
+  for (int k = 0; k < 400; ++k) {
+    e1 += four["profile"]["n_err"][k].get<double>() == 0 ? 0 : one["profile"]["n_err"][k].get<double>();
+    e4 += four["profile"]["n_err"][k].get<double>();
+  }
+  CAPTURE(e1, e4);
+  CHECK(e4 / e1 == Approx(0.5).epsilon(0.3));
+}
+
+TEST_CASE("A target error stops the run once the estimate is converged and small enough", "[runs]") {
+  auto e = small_run(2, 2);
+  e.target_error = 0.01;
+  e.observable = "dilute-n";
+  e.max_duration = 1e5 * e.md.system.t0();
+  const auto res = runs::run_ensemble(e);
+  INFO(res.stop_reason << ": error " << res.target.error << " after " << res.rounds << " rounds");
+  CHECK(res.stop_reason == "target error reached");
+  CHECK(res.target.error <= 0.01);
+  CHECK(res.target.converged);
+  CHECK(res.target.value == Approx(1.0 / (1000 - 19)).epsilon(0.05));
+  SECTION("and an unreachable target stops at max-duration, saying so") {
+    e.target_error = 1e-9;
+    e.max_duration = 800 * e.md.system.t0();
+    const auto capped = runs::run_ensemble(e);
+    CHECK(capped.stop_reason.rfind("max-duration reached", 0) == 0);
+    CHECK(capped.averaged_time == Approx(800 * e.md.system.t0()));
+  }
+}
