@@ -20,12 +20,12 @@ int run_hybrid(int argc, char** argv) {
   check_continuum_scene(params);
   const double L = params.real("L") / params.real("d");
   const long long N = params.integer("N");
-  require(static_cast<double>(N) <= L, "N", "<= L/d = " + num(L) + " (the cluster must fit)",
+  require(static_cast<double>(N) <= L, "N", "<= L/d = " + to_text(L) + " (the cluster must fit)",
           std::to_string(N));
   const auto kind = models::parse_plateau(params.text("plateau"));
   const double T_plateau = models::plateau_temperature(kind, N, params.real("e"));
   require(T_plateau >= 0, "plateau", "wall or footnote when (N-1)(1-e) > 1 (leading gives T < 0)",
-          params.text("plateau") + ", T = " + num(T_plateau));
+          params.text("plateau") + ", T = " + to_text(T_plateau));
   check_writable(params.text("out"), "--out");
   if (params.has("csv")) check_writable(params.text("csv"), "--csv");
 

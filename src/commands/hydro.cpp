@@ -66,13 +66,13 @@ int run_hydro(int argc, char** argv) {
   const long long N = params.integer("N");
   if (model == models::Model::Vdw)
     require(static_cast<double>(N) < L, "N",
-            "< L/d = " + num(L) + " for the vdw model (room to move)", std::to_string(N));
+            "< L/d = " + to_text(L) + " for the vdw model (room to move)", std::to_string(N));
   require(params.has("C") != params.has("fit"), "C",
           "given, or else --fit MD.json (exactly one of them)",
           params.has("C") ? "both" : "neither");
-  if (params.has("C")) require(params.real("C") >= 0, "C", ">= 0", num(params.real("C")));
+  if (params.has("C")) require(params.real("C") >= 0, "C", ">= 0", to_text(params.real("C")));
   const double rtol = params.real("rtol");
-  require(rtol >= 1e-14 && rtol <= 1e-2, "rtol", "in [1e-14, 1e-2]", num(rtol));
+  require(rtol >= 1e-14 && rtol <= 1e-2, "rtol", "in [1e-14, 1e-2]", to_text(rtol));
   std::optional<models::MdProfile> md;
   if (params.has("fit")) {
     try {
@@ -147,7 +147,7 @@ int run_hydro(int argc, char** argv) {
   if (params.has("csv"))
     write_file_atomically(
         params.text("csv"),
-        csv_table({"knudsen hydro: x in d, n in 1/d, T in T0", "C = " + num(pb.C)},
+        csv_table({"knudsen hydro: x in d, n in 1/d, T in T0", "C = " + to_text(pb.C)},
                   {"x", "n", "T", "Phi", "kappa", "lnT"},
                   {&cols[0], &cols[1], &cols[2], &cols[3], &cols[4], &cols[5]}));
   write_file_atomically(params.text("out"), dump_json(out));

@@ -43,12 +43,6 @@ const std::vector<ParamSpec>& md_specs() {
   return specs;
 }
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
 int run_md_command(int argc, char** argv) {
   Params p = Params::parse("md", md_specs(), argc, argv);
   runs::EnsembleConfig e;
@@ -62,18 +56,18 @@ int run_md_command(int argc, char** argv) {
   c.system.T0 = p.real("T0");
   c.system.validate();
   const double scale = p.real("duration-scale");
-  require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", num(scale));
+  require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", to_text(scale));
   p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
   p.derive("trace-every", p.real("duration") * scale / 4096);
   const double t0 = c.system.t0();
   const double duration = p.real("duration") * scale, transient = p.real("transient");
   const double bin = p.real("bin"), trace = p.real("trace-every");
-  require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", num(duration));
-  require(std::isfinite(transient) && transient >= 0, "transient", ">= 0 (in t0)", num(transient));
-  require(std::isfinite(bin) && bin > 0 && bin <= c.system.L, "bin", "in (0, L]", num(bin));
-  require(c.system.L / bin <= 1e6, "bin", "at least L/1e6 (at most a million bins)", num(bin));
-  require(std::isfinite(trace) && trace > 0, "trace-every", "> 0 (in t0)", num(trace));
-  require(duration / trace <= 1e7, "trace-every", "at least duration/1e7 (at most 1e7 samples)", num(trace));
+  require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", to_text(duration));
+  require(std::isfinite(transient) && transient >= 0, "transient", ">= 0 (in t0)", to_text(transient));
+  require(std::isfinite(bin) && bin > 0 && bin <= c.system.L, "bin", "in (0, L]", to_text(bin));
+  require(c.system.L / bin <= 1e6, "bin", "at least L/1e6 (at most a million bins)", to_text(bin));
+  require(std::isfinite(trace) && trace > 0, "trace-every", "> 0 (in t0)", to_text(trace));
+  require(duration / trace <= 1e7, "trace-every", "at least duration/1e7 (at most 1e7 samples)", to_text(trace));
   require(p.integer("seed") >= 0, "seed", "a non-negative integer", std::to_string(p.integer("seed")));
   require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
           std::to_string(p.integer("replicas")));
@@ -83,11 +77,11 @@ int run_md_command(int argc, char** argv) {
           std::to_string(p.integer("threads")));
   if (p.has("target-error")) {
     const double te = p.real("target-error");
-    require(std::isfinite(te) && te > 0, "target-error", "> 0", num(te));
+    require(std::isfinite(te) && te > 0, "target-error", "> 0", to_text(te));
     require(p.has("max-duration"), "max-duration",
             "given with --target-error (the longest averaging time, in t0)", "unset");
     const double longest = p.real("max-duration");
-    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)", num(longest));
+    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)", to_text(longest));
     e.target_error = te;
     e.max_duration = longest * t0;
   } else if (p.has("max-duration")) {

@@ -10,6 +10,9 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A number as an error message shows it: every digit that matters.
+std::string to_text(double v);
+
 // Throws UsageError("parameter NAME must be ALLOWED (got GOT)") unless ok.
 void require(bool ok, const std::string& name, const std::string& allowed, const std::string& got);
 

@@ -9,11 +9,7 @@ namespace knudsen::engine {
 double System::t0() const { return L / std::sqrt(T0); }
 
 void System::validate() const {
-  auto s = [](double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return std::string(b);
-  };
+  const auto s = to_text;
   require(N >= 1, "N", "an integer >= 1", std::to_string(N));
   require(N <= 100000000, "N", "at most 1e8", std::to_string(N));
   require(std::isfinite(d) && d >= 0, "d", ">= 0 (d = 0: point particles)", s(d));
