@@ -139,7 +139,7 @@ $(BENCH_DATA): | $(KNUDSEN)
 	$(BUILD)/knudsen-bench-hydro_work_precision --out $@
 
 $(call d,work-precision).dat: $(BENCH_DATA) | $(KNUDSEN)
-	$(KNUDSEN) extract --in $< --columns $(WORK_PRECISION_COLUMNS) --out $@
+	$(KNUDSEN) extract --in $< --rows /shooting --columns rtol,error_T,error_n,cpu_seconds,function_evaluations --out $@
 
 # The numbers of the report and the transition-width table, from every data file.
 $(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json | $(KNUDSEN)

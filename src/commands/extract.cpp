@@ -1,5 +1,6 @@
 // knudsen extract: values out of a knudsen JSON for make and gnuplot, which cannot read JSON:
-// one value (--key /meta/C, printed) or columns of arrays (--columns /trace/t,/trace/x_cm --out F).
+// one value (--key /meta/C, printed) or columns of arrays (--columns /trace/t,/trace/x_cm --out F);
+// with --rows /shooting the columns are fields of the objects of that array (--columns rtol,cpu_seconds).
 #include <cstdio>
 #include <sstream>
 
@@ -31,6 +32,8 @@ int run_extract_command(int argc, char** argv) {
                       {},
                       true,
                       false},
+                     {"rows", K::Text, nullptr,
+                      "JSON pointer of an array of objects; --columns then names their fields", {}, true, false},
                      {"out",
                       K::Text,
                       nullptr,
@@ -52,8 +55,15 @@ int run_extract_command(int argc, char** argv) {
   std::vector<std::string> names;
   std::vector<nlohmann::json> cols;
   std::stringstream list(p.text("columns"));
+  const nlohmann::json rows = p.has("rows") ? pipeline::value_at(j, p.text("rows"), in) : nlohmann::json();
   for (std::string key; std::getline(list, key, ',');) {
-    cols.push_back(pipeline::value_at(j, key, in));
+    if (p.has("rows")) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const auto& r : rows) c.push_back(pipeline::value_at(r, "/" + key, in));
+      cols.push_back(c);
+    } else {
+      cols.push_back(pipeline::value_at(j, key, in));
+    }
     if (!cols.back().is_array() || (!cols.empty() && cols.back().size() != cols.front().size()))
       throw UsageError(in + ": " + key + " is not an array as long as the first column");
     names.push_back(key);

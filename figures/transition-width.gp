@@ -1,0 +1,14 @@
+# New: the spread S of the cluster towards the hot wall (rods left of the close-packed boundary,
+# see paper/report.tex) against 1 - e for N = 187: MD, mean and standard error of independent
+# replicas (red), and the hydrodynamic model at the one fitted C (blue). The table is written by
+# knudsen report-numbers: columns e, S_md, S_md_err, S_hydro, replicas.
+load 'figures/style.gp'
+set datafile separator whitespace
+set xrange [*:*]
+set logscale x
+set xlabel tex('$1 - e$', '1 - e')
+set ylabel tex('$S$ [rods]', 'S [rods]')
+set yrange [0:*]
+set key top right
+plot dat('transition-width') using (1 - $1):2:3 with yerrorlines lc rgb '#d62728' dt 2 lw 2 pt 7 title 'MD', \
+     '' using (1 - $1):4 with linespoints ls 2 pt 5 title 'hydrodynamics'

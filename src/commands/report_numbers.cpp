@@ -1,0 +1,57 @@
+// knudsen report-numbers: every number of paper/report.tex as LaTeX macros, from the data.
+#include <sstream>
+
+#include "common/command.h"
+#include "common/error.h"
+#include "common/output.h"
+#include "common/params.h"
+#include "pipeline/report_numbers.h"
+#include "pipeline/run_data.h"
+
+namespace knudsen {
+namespace {
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> w;
+  std::istringstream in(s);
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
+int run_report_numbers(int argc, char** argv) {
+  using K = ParamKind;
+  const Params p = Params::parse(
+      "report-numbers",
+      {{"plan", K::Text, "paper/checks.json", "the check plan (names the data files)", {}, false, false},
+       {"data", K::Text, "data", "directory of the data files", {}, false, false},
+       {"suffix", K::Text, "", "fidelity suffix of the data files", {}, false, false},
+       {"fidelity", K::Choice, "default", "the fidelity named in the report", {"quick", "default", "paper"}, false, false},
+       {"width-scenes", K::Text, "", "MD scenes of the transition-width measurement (space separated)", {}, false, false},
+       {"replicas", K::Text, "", "replica numbers K of the files STEM-rK (space separated)", {}, false, false},
+       {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
+       {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
+      argc, argv);
+  check_writable(p.text("out"), "--out");
+  std::vector<int> reps;
+  for (const auto& w : words(p.text("replicas"))) {
+    try {
+      reps.push_back(std::stoi(w));
+    } catch (const std::exception&) {
+      throw UsageError("parameter replicas must be integers (got '" + w + "')");
+    }
+  }
+  auto r = pipeline::collect_report_numbers(pipeline::read_json(p.text("plan")), {p.text("data"), p.text("suffix")},
+                                            words(p.text("width-scenes")), reps);
+  r.numbers.set("build", "fidelity", p.text("fidelity"));
+  r.numbers.set("build", "suffix", p.text("suffix"));
+  r.numbers.set("build", "version", version());
+  write_file_atomically(p.text("out"), r.numbers.text());
+  if (p.has("widths")) write_file_atomically(p.text("widths"), pipeline::width_table(r.widths));
+  return 0;
+}
+
+const CommandRegistration reg{"report-numbers", "the report's numbers as LaTeX macros, from the data",
+                              &run_report_numbers};
+
+}  // namespace
+}  // namespace knudsen

@@ -1,0 +1,32 @@
+#pragma once
+// Numbers for the report as LaTeX macros. Each value is stored under (stem, key) and read in the
+// text by \kn{stem}{key} (defined in paper/report.tex, which stops on an undefined one), so no
+// result is ever typed into the report. Values are math-mode fragments: "1.23\times10^{-3}".
+#include <map>
+#include <string>
+#include <utility>
+
+namespace knudsen::pipeline {
+
+// v with `digits` significant digits; large and small magnitudes in scientific notation.
+std::string latex_number(double v, int digits = 3);
+// Plain text made safe for LaTeX text mode (_ & % # | < > and "->").
+std::string latex_text(const std::string& s);
+// v ± err, the error to two significant digits and v to the same decimal place.
+std::string latex_pm(double v, double err);
+
+class LatexNumbers {
+ public:
+  void set(const std::string& stem, const std::string& key, const std::string& latex);
+  void number(const std::string& stem, const std::string& key, double v, int digits = 3) {
+    set(stem, key, latex_number(v, digits));
+  }
+  void pm(const std::string& stem, const std::string& key, double v, double err) { set(stem, key, latex_pm(v, err)); }
+  // The file: one \expandafter\def\csname kn@STEM@KEY\endcsname{...} per value.
+  std::string text() const;
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::string> values_;
+};
+
+}  // namespace knudsen::pipeline
