@@ -39,6 +39,7 @@ const std::vector<ParamSpec>& md_specs() {
       {"target-error", K::Real, nullptr, "run until the observable's standard error is at most this (duration doubles each round)", {}, true},
       {"observable", K::Choice, "dilute-n", "what --target-error aims at", {"dilute-n", "plateau-T", "profile-n"}},
       {"max-duration", K::Real, nullptr, "with --target-error: the longest averaging time, in t0", {}, true},
+      {"snapshot-every", K::Real, nullptr, "sample snapshots at this interval (t0) instead of exact time averages (the paper's protocol, for comparison)", {}, true},
   });
   return specs;
 }
@@ -86,6 +87,12 @@ int run_md_command(int argc, char** argv) {
     e.max_duration = longest * t0;
   } else if (p.has("max-duration")) {
     throw UsageError("parameter max-duration must be given only with --target-error");
+  }
+  if (p.has("snapshot-every")) {
+    const double every = p.real("snapshot-every");
+    require(std::isfinite(every) && every > 0 && duration / every <= 1e9, "snapshot-every",
+            "> 0 and at least duration/1e9 (in t0)", to_text(every));
+    c.snapshot_every = every * t0;
   }
   e.observable = p.text("observable");
   e.replicas = static_cast<int>(p.integer("replicas"));

@@ -65,6 +65,8 @@ class ExactProfile {
     }
   }
   void add_exchange(double x, double dE) { current_[bin_of(x)].exchange += dE; }
+  // A rod seen at x with velocity v, standing for `weight` time units (snapshot sampling).
+  void add_point(double x, double v, double weight) { add(current_[bin_of(x)], weight, v, weight); }
 
   // Closes the current batch (its length is batch_length()).
   void close_batch();

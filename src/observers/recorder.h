@@ -1,6 +1,11 @@
 #pragma once
-// The observer of a production run: exact binned profiles in batches, and the centre of mass of
-// rods 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval.
+// The observer of a production run: binned profiles in batches, and the centre of mass of rods
+// 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval.
+//
+// The profiles are exact time averages over every free flight, or, with a snapshot interval
+// (the paper's protocol, kept for comparison), the rods' positions and velocities sampled at
+// that interval, each snapshot standing for the interval's time. Either way the exchanged
+// energy counts every collision.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -12,11 +17,14 @@ namespace knudsen::observers {
 class Recorder {
  public:
   // Times are total simulated times; the first batch and trace sample start at `start`.
-  Recorder(double length, double bin_width, double batch_length, double trace_every, double start)
+  Recorder(double length, double bin_width, double batch_length, double trace_every, double start,
+           double snapshot_every = 0)
       : profile(length, bin_width, batch_length),
         start_(start),
         trace_every_(trace_every),
-        next_trace_(trace_every > 0 ? start : kNone) {
+        snapshot_every_(snapshot_every),
+        next_trace_(trace_every > 0 ? start : kNone),
+        next_snapshot_(snapshot_every > 0 ? start + snapshot_every : kNone) {
     schedule();
   }
 
@@ -26,12 +34,19 @@ class Recorder {
   double next_stop() const { return next_stop_; }
   // The total time at which batch b (counted from 1) of the current batch length ends.
   double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
-  void segment(int, double x_a, double x_b, double dt, double v) { profile.add_segment(x_a, x_b, dt, v); }
+  void segment(int, double x_a, double x_b, double dt, double v) {
+    if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
+  }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
 
   template <class Chain>
   void stop(const Chain& chain) {
     const double now = chain.time();
+    if (now >= next_snapshot_) {  // before a batch that ends now is closed: it belongs there
+      for (int i = 0; i < chain.size(); ++i) profile.add_point(chain.centre(i), chain.velocity(i), snapshot_every_);
+      ++snapshot_count_;
+      next_snapshot_ = start_ + (snapshot_count_ + 1) * snapshot_every_;
+    }
     if (now >= next_batch_) profile.close_batch();
     if (now >= next_trace_) {
       if (chain.size() > 1) {
@@ -49,11 +64,11 @@ class Recorder {
   void schedule() {
     // Batch ends are counted from the start so that they do not drift by round-off.
     next_batch_ = batch_end(profile.batch_count() + 1);
-    next_stop_ = std::min(next_batch_, next_trace_);
+    next_stop_ = std::min(next_batch_, std::min(next_trace_, next_snapshot_));
   }
-  double start_, trace_every_;
-  double next_trace_;
-  long long trace_count_ = 0;
+  double start_, trace_every_, snapshot_every_;
+  double next_trace_, next_snapshot_;
+  long long trace_count_ = 0, snapshot_count_ = 0;
   double next_batch_ = kNone, next_stop_ = kNone;
 };
 

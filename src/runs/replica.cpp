@@ -27,7 +27,7 @@ Replica::Replica(const MdConfig& c, int i)
       seed(replica_seed(c.seed, i)),
       chain(c.system, seed),
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
-               c.transient),
+               c.transient, c.snapshot_every),
       transient_(c.transient) {
   if (c.init == "homogeneous") {
     chain.init_homogeneous();

@@ -20,6 +20,7 @@ struct MdConfig {
   double bin = 1;
   double trace_every = 0;  // time units; 0: no trace
   double tc = 0;           // TC model time (0: off), time units
+  double snapshot_every = 0;  // time units; 0: exact time averages, else the paper's snapshots
 };
 
 // Replica 0 runs with the seed itself, so one replica is the plain run of that seed; the others
