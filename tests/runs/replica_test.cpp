@@ -141,3 +141,34 @@ TEST_CASE("The same seed gives the same run bit for bit", "[runs]") {
   const runs::Replica other = runs::run_md(c);
   CHECK(other.chain.counters().collisions != a.chain.counters().collisions);
 }
+
+TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error bars", "[runs][physics]") {
+  // The paper's protocol, at e = 1 where the exact density is known. Snapshots draw no random
+  // numbers, so both runs follow the same trajectory and the snapshot estimate is the exact one
+  // plus sampling noise.
+  runs::MdConfig c = config(10, 15.0, 1.0, 1.0, 5000, 31);
+  c.init = "homogeneous";
+  c.bin = 0.5;
+  const auto exact_run = runs::run_md(c);
+  c.snapshot_every = 0.02 * c.system.t0();
+  const auto snap_run = runs::run_md(c);
+  const auto ex = observers::profile_statistics(exact_run.recorder.profile);
+  const auto sn = observers::profile_statistics(snap_run.recorder.profile);
+  double chi2 = 0, err_exact = 0, err_snap = 0;
+  int bins = 0;
+  for (size_t k = 0; k < sn.x.size(); ++k) {
+    const double lo = k * c.bin, exact = hard_rod_density(10, 15.0, 1.0, lo, lo + c.bin);
+    if (exact == 0) continue;
+    const double z = (sn.n[k] - exact) / sn.n_err[k];
+    INFO("bin " << k << ": snapshots " << sn.n[k] << " +- " << sn.n_err[k] << ", exact " << exact);
+    CHECK(std::fabs(z) < 5);
+    chi2 += z * z;
+    err_exact += ex.n_err[k];
+    err_snap += sn.n_err[k];
+    ++bins;
+  }
+  INFO("chi^2 per bin " << chi2 / bins << ", summed errors: exact " << err_exact << ", snapshots " << err_snap);
+  CHECK(chi2 / bins < 2.0);
+  CHECK(snap_run.chain.counters().collisions == exact_run.chain.counters().collisions);
+  CHECK(err_snap > err_exact);
+}
