@@ -85,6 +85,7 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   std::vector<std::string> models = stems_of(plan, "model");
   for (const char* f : {"other", "models"})
     for (const auto& s : stems_of(plan, f)) models.push_back(s);
+  for (const auto& s : plan.value("report_models", nlohmann::json::array())) models.push_back(s.get<std::string>());
   for (const auto& stem : models) model_numbers(r.numbers, stem, load_model(where.path(stem)));
 
   for (const auto& scene : width_scenes) {

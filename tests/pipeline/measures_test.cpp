@@ -1,0 +1,64 @@
+// The pipeline's measures on profiles whose answers are known by construction.
+#include <cmath>
+
+#include "approx.h"
+#include "pipeline/latex_numbers.h"
+#include "pipeline/measures.h"
+
+using knudsen::test::approx;
+namespace pl = knudsen::pipeline;
+
+namespace {
+
+// The hybrid model's profile as MD bins: the commuter spread over [0, x1), a packed cluster after.
+pl::MdData packed_md(int N, double L) {
+  pl::MdData m;
+  m.sys = {N, L, 1.0, 0.9999, 1.0};
+  m.bin = 1;
+  const double x1 = m.sys.x1_packed();
+  for (int k = 0; k < static_cast<int>(L); ++k) {
+    m.x.push_back(k + 0.5);
+    m.n.push_back(k + 0.5 < x1 ? 1 / x1 : 1.0);
+    m.n_err.push_back(0);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("A packed cluster with one commuter has the right mass and no spread", "[pipeline]") {
+  const pl::MdData m = packed_md(187, 1000);
+  SECTION("the binned density integrates to N") { CHECK(pl::md_mass(m).value == approx(187, 1e-12)); }
+  SECTION("no rod beyond the commuter lies left of the packed boundary") {
+    CHECK(pl::md_spread(m).value == approx(0, 0, 1e-12));
+  }
+  SECTION("the dilute window sees the commuter density 1/(L/d - (N-1))") {
+    const auto n = pl::window_mean(m.x, m.n, m.n_err, pl::dilute_window(m.sys));
+    CHECK(n.value == approx(pl::commuter_density(m.sys), 1e-12));
+  }
+}
+
+TEST_CASE("Footnote 27's temperature is the regained speed ratio", "[pipeline]") {
+  const pl::System s{567, 1000, 1, 0.9999, 1};
+  SECTION("it is about 1 - (N-1)(1-e) for small (N-1)(1-e)") {
+    CHECK(pl::footnote27_temperature(s) == approx(1 - 566 * 1e-4, 2e-3));
+  }
+  SECTION("its ambiguity is second order in 1 - a") {
+    const double a = pl::footnote27_temperature(s);
+    CHECK(pl::footnote27_ambiguity(s) == approx((1 - a) * (1 - a) / 2, 1e-12));
+  }
+}
+
+TEST_CASE("Replicas give a mean and its standard error", "[pipeline]") {
+  const auto r = pl::replica_mean({1, 2, 3, 4});
+  CHECK(r.value == approx(2.5));
+  CHECK(r.err == approx(std::sqrt(5.0 / 3.0 / 4.0)));
+}
+
+TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
+  SECTION("an error keeps two significant digits and the value the same decimals") {
+    CHECK(pl::latex_pm(0.97211, 0.012684) == "0.972 \\pm 0.013");
+  }
+  SECTION("small numbers use powers of ten") { CHECK(pl::latex_number(1.23e-5, 3) == "1.23\\times10^{-5}"); }
+  SECTION("text loses its LaTeX specials") { CHECK(pl::latex_text("E_exch -> 0") == "E\\_exch $\\to$ 0"); }
+}
