@@ -32,6 +32,11 @@ std::vector<ParamSpec> hydro_specs() {
                    "fit C to the density profile of this `knudsen md` JSON",
                    {},
                    true});
+  specs.push_back({"fit-weights",
+                   ParamKind::Choice,
+                   "errors",
+                   "weights of the --fit: errors (1/n_err^2) or uniform (see src/models/fit_c.h)",
+                   {"errors", "uniform"}});
   specs.push_back({"model",
                    ParamKind::Choice,
                    "vdw",
@@ -93,7 +98,8 @@ int run_hydro(int argc, char** argv) {
   pb.epsilon = models::epsilon_of(params.real("e"));
   nlohmann::json meta = provenance("hydro", params, argc, argv);
   if (md) {
-    const models::FitResult fit = models::fit_C(pb, *md);
+    const models::FitResult fit = models::fit_C(
+        pb, *md, params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform : models::FitWeights::Errors);
     pb.C = fit.C;
     meta["fit"] = models::to_json(fit);
   } else {

@@ -74,7 +74,7 @@ std::vector<double> bin_averaged_density(const HydroProblem& pb, const std::vect
   return out;
 }
 
-FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
+FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weights) {
   HydroProblem pb = base;
   if (md.N) pb.N = *md.N;
   if (md.L) pb.L = *md.L / md.d.value_or(1.0);
@@ -85,9 +85,13 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
   // All bins are averaged over their edges; only those with a usable error bar enter χ².
   const auto edges = bin_edges(md.x, pb.L);
   FitResult fit;
+  fit.weights = weights;
+  const bool uniform = weights == FitWeights::Uniform;
   std::vector<size_t> used;
+  std::vector<double> sigma(md.x.size(), 1.0);
   for (size_t i = 0; i < md.x.size(); ++i) {
-    if (md.n_err[i] > 0 && std::isfinite(md.n[i]) && edges[i + 1] > edges[i]) used.push_back(i);
+    if ((uniform || md.n_err[i] > 0) && std::isfinite(md.n[i]) && edges[i + 1] > edges[i]) used.push_back(i);
+    if (!uniform) sigma[i] = md.n_err[i];
   }
   fit.bins_skipped = static_cast<long long>(md.x.size() - used.size());
   if (used.size() < 2) throw std::invalid_argument(md.path + ": fewer than 2 bins have n_err > 0");
@@ -99,7 +103,7 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
   auto chi2_of = [&](double lnC) {
     const auto m = model_of(std::exp(lnC));
     double s = 0;
-    for (size_t i : used) s += std::pow((md.n[i] - m[i]) / md.n_err[i], 2);
+    for (size_t i : used) s += std::pow((md.n[i] - m[i]) / sigma[i], 2);
     return s;
   };
 
@@ -148,10 +152,13 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
   const auto up = model_of(fit.C * (1 + h)), down = model_of(fit.C * (1 - h)), at = model_of(fit.C);
   double info = 0, rss = 0;
   for (size_t i : used) {
-    info += std::pow((up[i] - down[i]) / (2 * h * fit.C) / md.n_err[i], 2);
+    info += std::pow((up[i] - down[i]) / (2 * h * fit.C) / sigma[i], 2);
     rss += std::pow(md.n[i] - at[i], 2);
   }
   fit.C_err = info > 0 ? 1 / std::sqrt(info) : INFINITY;
+  fit.C_err_scaled = fit.C_err * std::sqrt(std::max(fit.chi2_reduced, 0.0));
+  // Unit weights carry no scale of their own: only the residuals say how well C is fixed.
+  if (uniform) fit.C_err = fit.C_err_scaled;
   fit.rms_residual = std::sqrt(rss / static_cast<double>(used.size()));
   return fit;
 }
@@ -159,6 +166,8 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md) {
 nlohmann::json to_json(const FitResult& f) {
   return {{"C", f.C},
           {"C_err", std::isfinite(f.C_err) ? nlohmann::json(f.C_err) : nlohmann::json(nullptr)},
+          {"C_err_scaled", std::isfinite(f.C_err_scaled) ? nlohmann::json(f.C_err_scaled) : nlohmann::json(nullptr)},
+          {"weights", f.weights == FitWeights::Uniform ? "uniform" : "errors"},
           {"chi2", f.chi2},
           {"chi2_reduced", f.chi2_reduced},
           {"rms_residual", f.rms_residual},

@@ -48,3 +48,13 @@ TEST_CASE("Bins without an error bar are skipped and a profile without any is re
   CHECK_THROWS_AS(fit_C(problem(50, 200, 0.999, 0.0), md), std::invalid_argument);
   CHECK_THROWS_AS(read_md_profile(kSynthetic + ".missing"), std::invalid_argument);
 }
+
+TEST_CASE("An unweighted fit also recovers C, with its error from the residuals", "[fit]") {
+  const MdProfile md = read_md_profile(kSynthetic);
+  const FitResult fit = fit_C(problem(187, 1000, 0.9999, 0.0), md, FitWeights::Uniform);
+  INFO("C = " << fit.C << " ± " << fit.C_err << ", rms residual " << fit.rms_residual);
+  CHECK(fit.weights == FitWeights::Uniform);
+  CHECK(std::fabs(fit.C - 20.0) < 3 * fit.C_err);
+  CHECK(fit.C_err == fit.C_err_scaled);
+  CHECK(fit.bins_used == 40);
+}
