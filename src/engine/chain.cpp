@@ -1,7 +1,11 @@
 #include "engine/chain.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "common/error.h"
 
 namespace knudsen::engine {
 
@@ -16,7 +20,8 @@ Chain::Chain(const System& sys, std::uint64_t seed)
       g_(sys.N + 1, 0.0),
       gt_(sys.N + 1, 0.0),
       rate_(sys.N + 1, 0.0),
-      tree_(sys.N + 1) {
+      tree_(sys.N + 1),
+      watch_(sys) {
   sys_.validate();
   for (int i = 0; i < sys.N; ++i) offset_[i] = 0.5 * sys.d + i * sys.d;
   // A valid state that draws no random numbers: all rods at rest, rod 0 at the hot wall and the
@@ -55,10 +60,18 @@ void Chain::new_epoch() {
     gt_[k] = now_ - shift;
   }
   for (int i = 0; i < sys_.N; ++i) t_[i] -= shift;
+  for (double& t : last_) t -= shift;
   now_ -= shift;
   base_ += shift;
   for (int k = 0; k <= sys_.N; ++k) tree_.set(k, collision_time(k));
   tree_.rebuild();
+}
+
+void Chain::set_tc(double tc) {
+  require(std::isfinite(tc) && tc >= 0, "tc", ">= 0 (0: the TC model off)", std::to_string(tc));
+  tc_ = tc;
+  // No rod has collided yet: the first collision of each is inelastic.
+  last_.assign(tc > 0 ? sys_.N : 0, -std::numeric_limits<double>::infinity());
 }
 
 void Chain::init_homogeneous() {

@@ -23,6 +23,7 @@
 #include <limits>
 #include <vector>
 
+#include "engine/collapse_watch.h"
 #include "engine/collision_rule.h"
 #include "engine/event_tree.h"
 #include "engine/hot_wall.h"
@@ -47,6 +48,7 @@ struct Counters {
   std::uint64_t right_wall_hits = 0;
   long double energy_injected = 0;    // by the hot wall: sum of (new - old) kinetic energy
   long double energy_dissipated = 0;  // in collisions
+  std::uint64_t elastic_by_tc = 0;    // collisions the TC model made elastic
 };
 
 class Chain {
@@ -68,9 +70,19 @@ class Chain {
   // the observer's scheduled stops all rods are flushed into it first.
   template <class Observer>
   void run_until(double t_end, Observer& obs);
-  // Runs at most `events` further events (or until t_end); returns the number run.
+  // Runs at most `events` further events (or until t_end); returns the number run. Throws
+  // InelasticCollapse (engine/collapse_watch.h) when the simulated time stalls.
   template <class Observer>
-  std::uint64_t run_events(std::uint64_t events, double t_end, Observer& obs);
+  std::uint64_t run_events(std::uint64_t events, double t_end, Observer& obs) {
+    return tc_ > 0 ? advance<true>(events, t_end, obs) : advance<false>(events, t_end, obs);
+  }
+
+  // The TC model of Luding & McNamara, Granular Matter 1, 113 (1998): a collision within time
+  // tc (time units) of either partner's previous collision with a rod is elastic, which removes
+  // inelastic collapse. 0 switches it off. The run without it has its own instantiation of the
+  // event loop, so the model costs nothing when off.
+  void set_tc(double tc);
+  double tc() const { return tc_; }
 
   const System& system() const { return sys_; }
   int size() const { return sys_.N; }
@@ -115,6 +127,8 @@ class Chain {
   double y_now(int i) const { return y_[i] + v_[i] * (now_ - t_[i]); }
   void reschedule_all();
   void new_epoch();
+  template <bool kTc, class Observer>
+  std::uint64_t advance(std::uint64_t events, double t_end, Observer& obs);
 
   System sys_;
   Rng rng_;
@@ -125,6 +139,9 @@ class Chain {
   std::vector<double> g_, gt_, rate_;       // per gap: value at gt_, rate of change
   EventTree tree_;
   Counters counters_;
+  double tc_ = 0;
+  std::vector<double> last_;  // per rod: time of its last collision with a rod (TC model only)
+  CollapseWatch watch_;
 };
 
 template <class Observer>
@@ -137,8 +154,8 @@ void Chain::run_until(double t_end, Observer& obs) {
   run_events(std::numeric_limits<std::uint64_t>::max(), t_end, obs);
 }
 
-template <class Observer>
-std::uint64_t Chain::run_events(std::uint64_t events, double t_end, Observer& obs) {
+template <bool kTc, class Observer>
+std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) {
   const int N = sys_.N;
   const double e = sys_.e;
   std::uint64_t done = 0;
@@ -198,12 +215,22 @@ std::uint64_t Chain::run_events(std::uint64_t events, double t_end, Observer& ob
       fly(i, yc, obs);
       fly(j, yc, obs);
       const double vi = v_[i], vj = v_[j];
-      const PairVelocities out = collide(vi, vj, e);
+      double ek = e;
+      if constexpr (kTc) {
+        if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {
+          ek = 1.0;
+          ++counters_.elastic_by_tc;
+        }
+        last_[i] = now_;
+        last_[j] = now_;
+      }
+      const PairVelocities out = collide(vi, vj, ek);
       v_[i] = out.left;
       v_[j] = out.right;
       const double gain = 0.5 * (out.right * out.right - vj * vj);
-      counters_.energy_dissipated += collision_energy_loss(vi, vj, e);
-      ++counters_.collisions;
+      counters_.energy_dissipated += collision_energy_loss(vi, vj, ek);
+      if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
+        watch_.check(time(), counters_.collisions);
       obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);
       g_[k] = 0.0;
       gt_[k] = now_;

@@ -3,38 +3,12 @@
 #include <cmath>
 
 #include "approx.h"
+#include "chain_invariants.h"
 
 using namespace knudsen::engine;
 using knudsen::test::approx;
-
-namespace {
-
-// Ordering and bounds of the rods at the chain's current time; returns the smallest contact
-// distance x_{i+1} - x_i - d found.
-double check_ordering(const Chain& chain) {
-  const System& s = chain.system();
-  double smallest = s.L;
-  for (int i = 0; i < s.N; ++i) {
-    const double x = chain.centre(i);
-    REQUIRE(x >= 0.5 * s.d);
-    REQUIRE(x <= s.L - 0.5 * s.d);
-    if (i + 1 < s.N) smallest = std::min(smallest, chain.centre(i + 1) - x - s.d);
-  }
-  for (int k = 0; k <= s.N; ++k) REQUIRE(chain.gap(k) >= 0);
-  return smallest;
-}
-
-// Energy in by the hot wall minus energy lost in collisions equals the change of kinetic energy.
-void check_energy_budget(const Chain& chain, double ke_start) {
-  const auto& c = chain.counters();
-  const double budget = static_cast<double>(c.energy_injected - c.energy_dissipated);
-  const double change = chain.kinetic_energy() - ke_start;
-  const double scale = static_cast<double>(c.energy_injected) + ke_start;
-  CAPTURE(budget, change, scale, c.collisions);
-  CHECK(std::fabs(budget - change) <= 1e-9 * scale);
-}
-
-}  // namespace
+using knudsen::test::check_energy_budget;
+using knudsen::test::check_ordering;
 
 TEST_CASE("A close-packed cluster keeps its order through 1e8 collisions", "[engine][long]") {
   // N = 900 rods in L = 1000 d: the cluster's gaps fall far below 1e-6 d.
