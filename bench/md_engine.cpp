@@ -14,7 +14,8 @@ namespace {
 struct Case {
   int N;
   double e;
-  double seconds;  // how long to time it
+  double seconds;         // how long to time it
+  double events = 0;      // or: exactly this many events (for whole-process A/B timing)
 };
 
 void run(const Case& c) {
@@ -31,8 +32,8 @@ void run(const Case& c) {
   const auto c0 = chain.counters().collisions;
   const auto w0 = std::chrono::steady_clock::now();
   double wall = 0;
-  while (wall < c.seconds) {
-    chain.run_events(2000000, 1e300, rec);
+  for (double done = 0; c.events > 0 ? done < c.events : wall < c.seconds;) {
+    done += static_cast<double>(chain.run_events(2000000, 1e300, rec));
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   }
   const double n = static_cast<double>(chain.counters().collisions - c0);
@@ -42,7 +43,12 @@ void run(const Case& c) {
 
 }  // namespace
 
+// Usage: knudsen-bench-md_engine [SECONDS per case, default 3] | --events E (N = 187 only)
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--events") {
+    run(Case{187, 0.9999, 0, std::atof(argv[2])});
+    return 0;
+  }
   const double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
   std::printf("engine speed, one core, every observable on (time each case: %.1f s)\n", seconds);
   for (const Case& c : {Case{20, 0.99, seconds}, Case{187, 0.9999, seconds}, Case{567, 0.9999, seconds}})
