@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -124,6 +125,57 @@ double Chain::sum_centres(int first) const {
   double s = 0;
   for (int i = first; i < sys_.N; ++i) s += centre(i);
   return s;
+}
+
+
+void Chain::save(StateWriter& out) const {
+  out.u64(static_cast<std::uint64_t>(sys_.N));
+  out.f64(base_);
+  out.f64(now_);
+  for (const auto* v : {&y_, &t_, &v_, &g_, &gt_, &rate_, &last_}) out.f64s(*v);
+  std::vector<double> leaves(sys_.N + 1);
+  for (int k = 0; k <= sys_.N; ++k) leaves[k] = tree_.time(k);
+  out.f64s(leaves);
+  std::ostringstream rng;
+  rng << rng_.engine();
+  out.text(rng.str());
+  out.u64(counters_.collisions);
+  out.u64(counters_.hot_wall_hits);
+  out.u64(counters_.right_wall_hits);
+  out.f80(counters_.energy_injected);
+  out.f80(counters_.energy_dissipated);
+  out.u64(counters_.elastic_by_tc);
+  out.f64(tc_);
+  out.f64(watch_.mark_time());
+  out.u64(watch_.mark_collisions());
+}
+
+void Chain::load(StateReader& in) {
+  const std::size_t N = static_cast<std::size_t>(sys_.N);
+  if (in.u64() != N) throw CorruptState("the stored chain has another number of rods");
+  base_ = in.f64();
+  now_ = in.f64();
+  for (auto* v : {&y_, &t_, &v_}) *v = in.f64s(N);
+  for (auto* v : {&g_, &gt_, &rate_}) *v = in.f64s(N + 1);
+  std::vector<double> last = in.f64s(StateReader::npos, N);
+  const std::vector<double> leaves = in.f64s(N + 1);
+  for (int k = 0; k <= sys_.N; ++k) tree_.set(k, leaves[k]);
+  tree_.rebuild();
+  std::istringstream rng(in.text());
+  rng >> rng_.engine();
+  if (!rng) throw CorruptState("the stored random-number state does not parse");
+  counters_.collisions = in.u64();
+  counters_.hot_wall_hits = in.u64();
+  counters_.right_wall_hits = in.u64();
+  counters_.energy_injected = in.f80();
+  counters_.energy_dissipated = in.f80();
+  counters_.elastic_by_tc = in.u64();
+  const double tc = in.f64();
+  if (!(tc >= 0) || last.size() != (tc > 0 ? N : 0)) throw CorruptState("the stored TC state is inconsistent");
+  tc_ = tc;
+  last_ = std::move(last);
+  const double mark_time = in.f64();
+  watch_.restore(mark_time, in.u64());
 }
 
 }  // namespace knudsen::engine

@@ -23,6 +23,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/state_io.h"
 #include "engine/collapse_watch.h"
 #include "engine/collision_rule.h"
 #include "engine/event_tree.h"
@@ -97,6 +98,13 @@ class Chain {
   double gap(int k) const;  // k = 0..N, in the reduced (point gas) frame
   double kinetic_energy() const;
   double sum_centres(int first) const;  // sum of x_i over i >= first
+
+  // The whole dynamical state (rods, gaps, clock, event times, random-number state, counters, TC
+  // times, watchdog), for checkpoints: a chain built with the same System and loaded continues
+  // bit-identically. The event tree is rebuilt from its leaf times, which gives the same root
+  // because ties go to the lowest slot whatever the order of updates.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
   // Flushes every rod's free flight up to now into the observer, without changing the dynamics.
   template <class Observer>

@@ -80,4 +80,52 @@ void ExactProfile::append(const ExactProfile& other) {
   batches_.insert(batches_.end(), other.batches_.begin(), other.batches_.end());
 }
 
+namespace {
+
+void save_sums(StateWriter& out, const std::vector<BinSums>& v) {
+  out.u64(v.size());
+  for (const BinSums& b : v) {
+    out.f64(b.time);
+    out.f64(b.vel);
+    out.f64(b.vel2);
+    out.f64(b.exchange);
+  }
+}
+
+std::vector<BinSums> load_sums(StateReader& in, std::size_t expected, std::size_t max) {
+  const std::uint64_t n = in.u64();
+  if ((expected != StateReader::npos && n != expected) || n > max)
+    throw CorruptState("a stored profile has the wrong number of bins or batches");
+  std::vector<BinSums> v(static_cast<std::size_t>(n));
+  for (BinSums& b : v) {
+    b.time = in.f64();
+    b.vel = in.f64();
+    b.vel2 = in.f64();
+    b.exchange = in.f64();
+  }
+  return v;
+}
+
+}  // namespace
+
+void ExactProfile::save(StateWriter& out) const {
+  out.u64(static_cast<std::uint64_t>(nbins_));
+  out.f64(batch_length_);
+  save_sums(out, current_);
+  save_sums(out, diff_);
+  out.i64s(crossings_);
+  save_sums(out, batches_);
+}
+
+void ExactProfile::load(StateReader& in) {
+  const std::size_t bins = static_cast<std::size_t>(nbins_);
+  if (in.u64() != bins) throw CorruptState("the stored profile has another number of bins");
+  batch_length_ = in.f64();
+  current_ = load_sums(in, bins, bins);
+  diff_ = load_sums(in, bins, bins);
+  crossings_ = in.i64s(bins);
+  batches_ = load_sums(in, StateReader::npos, bins * kMaxBatches);
+  if (batches_.size() % bins != 0) throw CorruptState("the stored profile has a partial batch");
+}
+
 }  // namespace knudsen::observers

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/state_io.h"
+
 namespace knudsen::observers {
 
 struct BinSums {
@@ -72,6 +74,11 @@ class ExactProfile {
   void close_batch();
   // Forgets everything accumulated (the end of a transient).
   void reset();
+
+  // Everything accumulated (batches, the current batch's sums and difference arrays, the batch
+  // length), for checkpoints; load() needs a profile constructed with the same bins.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
   // Adds another profile's batches (same bins and batch length) after this one's.
   void append(const ExactProfile& other);

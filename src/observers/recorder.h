@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/state_io.h"
 #include "observers/exact_profile.h"
 
 namespace knudsen::observers {
@@ -38,6 +39,27 @@ class Recorder {
     if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
+
+  // The profile, the trace and the schedule, for checkpoints; load() needs a recorder constructed
+  // with the same arguments.
+  void save(StateWriter& out) const {
+    profile.save(out);
+    out.f64s(trace_t);
+    out.f64s(trace_x_cm);
+    out.f64(next_trace_);
+    out.i64(trace_count_);
+    out.f64(next_batch_);
+    out.f64(next_stop_);
+  }
+  void load(StateReader& in) {
+    profile.load(in);
+    trace_t = in.f64s(StateReader::npos);
+    trace_x_cm = in.f64s(trace_t.size());
+    next_trace_ = in.f64();
+    trace_count_ = in.i64();
+    next_batch_ = in.f64();
+    next_stop_ = in.f64();
+  }
 
   template <class Chain>
   void stop(const Chain& chain) {
