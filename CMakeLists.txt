@@ -53,6 +53,7 @@ enable_testing()
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 file(GLOB_RECURSE KNUDSEN_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+list(FILTER KNUDSEN_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(knudsen-tests ${KNUDSEN_TEST_SOURCES})
 target_link_libraries(knudsen-tests PRIVATE knudsen_core Catch2::Catch2)
 target_include_directories(knudsen-tests PRIVATE tests)
@@ -60,3 +61,15 @@ target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:k
                                                  KNUDSEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(knudsen-tests knudsen)
 catch_discover_tests(knudsen-tests)
+
+# libFuzzer target for the parameter parsing (clang only; `make fuzz` configures build-fuzz).
+option(KNUDSEN_FUZZ "Build the libFuzzer targets" OFF)
+if(KNUDSEN_FUZZ)
+  # The parsing sources are compiled into the target itself, so that they carry the coverage
+  # instrumentation that guides the fuzzer.
+  add_executable(knudsen-fuzz-params tests/fuzz/params_fuzz.cpp src/common/params.cpp src/common/scene_keys.cpp)
+  target_compile_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_include_directories(knudsen-fuzz-params PRIVATE src)
+  target_link_libraries(knudsen-fuzz-params PRIVATE nlohmann_json::nlohmann_json)
+endif()

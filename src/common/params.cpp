@@ -1,6 +1,7 @@
 #include "common/params.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,26 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
   std::string out;
   for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
   return out;
+}
+
+// Outputs record every argument in JSON, which must be UTF-8: a file name that is not would make
+// the output impossible to write at the end of a long run, so it is refused at the start.
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (extra < 0 || s.size() - i <= static_cast<std::size_t>(extra)) return false;
+    std::uint32_t cp = extra == 0 ? c : c & (0x3F >> extra);
+    for (int k = 1; k <= extra; ++k) {
+      const unsigned char t = static_cast<unsigned char>(s[i + k]);
+      if ((t >> 6) != 0x2) return false;
+      cp = (cp << 6) | (t & 0x3F);
+    }
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[extra] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += extra + 1;
+  }
+  return true;
 }
 
 std::string allowed_text(const ParamSpec& s) {
@@ -130,6 +151,10 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
     for (const auto& s : p.specs_) n.push_back(s.name);
     return join(n, ", ");
   };
+
+  for (int i = 0; i < argc; ++i)
+    if (!valid_utf8(argv[i]))
+      throw UsageError("argument " + std::to_string(i) + " is not valid UTF-8 (outputs record the arguments as JSON text)");
 
   // Pass 1: the flags, in order; --scene is remembered and read afterwards.
   nlohmann::json flags = nlohmann::json::object();
