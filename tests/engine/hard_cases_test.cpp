@@ -113,10 +113,10 @@ TEST_CASE("Point particles (d = 0) in a chain", "[engine][hard]") {
   }
 }
 
-TEST_CASE("1e9 collisions in the paper's steady state keep every invariant", "[engine][hard][long]") {
+TEST_CASE("1e9 events in the paper's steady state keep every invariant", "[engine][hard][long]") {
   const System sys{187, 1000.0, 1.0, 0.9999, 1.0};
   const Outcome o = run_checked(sys, "cluster", 1000000000, 1e5, 1.0, 100000000);
   INFO("smallest contact distance " << o.smallest_contact);
-  CHECK(o.collisions >= 1000000000);
+  CHECK(o.collisions > 990000000);  // the other events are wall hits
   CHECK(o.smallest_contact > -1e-9);
 }
