@@ -40,6 +40,11 @@ const std::vector<ParamSpec>& md_specs() {
       {"observable", K::Choice, "dilute-n", "what --target-error aims at", {"dilute-n", "plateau-T", "profile-n"}},
       {"max-duration", K::Real, nullptr, "with --target-error: the longest averaging time, in t0", {}, true},
       {"snapshot-every", K::Real, nullptr, "sample snapshots at this interval (t0) instead of exact time averages (the paper's protocol, for comparison)", {}, true},
+      // Reliability (issue 6): the TC model against inelastic collapse, checkpoints.
+      {"tc", K::Real, 0.0, "TC model (Luding & McNamara): a collision within this time (t0) of either rod's previous one is elastic; 0: off"},
+      {"checkpoint", K::Text, nullptr, "write the run's whole state to this file now and then (atomically)", {}, true, false},
+      {"checkpoint-every", K::Real, 60.0, "with --checkpoint: seconds of wall time between checkpoints (0: every slice)", {}, false, false},
+      {"resume", K::Text, nullptr, "continue the run from this checkpoint (same binary, same parameters)", {}, true, false},
   });
   return specs;
 }
@@ -104,6 +109,26 @@ int run_md_command(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(p.integer("seed"));
   c.bin = bin;
   c.trace_every = trace * t0;
+  // Reliability (issue 6): the TC model and checkpoints.
+  const double tc = p.real("tc");
+  require(std::isfinite(tc) && tc >= 0, "tc", ">= 0 (in t0; 0: the TC model off)", to_text(tc));
+  c.tc = tc * t0;
+  const double every = p.real("checkpoint-every");
+  require(std::isfinite(every) && every >= 0, "checkpoint-every", ">= 0 (seconds)", to_text(every));
+  if (p.has("checkpoint")) {
+    check_writable(p.text("checkpoint"), "--checkpoint");
+    e.checkpoint.path = p.text("checkpoint");
+  }
+  e.checkpoint.every = every;
+  if (p.has("resume")) e.checkpoint.resume = p.text("resume");
+  {
+    // The parameters the trajectory depends on: not the files, the progress or the threads.
+    nlohmann::json key = p.to_json();
+    for (const char* k : {"out", "csv", "quiet", "threads", "checkpoint", "checkpoint-every", "resume", "scene"})
+      key.erase(k);
+    e.checkpoint.params = key.dump();
+  }
+
   const std::string out = p.text("out");
   check_writable(out, "--out");
   if (p.has("csv")) check_writable(p.text("csv"), "--csv");

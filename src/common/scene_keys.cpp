@@ -24,6 +24,7 @@ std::vector<ParamSpec> with_foreign_scene_keys(std::vector<ParamSpec> own) {
       {"replicas", ParamKind::Integer, "md"},         {"target-error", ParamKind::Real, "md"},
       {"observable", ParamKind::Text, "md"},          {"max-duration", ParamKind::Real, "md"},
       {"snapshot-every", ParamKind::Real, "md"},      {"fit-weights", ParamKind::Text, "hydro"},
+      {"tc", ParamKind::Real, "md"},
   };
   for (const Key& k : keys) {
     const bool declared = std::any_of(own.begin(), own.end(), [&](const ParamSpec& s) { return s.name == k.name; });

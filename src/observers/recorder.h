@@ -40,7 +40,7 @@ class Recorder {
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
 
-  // The profile, the trace and the schedule, for checkpoints; load() needs a recorder constructed
+  // The profile, the trace, the snapshots and the schedule, for checkpoints; load() needs a recorder constructed
   // with the same arguments.
   void save(StateWriter& out) const {
     profile.save(out);
@@ -48,6 +48,8 @@ class Recorder {
     out.f64s(trace_x_cm);
     out.f64(next_trace_);
     out.i64(trace_count_);
+    out.f64(next_snapshot_);
+    out.i64(snapshot_count_);
     out.f64(next_batch_);
     out.f64(next_stop_);
   }
@@ -57,6 +59,8 @@ class Recorder {
     trace_x_cm = in.f64s(trace_t.size());
     next_trace_ = in.f64();
     trace_count_ = in.i64();
+    next_snapshot_ = in.f64();
+    snapshot_count_ = in.i64();
     next_batch_ = in.f64();
     next_stop_ = in.f64();
   }

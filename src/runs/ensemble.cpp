@@ -227,12 +227,17 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
   std::vector<std::atomic<std::uint64_t>> collisions_done(R);
   for (int r = 0; r < R; ++r) time_done[r] = 0, collisions_done[r] = 0;
   const double planned = cfg.md.transient + (cfg.target_error > 0 ? cfg.max_duration : cfg.md.duration);
+  Checkpointer checkpoints(cfg.checkpoint, R, cfg.first_replica);
+  EnsembleStage stage{0, cfg.md.duration};
+  if (!cfg.checkpoint.resume.empty()) stage = checkpoints.restore(replicas);
   auto report = [&](const Replica& r) {
     const int i = r.index - cfg.first_replica;
     time_done[i] = r.chain.time();
     collisions_done[i] = r.chain.counters().collisions;
+    checkpoints.slice(r, i);
   };
   auto poll = [&] {
+    checkpoints.write_if_due(stage);
     if (!progress) return;
     double t = 0, n = 0;
     for (int r = 0; r < R; ++r) t += time_done[r], n += collisions_done[r];
@@ -242,7 +247,8 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
 
   parallel_for(R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
   EnsembleResult res;
-  double averaging = cfg.md.duration;
+  res.rounds = stage.rounds;
+  double averaging = stage.averaging;
   for (;;) {
     parallel_for(R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
     ++res.rounds;
@@ -262,6 +268,7 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
       break;
     }
     averaging = next;
+    stage = {res.rounds, averaging};
   }
   for (const auto& r : replicas) res.records.push_back(make_record(r));
   res.averaged_time = replicas.front().recorder.profile.averaged_time();

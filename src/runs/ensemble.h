@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "observers/exact_profile.h"
+#include "runs/checkpoint.h"
 #include "runs/replica.h"
 
 namespace knudsen::runs {
@@ -62,6 +63,7 @@ struct EnsembleConfig {
   double target_error = 0;  // 0: run for md.duration exactly
   std::string observable = "dilute-n";
   double max_duration = 0;  // time units, with a target
+  CheckpointConfig checkpoint;
 };
 
 struct EnsembleResult {

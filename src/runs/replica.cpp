@@ -29,6 +29,7 @@ Replica::Replica(const MdConfig& c, int i)
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
                c.transient, c.snapshot_every),
       transient_(c.transient) {
+  chain.set_tc(c.tc);
   if (c.init == "homogeneous") {
     chain.init_homogeneous();
   } else {
@@ -37,6 +38,7 @@ Replica::Replica(const MdConfig& c, int i)
 }
 
 void Replica::run_transient(const Progress& progress) {
+  if (transient_done) return;
   const double cpu0 = thread_cpu_seconds();
   engine::NullObserver none;
   for (int s = 1; s <= kSlices && transient_ > 0; ++s) {
@@ -46,6 +48,7 @@ void Replica::run_transient(const Progress& progress) {
   chain.run_until(transient_, none);
   chain.flush(none);  // flights before this point are not averaged
   at_start = chain.counters();
+  transient_done = true;
   cpu_seconds += thread_cpu_seconds() - cpu0;
 }
 
@@ -61,6 +64,33 @@ void Replica::advance_to(double averaging, const Progress& progress) {
     if (progress) progress(*this);
   }
   cpu_seconds += thread_cpu_seconds() - cpu0;
+}
+
+// Checkpoints (runs/checkpoint.h).
+void Replica::save(StateWriter& out) const {
+  out.u64(static_cast<std::uint64_t>(index));
+  out.u64(transient_done);
+  out.u64(at_start.collisions);
+  out.u64(at_start.hot_wall_hits);
+  out.u64(at_start.right_wall_hits);
+  out.f80(at_start.energy_injected);
+  out.f80(at_start.energy_dissipated);
+  out.u64(at_start.elastic_by_tc);
+  chain.save(out);
+  recorder.save(out);
+}
+
+void Replica::load(StateReader& in) {
+  if (in.u64() != static_cast<std::uint64_t>(index)) throw CorruptState("the replicas are stored in another order");
+  transient_done = in.u64() != 0;
+  at_start.collisions = in.u64();
+  at_start.hot_wall_hits = in.u64();
+  at_start.right_wall_hits = in.u64();
+  at_start.energy_injected = in.f80();
+  at_start.energy_dissipated = in.f80();
+  at_start.elastic_by_tc = in.u64();
+  chain.load(in);
+  recorder.load(in);
 }
 
 Replica run_md(const MdConfig& config, int index) {

@@ -45,6 +45,13 @@ class Replica {
   engine::Counters at_start;  // the counters when averaging began
   double cpu_seconds = 0;
 
+  bool transient_done = false;  // run_transient() returns at once when set (a resumed replica)
+
+  // Checkpoints: everything above but the seeds and the timing, bit-exact; load() needs a
+  // replica constructed from the same config and index.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
   std::uint64_t collisions() const { return chain.counters().collisions - at_start.collisions; }
   std::uint64_t hot_wall_hits() const { return chain.counters().hot_wall_hits - at_start.hot_wall_hits; }
 

@@ -1,0 +1,100 @@
+// Checkpoint and resume from the outside: a run killed with SIGKILL at random moments and
+// resumed from its checkpoint each time writes the same profiles and trace, bit for bit, as the
+// run that was never interrupted.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "approx.h"
+#include "cli.h"
+
+using namespace knudsen::test;
+
+namespace {
+
+// Starts the binary with `args`; kills it with SIGKILL after `delay` seconds unless it ended.
+// Returns true when it ran to its end (exit status 0).
+bool run_or_kill(const std::vector<std::string>& args, double delay) {
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string bin = KNUDSEN_BINARY;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+nlohmann::json results(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  return {{"profile", j.at("profile")}, {"trace", j.at("trace")}, {"collisions", j.at("meta").at("collisions")}};
+}
+
+}  // namespace
+
+TEST_CASE("A run killed at random moments and resumed each time gives the uninterrupted run's bits",
+          "[cli][checkpoint]") {
+  const std::string tag = std::to_string(::getpid());
+  const std::string ref = "resume_ref_" + tag + ".json", out = "resume_out_" + tag + ".json";
+  const std::string ckpt = "resume_" + tag + ".ckpt";
+  // A few seconds of work: transient and averaging, cluster start, with the trace on.
+  // Slices of ~0.02 s, and ~4 s of work (2.9e7 collisions) in all.
+  const std::vector<std::string> base = {"md", "--N", "187", "--e", "0.9999", "--transient", "5000",
+                                         "--duration", "100000", "--seed", "5", "--quiet"};
+  std::vector<std::string> plain = base;
+  plain.insert(plain.end(), {"--out", ref});
+  const auto start = std::chrono::steady_clock::now();
+  REQUIRE(run_or_kill(plain, 600));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json expected = results(ref);
+
+  std::mt19937_64 rng(20240611);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::remove(ckpt.c_str());
+    std::remove(out.c_str());
+    std::vector<double> kills;
+    bool done = false;
+    for (int attempt = 0; !done; ++attempt) {
+      REQUIRE(attempt < 200);
+      std::vector<std::string> args = base;
+      args.insert(args.end(), {"--out", out, "--checkpoint", ckpt, "--checkpoint-every", "0.5"});
+      if (file_exists(ckpt)) args.insert(args.end(), {"--resume", ckpt});
+      // Kill after a random fraction of the uninterrupted run's time (a checkpoint is written about
+      // once a second); after six kills the run may finish.
+      const double delay = std::uniform_real_distribution<double>(0.1, 0.45)(rng) * seconds;
+      done = run_or_kill(args, attempt < 6 ? delay : 600);
+      if (!done) kills.push_back(delay);
+    }
+    CAPTURE(trial, kills, seconds);
+    std::printf("checkpoint kill-and-resume trial %d: killed after %zu runs of", trial, kills.size());
+    for (double k : kills) std::printf(" %.2f s", k);
+    std::printf(" (uninterrupted: %.2f s)\n", seconds);
+    CHECK(kills.size() >= 1);
+    CHECK(results(out) == expected);
+  }
+  for (const auto& f : {ref, out, ckpt}) std::remove(f.c_str());
+}
