@@ -9,6 +9,7 @@ red(i) = word('#f4a582 #e3553f #99000d', i)
 blue(i) = word('#92c5de #4393c3 #053061', i)
 lab(i) = tex(sprintf('$e = %s$', word(es, i)), sprintf('e = %s', word(es, i)))
 set xrange [600:1000]
+set xtics 100
 set xlabel L_x
 set multiplot layout 2,2
 do for [q = 1:4] {

@@ -10,7 +10,7 @@ do for [q = 1:4] {
   set ylabel (col eq 'n' ? L_n : L_T)
   set title sprintf('(%s) %s', word('a b c d', q), tex(q <= 2 ? '$N = 187$' : '$N = 567$', q <= 2 ? 'N = 187' : 'N = 567'))
   set yrange [0:1.05]
-  if (col eq 'n') { set key top left } else { set key bottom left }
+  if (col eq 'n') { set key top left } else { set key top right }
   plot csv(stem) using 'x':(lo(col)):(hi(col)) with filledcurves @band notitle, \
        csv(stem) using 'x':col with lines ls 1 title 'MD', \
        csv(stem.'-hydro') using 'x':col with lines ls 2 title 'hydrodynamics'

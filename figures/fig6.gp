@@ -10,6 +10,7 @@ set logscale y
 set format y tex('$10^{%T}$', '10^{%T}')
 set y2label tex('$E_{\mathrm{exch}}$ [$T_0$ per $t_0$ and $d$]', 'E_{exch}')
 set y2tics nomirror
+set y2range [0:*]
 set border 11
 set key top left
 plot csv('fig5-N187-hydro') using 'x':'kappa' axes x1y1 with lines ls 2 title tex('$\tilde{\kappa}$ (hydrodynamics)', 'κ̃ (hydrodynamics)'), \

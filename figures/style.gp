@@ -35,7 +35,13 @@ band = "fc rgb '#d62728' fs transparent solid 0.25 noborder"  # MD error band, a
 lo(c) = column(c) - column(c.'_err')
 hi(c) = column(c) + column(c.'_err')
 
-set key top left samplen 2.5 spacing 1.1 box opaque
+# gnuplot cannot measure LaTeX text, so in the cairolatex output a key box would be sized wrongly
+# and right-justified titles would run into the tic labels: no box there, titles left-justified.
+if (latex) {
+  set key top left Left reverse nobox samplen 2.5 spacing 1.1
+} else {
+  set key top left samplen 2.5 spacing 1.1 box opaque
+}
 set tics nomirror out
 set border 3
 set xrange [0:1000]

@@ -1,6 +1,6 @@
 # The literate pipeline: data/ from the binary and paper/scenes/, figures/ from figures/*.gp,
 # paper/report.pdf from paper/report.tex. Included by the top-level Makefile; see
-# paper/README-pipeline.md.
+# README.md, "Reproducing the figures".
 #
 #   make all      [FIDELITY=quick|default|paper]   every figure and the report, on $(JOBS) cores
 #   make data | figures | report | check | clean
@@ -42,17 +42,28 @@ REPLICAS     := 2 3 4
 
 MD_SCENES    := fig1 fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-FIGURES      := fig1 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision
+FIGURES      := fig1 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision \
+                md-work-precision
+
+# The MD work-precision benchmark (N = 20, e = 0.99): the reference length and the averaging
+# times compared with it, in t0. Quick: a short reference, so the whole run takes seconds.
+ifeq ($(FIDELITY),quick)
+  MDWP_FLAGS := --reference 4e5 --durations 1e3,3e3,1e4,3e4
+else
+  MDWP_FLAGS := --reference 4e6 --durations 1e3,3e3,1e4,3e4,1e5,3e5
+endif
 
 d = data/$(1)$(SFX)
 MD_DATA     := $(foreach s,$(MD_SCENES),$(call d,$(s)).json)
 HYDRO_DATA  := $(foreach s,$(HYDRO_SCENES),$(call d,$(s)-hydro).json)
 MODEL_DATA  := $(HYDRO_DATA) $(call d,fig5-N187-shooting).json $(call d,fig5-N187-ideal).json \
                $(call d,fig5-N567-hybrid).json $(call d,fig5-N567-hybrid-footnote).json
+# The fit of C with error weights, quoted beside the unweighted one the figures use.
+ERRFIT_DATA := $(call d,$(C_SCENE)-hydro-errfit).json $(call d,$(C_SCENE)-ideal-errfit).json
 REPLICA_DATA := $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(call d,$(s)-r$(r)).json))
-BENCH_DATA  := $(call d,work-precision).json
+BENCH_DATA  := $(call d,work-precision).json $(call d,md-work-precision).json
 CHECK_DATA  := $(MD_DATA) $(MODEL_DATA)
-ALL_DATA    := $(CHECK_DATA) $(REPLICA_DATA) $(BENCH_DATA)
+ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(REPLICA_DATA) $(BENCH_DATA)
 REPORT      := paper/report$(SFX).pdf
 NUMBERS     := paper/generated/report$(SFX)-numbers.tex
 WIDTHS      := $(call d,transition-width).dat
@@ -67,7 +78,8 @@ FIG_DATA_fig7 := $(call d,fig5-N567).csv $(call d,fig5-N567-hybrid).csv $(call d
 FIG_DATA_exact-vs-shooting := $(call d,fig5-N187-hydro).csv $(call d,fig5-N187-shooting).csv
 FIG_DATA_ideal-gas := $(call d,fig5-N187).csv $(call d,fig5-N187-hydro).csv $(call d,fig5-N187-ideal).csv
 FIG_DATA_transition-width := $(WIDTHS)
-FIG_DATA_work-precision := $(call d,work-precision).dat
+FIG_DATA_work-precision := $(call d,work-precision).dat $(call d,work-precision-exact).dat
+FIG_DATA_md-work-precision := $(call d,md-work-precision).dat
 
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
@@ -120,6 +132,13 @@ data/%-shooting$(SFX).json data/%-shooting$(SFX).csv: $(SCENES)/%.json $(C_FILE)
 	$(KNUDSEN) hydro --scene $< --C $(fitted_C) --method shooting \
 	  --out data/$*-shooting$(SFX).json --csv data/$*-shooting$(SFX).csv
 
+# The same fit weighted by the MD's error bars (the report quotes it; no figure uses it).
+$(call d,$(C_SCENE)-hydro-errfit).json: $(SCENES)/$(C_SCENE).json $(call d,$(C_SCENE)).json | $(KNUDSEN)
+	$(KNUDSEN) hydro --scene $< --fit $(call d,$(C_SCENE)).json --fit-weights errors --out $@
+
+$(call d,$(C_SCENE)-ideal-errfit).json: $(SCENES)/$(C_SCENE).json $(call d,$(C_SCENE)).json | $(KNUDSEN)
+	$(KNUDSEN) hydro --scene $< --model ideal --fit $(call d,$(C_SCENE)).json --fit-weights errors --out $@
+
 # Du-Li-Kadanoff's ideal gas gets its own best C, fitted on the same MD profile.
 data/%-ideal$(SFX).json data/%-ideal$(SFX).csv: $(SCENES)/%.json data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) hydro --scene $< --model ideal --fit data/$*$(SFX).json \
@@ -135,14 +154,28 @@ data/%-hybrid-footnote$(SFX).json data/%-hybrid-footnote$(SFX).csv: $(SCENES)/%.
 data/%-trace$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --columns /trace/t,/trace/x_cm --out $@
 
-$(BENCH_DATA): | $(KNUDSEN)
+$(call d,work-precision).json: | $(KNUDSEN)
 	$(BUILD)/knudsen-bench-hydro_work_precision --out $@
 
-$(call d,work-precision).dat: $(BENCH_DATA) | $(KNUDSEN)
+$(call d,work-precision).dat: $(call d,work-precision).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --rows /shooting --columns rtol,error_T,error_n,cpu_seconds,function_evaluations --out $@
 
-# The numbers of the report and the transition-width table, from every data file.
-$(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json | $(KNUDSEN)
+# The closed form's own cost, one line: cpu_seconds points.
+$(call d,work-precision-exact).dat: $(call d,work-precision).json | $(KNUDSEN)
+	c=$$($(KNUDSEN) extract --in $< --key /exact/cpu_seconds) && p=$$($(KNUDSEN) extract --in $< --key /exact/points) \
+	  && printf '%s %s\n' "$$c" "$$p" > $@
+
+# MD error against CPU time, our protocol against the paper's (bench/md_work_precision.cpp).
+$(call d,md-work-precision).json: | $(KNUDSEN)
+	$(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
+
+$(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --rows /series \
+	  --columns snapshot_every_t0,duration_t0,cpu_seconds,error_n,error_T,error_n_dilute,error_T_dilute --out $@
+
+# The numbers of the report and the transition-width table, from every data file (cheap, so
+# also remade whenever the binary that computes them is rebuilt).
+$(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json $(KNUDSEN)
 	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(FIDELITY) \
 	  --width-scenes "$(WIDTH_SCENES)" --replicas "$(REPLICAS)" --out $(NUMBERS) --widths $(WIDTHS)
 
