@@ -5,7 +5,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: build deps-build deps-figures deps-report deps-fuzz test unit-tests bench sanitize fuzz clean distclean help
+.PHONY: build deps-build deps-figures deps-report deps-fuzz test unit-tests bench sanitize fuzz bad-input clean distclean help
 .DEFAULT_GOAL := build
 
 help:
@@ -15,6 +15,7 @@ help:
 	@echo "make bench       engine speed (collisions per second) and solver work-precision"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the scene-file and command-line parsing for FUZZ_SECONDS (60)"
+	@echo "make bad-input   regenerate docs/bad-input.md by running every bad input (fails on a crash or hang)"
 	@echo "make clean       remove generated data, figures and the report"
 
 deps-build:
@@ -56,6 +57,10 @@ fuzz: deps-fuzz
 	  -artifact_prefix=build-fuzz/ build-fuzz/found tests/fuzz/corpus
 	build-fuzz/knudsen-fuzz-params -merge=1 -max_len=512 build-fuzz/merged tests/fuzz/corpus build-fuzz/found
 	rm -rf tests/fuzz/corpus && mv build-fuzz/merged tests/fuzz/corpus
+
+# Every bad input tried, run through the binary, with what the user sees: docs/bad-input.md.
+bad-input: build
+	tools/bad-input-table.sh $(KNUDSEN) docs/bad-input.md
 
 distclean: clean
 	rm -rf $(BUILD) build-sanitize build-fuzz
