@@ -10,7 +10,7 @@ do for [q = 1:2] {
   set ylabel (q == 1 ? L_n : L_T)
   set title (q == 1 ? '(a)' : '(b)')
   set yrange [0:(q == 1 ? 1.5 : 1.05)]
-  if (q == 1) { set key top left } else { set key top right }
+  if (q == 1) { set key top left } else { set key bottom left }
   plot f using 'x':(lo(col)):(hi(col)) with filledcurves @band notitle, \
        f using 'x':col with lines ls 1 title 'MD', \
        csv('fig5-N187-hydro') using 'x':col with lines ls 2 title 'van der Waals', \

@@ -14,10 +14,9 @@ set format x tex('$10^{%T}$', '10^{%T}')
 set format y tex('$10^{%T}$', '10^{%T}')
 set xlabel tex('CPU time [s]', 'CPU time [s]')
 set ylabel tex('error against the reference', 'error against the reference')
-set key bottom left
+unset key
 ours(c) = (column(1) == 0 ? column(c) : NaN)
 paper(c) = (column(1) > 0 ? column(c) : NaN)
-# Guide lines: the statistical 1/sqrt(CPU) fall.
 E_n = tex('$\tilde{n}$', 'ñ')
 E_T = tex('$\tilde{T}$', 'T̃')
 set style line 11 lc rgb '#1f77b4' dt 1 lw 2 pt 7
@@ -26,14 +25,14 @@ set style line 13 lc rgb '#d62728' dt 1 lw 2 pt 5
 set style line 14 lc rgb '#d62728' dt 2 lw 2 pt 4
 set multiplot layout 1,2
 set title '(a) whole profile'
-plot f using 3:(ours(4)) with linespoints ls 11 title E_n.tex(', exact averages', ', exact averages'), \
-     f using 3:(paper(4)) with linespoints ls 12 title E_n.tex(', snapshots', ', snapshots'), \
-     f using 3:(ours(5)) with linespoints ls 13 title E_T.tex(', exact averages', ', exact averages'), \
-     f using 3:(paper(5)) with linespoints ls 14 title E_T.tex(', snapshots', ', snapshots')
+plot f using 3:(ours(4)) with linespoints ls 11 notitle, \
+     f using 3:(paper(4)) with linespoints ls 12 notitle, \
+     f using 3:(ours(5)) with linespoints ls 13 notitle, \
+     f using 3:(paper(5)) with linespoints ls 14 notitle
 set title '(b) dilute region'
-unset key
-plot f using 3:(ours(6)) with linespoints ls 11 notitle, \
-     f using 3:(paper(6)) with linespoints ls 12 notitle, \
-     f using 3:(ours(7)) with linespoints ls 13 notitle, \
-     f using 3:(paper(7)) with linespoints ls 14 notitle
+set key top right
+plot f using 3:(ours(6)) with linespoints ls 11 title E_n.tex(', exact averages', ', exact averages'), \
+     f using 3:(paper(6)) with linespoints ls 12 title E_n.tex(', snapshots', ', snapshots'), \
+     f using 3:(ours(7)) with linespoints ls 13 title E_T.tex(', exact averages', ', exact averages'), \
+     f using 3:(paper(7)) with linespoints ls 14 title E_T.tex(', snapshots', ', snapshots')
 unset multiplot

@@ -13,7 +13,7 @@ set format x tex('$%g$', '%g')
 set xtics (0.5, 1, 2, 3, 5, 10, 20, 30, 50, 100, 200)
 set format y tex('$10^{%T}$', '10^{%T}')
 set xlabel tex('CPU time of one solution [ms]', 'CPU time of one solution [ms]')
-set ylabel tex('largest error against the closed form', 'largest error')
+set ylabel tex('largest error', 'largest error')
 set key bottom left
 stats dat('work-precision-exact') using 1 nooutput
 t_exact = 1000 * STATS_min
