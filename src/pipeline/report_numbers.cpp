@@ -53,6 +53,7 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdData& m) {
   const Estimate S = md_spread(m);
   out.pm(stem, "spread", S.value, S.err);
   out.number(stem, "Eargmax", argmax_position(m.x, m.E), 4);
+  out.number(stem, "Einside", argmax_position(m.x, m.E) - s.x1_packed(), 2);
   out.number(stem, "xhalf", first_reaching(m.x, m.n, 0.5).value_or(NAN), 4);
   if (!m.trace_x_cm.empty()) {
     out.number(stem, "xcmmax", max_x_cm(m), 6);
