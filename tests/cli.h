@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace knudsen::test {
@@ -17,7 +18,7 @@ struct CliRun {
 };
 
 inline CliRun run_cli(const std::string& args) {
-  const std::string errfile = "cli_stderr_" + std::to_string(::getpid()) + ".txt";
+  const std::string errfile = std::to_string(::getpid()) + "_cli_stderr.txt";
   const std::string cmd = std::string(KNUDSEN_BINARY) + " " + args + " 2>" + errfile + " >/dev/null";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(errfile);
@@ -27,6 +28,14 @@ inline CliRun run_cli(const std::string& args) {
 }
 
 inline bool file_exists(const std::string& f) { return std::ifstream(f).good(); }
+
+// A scratch file name of this process: ctest runs test cases as parallel processes in one folder.
+inline std::string scratch(const std::string& name) { return std::to_string(::getpid()) + "_" + name; }
+
+inline nlohmann::json read_json(const std::string& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
 
 inline std::string write_temp(const std::string& name, const std::string& contents) {
   std::ofstream(name) << contents;

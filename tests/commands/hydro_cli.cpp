@@ -1,45 +1,22 @@
 // The hydro and hybrid commands from the outside: outputs, and bad input refused with exit
 // status 2, one line naming the parameter, and no file written.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "approx.h"
+#include "cli.h"
 
 using knudsen::test::approx;
+using knudsen::test::file_exists;
+using knudsen::test::read_json;
+using knudsen::test::scratch;
+using Run = knudsen::test::CliRun;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string err;
-};
+Run run(const std::string& args) { return knudsen::test::run_cli(args); }
 
-Run run(const std::string& args) {
-  const std::string errfile = "hydro_cli_stderr_" + std::to_string(::getpid()) + ".txt";
-  const std::string cmd =
-      std::string(KNUDSEN_BINARY) + " " + args + " 2>" + errfile + " >/dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(errfile);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::remove(errfile.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, err};
-}
-
-bool exists(const std::string& f) {
-  return std::ifstream(f).good();
-}
-
-nlohmann::json read(const std::string& f) {
-  std::ifstream in(f);
-  return nlohmann::json::parse(in);
-}
-
-const std::string kOut = "hydro_cli_out.json";
+const std::string kOut = scratch("hydro_cli_out.json");
 const std::string kSynthetic =
     std::string(KNUDSEN_SOURCE_DIR) + "/tests/models/data/md_synthetic.json";
 
@@ -52,7 +29,7 @@ TEST_CASE("hydro writes the solution scalars and a profile of the requested leng
     const Run r = run("hydro --C 10 --points 50 --method " + method + " --out " + kOut);
     INFO(method << ": " << r.err);
     REQUIRE(r.status == 0);
-    const auto j = read(kOut);
+    const auto j = read_json(kOut);
     for (const char* k :
          {"n0", "Phi0", "p", "T_L", "C", "x1", "steps", "function_evaluations", "cpu_seconds"})
       CHECK(j["meta"].contains(k));
@@ -69,7 +46,7 @@ TEST_CASE("hydro --fit reads an md profile and records the fit", "[cli][hydro]")
       run("hydro --N 50 --L 200 --e 0.999 --fit " + kSynthetic + " --points 20 --out " + kOut);
   INFO(r.err);
   REQUIRE(r.status == 0);
-  const auto j = read(kOut);
+  const auto j = read_json(kOut);
   CHECK(j["meta"]["fit"]["C"].get<double>() == approx(20.0, 0.02));
   CHECK(j["meta"]["C"] == j["meta"]["fit"]["C"]);
   std::remove(kOut.c_str());
@@ -80,7 +57,7 @@ TEST_CASE("hybrid writes the step profile of Eqs. (16)-(17)", "[cli][hybrid]") {
   const Run r = run("hybrid --N 567 --plateau footnote --points 30 --out " + kOut);
   INFO(r.err);
   REQUIRE(r.status == 0);
-  const auto j = read(kOut);
+  const auto j = read_json(kOut);
   CHECK(j["meta"]["x1"].get<double>() == approx(434.0));
   CHECK(j["meta"]["T_plateau"].get<double>() == approx(std::pow(1 - 0.5e-4, 2 * 566), 1e-12));
   CHECK(j["profile"]["x"].size() == 30);
@@ -118,12 +95,12 @@ TEST_CASE("Bad input exits with status 2, names the parameter and writes nothing
     CHECK(r.status == 2);
     CHECK(r.err.find(c.name) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(exists(kOut));
+    CHECK_FALSE(file_exists(kOut));
   }
 }
 
 TEST_CASE("One scene file with md keys drives hydro and hybrid", "[cli][hydro][hybrid]") {
-  const std::string scene = "hydro_cli_scene.json";
+  const std::string scene = scratch("hydro_cli_scene.json");
   std::ofstream(scene)
       << R"({"N": 20, "L": 1000, "e": 0.9999, "T0": 1, "init": "cluster", "seed": 7,
                              "duration": 10, "bin": 5, "C": 100, "plateau": "leading"})";
@@ -132,7 +109,7 @@ TEST_CASE("One scene file with md keys drives hydro and hybrid", "[cli][hydro][h
     const Run r = run(cmd + " --scene " + scene + " --points 10 --out " + kOut);
     INFO(cmd << ": " << r.err);
     CHECK(r.status == 0);
-    CHECK(exists(kOut));
+    CHECK(file_exists(kOut));
   }
   std::remove(scene.c_str());
   std::remove(kOut.c_str());

@@ -8,7 +8,9 @@
 using namespace knudsen::test;
 
 namespace {
-const std::string kOut = "md_cli_out.json";
+const std::string kOut = scratch("md_cli_out.json");
+const std::string kBad = scratch("md_cli_bad.json"), kA = scratch("md_cli_a.json"),
+                  kB = scratch("md_cli_b.json");
 
 void expect_refused(const std::string& args, const std::string& named) {
   std::remove(kOut.c_str());
@@ -38,14 +40,14 @@ TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]"
   expect_refused("--duration 1 --replicas 0", "replicas");
   expect_refused("--duration 1 --target-error 0.01", "max-duration");
   expect_refused("--scene /nonexistent/scene.json", "/nonexistent/scene.json");
-  expect_refused("--scene " + write_temp("md_cli_bad.json", "{\"N\": 20, \"duraton\": 5}"), "duraton");
-  expect_refused("--scene " + write_temp("md_cli_bad.json", "{\"N\": 20, "), "not valid JSON");
-  expect_refused("--scene " + write_temp("md_cli_bad.json", "[1, 2]"), "JSON object");
-  std::remove("md_cli_bad.json");
+  expect_refused("--scene " + write_temp(kBad, "{\"N\": 20, \"duraton\": 5}"), "duraton");
+  expect_refused("--scene " + write_temp(kBad, "{\"N\": 20, "), "not valid JSON");
+  expect_refused("--scene " + write_temp(kBad, "[1, 2]"), "JSON object");
+  std::remove(kBad.c_str());
 }
 
 TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
-  const std::string scene = write_temp("md_cli_scene.json", "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
+  const std::string scene = write_temp(scratch("md_cli_scene.json"), "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
   const CliRun r = run_cli("md --scene " + scene + " --e 0.8 --out " + kOut + " --quiet");
   REQUIRE(r.status == 0);
   std::ifstream in(kOut);
@@ -59,16 +61,16 @@ TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
 }
 
 TEST_CASE("merge refuses shards of different runs and repeated replicas", "[cli][merge]") {
-  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --out md_cli_a.json --quiet").status == 0);
-  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --e 0.5 --out md_cli_b.json --quiet").status == 0);
-  CliRun r = run_cli("merge md_cli_a.json md_cli_b.json --out " + kOut);
+  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --out " + kA + " --quiet").status == 0);
+  REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --e 0.5 --out " + kB + " --quiet").status == 0);
+  CliRun r = run_cli("merge " + kA + " " + kB + " --out " + kOut);
   INFO(r.err);
   CHECK(r.status == 2);
   CHECK(r.err.find("other parameters") != std::string::npos);
-  r = run_cli("merge md_cli_a.json md_cli_a.json --out " + kOut);
+  r = run_cli("merge " + kA + " " + kA + " --out " + kOut);
   CHECK(r.status == 2);
   CHECK(r.err.find("more than one input") != std::string::npos);
   CHECK_FALSE(file_exists(kOut));
-  std::remove("md_cli_a.json");
-  std::remove("md_cli_b.json");
+  std::remove(kA.c_str());
+  std::remove(kB.c_str());
 }
