@@ -96,14 +96,17 @@ TEST_CASE("The paper's steady state: one rod commutes between the hot wall and t
   const runs::Replica run = runs::run_md(c);
   const auto st = observers::profile_statistics(run.recorder.profile);
 
-  SECTION("the density next to the hot wall is one rod in the free length L/d - (N - 1)") {
+  SECTION("the density next to the hot wall is one rod in the length its centre can sweep") {
+    // With the cluster close packed, rod 1's centre ranges over [d/2, L - (N - 1) d - d/2], a
+    // length L - N d. The paper writes 1/(L/d - (N - 1)); the two differ by 0.12% here, below
+    // this run's error, and long runs (the report's dilute-density table) favour L - N d.
     // Average over x < 200 d, with the error of the average from the same blocking analysis.
     std::vector<double> series(st.batches, 0.0);
     const auto& p = run.recorder.profile;
     for (int b = 0; b < st.batches; ++b)
       for (int k = 0; k < 200; ++k) series[b] += p.batch(b, k).time / (p.batch_length() * 200.0);
     const auto r = observers::blocking_error(series);
-    const double expected = 1.0 / (1000.0 - 186.0);
+    const double expected = 1.0 / (1000.0 - 187.0);
     INFO("dilute density " << r.mean << " +- " << r.error << " (converged " << r.converged
                            << "), expected " << expected);
     CHECK(std::fabs(r.mean - expected) < 4 * r.error);
