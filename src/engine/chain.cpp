@@ -128,6 +128,26 @@ double Chain::sum_centres(int first) const {
 }
 
 
+void save(StateWriter& out, const Counters& c) {
+  out.u64(c.collisions);
+  out.u64(c.hot_wall_hits);
+  out.u64(c.right_wall_hits);
+  out.f80(c.energy_injected);
+  out.f80(c.energy_dissipated);
+  out.u64(c.elastic_by_tc);
+}
+
+Counters load_counters(StateReader& in) {
+  Counters c;
+  c.collisions = in.u64();
+  c.hot_wall_hits = in.u64();
+  c.right_wall_hits = in.u64();
+  c.energy_injected = in.f80();
+  c.energy_dissipated = in.f80();
+  c.elastic_by_tc = in.u64();
+  return c;
+}
+
 void Chain::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(sys_.N));
   out.f64(base_);
@@ -139,12 +159,7 @@ void Chain::save(StateWriter& out) const {
   std::ostringstream rng;
   rng << rng_.engine();
   out.text(rng.str());
-  out.u64(counters_.collisions);
-  out.u64(counters_.hot_wall_hits);
-  out.u64(counters_.right_wall_hits);
-  out.f80(counters_.energy_injected);
-  out.f80(counters_.energy_dissipated);
-  out.u64(counters_.elastic_by_tc);
+  engine::save(out, counters_);
   out.f64(tc_);
   out.f64(watch_.mark_time());
   out.u64(watch_.mark_collisions());
@@ -164,12 +179,7 @@ void Chain::load(StateReader& in) {
   std::istringstream rng(in.text());
   rng >> rng_.engine();
   if (!rng) throw CorruptState("the stored random-number state does not parse");
-  counters_.collisions = in.u64();
-  counters_.hot_wall_hits = in.u64();
-  counters_.right_wall_hits = in.u64();
-  counters_.energy_injected = in.f80();
-  counters_.energy_dissipated = in.f80();
-  counters_.elastic_by_tc = in.u64();
+  counters_ = load_counters(in);
   const double tc = in.f64();
   if (!(tc >= 0) || last.size() != (tc > 0 ? N : 0)) throw CorruptState("the stored TC state is inconsistent");
   tc_ = tc;

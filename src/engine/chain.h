@@ -52,6 +52,10 @@ struct Counters {
   std::uint64_t elastic_by_tc = 0;    // collisions the TC model made elastic
 };
 
+// Counters in checkpoints.
+void save(StateWriter& out, const Counters& c);
+Counters load_counters(StateReader& in);
+
 class Chain {
  public:
   static constexpr double kEpoch = 2048.0;

@@ -70,12 +70,7 @@ void Replica::advance_to(double averaging, const Progress& progress) {
 void Replica::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(index));
   out.u64(transient_done);
-  out.u64(at_start.collisions);
-  out.u64(at_start.hot_wall_hits);
-  out.u64(at_start.right_wall_hits);
-  out.f80(at_start.energy_injected);
-  out.f80(at_start.energy_dissipated);
-  out.u64(at_start.elastic_by_tc);
+  engine::save(out, at_start);
   chain.save(out);
   recorder.save(out);
 }
@@ -83,12 +78,7 @@ void Replica::save(StateWriter& out) const {
 void Replica::load(StateReader& in) {
   if (in.u64() != static_cast<std::uint64_t>(index)) throw CorruptState("the replicas are stored in another order");
   transient_done = in.u64() != 0;
-  at_start.collisions = in.u64();
-  at_start.hot_wall_hits = in.u64();
-  at_start.right_wall_hits = in.u64();
-  at_start.energy_injected = in.f80();
-  at_start.energy_dissipated = in.f80();
-  at_start.elastic_by_tc = in.u64();
+  at_start = engine::load_counters(in);
   chain.load(in);
   recorder.load(in);
 }
