@@ -34,7 +34,9 @@ std::string latex_text(const std::string& s) {
       t += '\\';
       t += c;
     } else if (c == '|' || c == '<' || c == '>') {
-      t += std::string("$") + c + "$";
+      t += '$';
+      t += c;
+      t += '$';
     } else {
       t += c;
     }
