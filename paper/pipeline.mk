@@ -28,6 +28,10 @@ else
   $(error FIDELITY must be quick, default or paper (got '$(FIDELITY)'))
 endif
 
+# At paper fidelity the long runs write a checkpoint every 10 minutes and resume from it after
+# an interruption (a checkpoint of other parameters is refused with a message naming it).
+md_checkpoint = $(if $(filter paper,$(FIDELITY)),--checkpoint $(1).ckpt --checkpoint-every 600 $(if $(wildcard $(1).ckpt),--resume $(1).ckpt))
+
 # The md flags of a scene at this fidelity.
 md_fidelity = $(if $(filter $(1),$(TRACE_SCENES)),,$(if $(filter quick,$(FIDELITY)),--duration-scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),--duration $(or $(PAPER_DURATION_$(1)),$(PAPER_DURATION)))))
 
@@ -114,11 +118,13 @@ $(shell mkdir -p data paper/generated)
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
 data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json | $(KNUDSEN)
-	$(KNUDSEN) md --scene $< $(call md_fidelity,$*) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+	$(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+	rm -f data/$*$(SFX).ckpt
 
 define replica_rule
 data/%-r$(1)$$(SFX).json: $$(SCENES)/%.json | $$(KNUDSEN)
-	$$(KNUDSEN) md --scene $$< --seed $(1) $$(call md_fidelity,$$*) --out $$@
+	$$(KNUDSEN) md --scene $$< --seed $(1) $$(call md_fidelity,$$*) $$(call md_checkpoint,$$(@:.json=)) --out $$@
+	rm -f $$(@:.json=.ckpt)
 endef
 $(foreach r,$(REPLICAS),$(eval $(call replica_rule,$(r))))
 
