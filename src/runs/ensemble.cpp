@@ -25,6 +25,7 @@ ReplicaRecord make_record(const Replica& r) {
   rec.collisions = r.collisions();
   rec.hot_wall_hits = r.hot_wall_hits();
   rec.collisions_total = c.collisions;
+  rec.elastic_by_tc = c.elastic_by_tc - r.at_start.elastic_by_tc;
   rec.energy_injected = static_cast<double>(c.energy_injected);
   rec.energy_dissipated = static_cast<double>(c.energy_dissipated);
   rec.kinetic_energy = r.chain.kinetic_energy();

@@ -24,6 +24,7 @@ struct ReplicaRecord {
   std::uint64_t seed = 0;
   double averaged_time = 0, simulated_time = 0, cpu_seconds = 0;
   std::uint64_t collisions = 0, hot_wall_hits = 0, collisions_total = 0;
+  std::uint64_t elastic_by_tc = 0;  // collisions the TC model made elastic while averaging
   double energy_injected = 0, energy_dissipated = 0, kinetic_energy = 0;
   int batches = 0;
   double batch_length = 0;

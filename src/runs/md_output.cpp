@@ -40,6 +40,7 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
           {"collisions", r.collisions},
           {"hot_wall_hits", r.hot_wall_hits},
           {"collisions_total", r.collisions_total},
+          {"elastic_by_tc", r.elastic_by_tc},
           {"energy", {{"injected", r.energy_injected}, {"dissipated", r.energy_dissipated}, {"kinetic_now", r.kinetic_energy}}},
           {"batches", r.batches},
           {"batch_length", r.batch_length},
@@ -60,6 +61,7 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.collisions = j.at("collisions").get<std::uint64_t>();
     r.hot_wall_hits = j.at("hot_wall_hits").get<std::uint64_t>();
     r.collisions_total = j.at("collisions_total").get<std::uint64_t>();
+    r.elastic_by_tc = j.at("elastic_by_tc").get<std::uint64_t>();
     r.energy_injected = j.at("energy").at("injected").get<double>();
     r.energy_dissipated = j.at("energy").at("dissipated").get<double>();
     r.kinetic_energy = j.at("energy").at("kinetic_now").get<double>();
@@ -112,12 +114,13 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
     }
   j["trace"] = {{"t", trace_t}, {"x_cm", trace_x}};
   j["replicas"] = nlohmann::json::array();
-  std::uint64_t collisions = 0, hits = 0;
+  std::uint64_t collisions = 0, hits = 0, elastic = 0;
   double cpu = 0;
   for (const auto& r : records) {
     j["replicas"].push_back(record_to_json(r));
     collisions += r.collisions;
     hits += r.hot_wall_hits;
+    elastic += r.elastic_by_tc;
     cpu += r.cpu_seconds;
   }
   auto& m = j["meta"];
@@ -127,6 +130,7 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["replica_count"] = records.size();
   m["collisions"] = collisions;
   m["wall_hits"] = hits;
+  m["collisions_made_elastic_by_tc"] = elastic;
   m["cpu_seconds"] = cpu;
   m["collisions_per_cpu_second"] = collisions / std::max(cpu, 1e-9);
   m["averaged_time_t0"] = c.averaged_time / t0;

@@ -79,3 +79,21 @@ TEST_CASE("A target error stops the run once the estimate is converged and small
     CHECK(capped.averaged_time == Approx(800 * e.md.system.t0()));
   }
 }
+
+TEST_CASE("The output counts the collisions the TC model made elastic", "[runs]") {
+  // N = 187, e = 0.9 collapses without the TC model; with it a share of collisions is elastic.
+  runs::EnsembleConfig e;
+  e.md.system = {187, 1000.0, 1.0, 0.9, 1.0};
+  e.md.init = "homogeneous";
+  e.md.duration = 20 * e.md.system.t0();
+  e.md.tc = 1e-6 * e.md.system.t0();
+  e.md.bin = 1.0;
+  const auto res = runs::run_ensemble(e);
+  const auto& r = res.records.front();
+  CAPTURE(r.collisions, r.elastic_by_tc);
+  CHECK(r.elastic_by_tc > 0);
+  CHECK(r.elastic_by_tc < r.collisions);
+  const auto back = runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test");
+  CHECK(back.elastic_by_tc == r.elastic_by_tc);
+  CHECK(results(res.records)["meta"]["collisions_made_elastic_by_tc"] == r.elastic_by_tc);
+}
