@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -97,4 +98,8 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
     CHECK(results(out) == expected);
   }
   for (const auto& f : {ref, out, ckpt}) std::remove(f.c_str());
+  // A kill during a write leaves the temporary file of the write behind (the target is intact).
+  for (const auto& entry : std::filesystem::directory_iterator("."))
+    for (const auto& f : {ckpt, out})
+      if (entry.path().filename().string().rfind(f + ".tmp.", 0) == 0) std::filesystem::remove(entry.path());
 }
