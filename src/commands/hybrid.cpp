@@ -35,7 +35,7 @@ int run_hybrid(int argc, char** argv) {
   meta["x1"] = h.x1;
   meta["n_dilute"] = h.n_dilute;
   meta["T_plateau"] = h.T_plateau;
-  meta["p"] = std::isfinite(h.p) ? nlohmann::json(h.p) : nlohmann::json(nullptr);
+  meta["p"] = number_or_null(h.p);
   meta["L_over_d"] = L;
   nlohmann::json out = {{"meta", meta}, {"profile", {{"x", h.x}, {"n", h.n}, {"T", h.T}}}};
   if (params.has("csv"))

@@ -74,12 +74,7 @@ int run_merge(int argc, char** argv) {
   if (!csv.empty()) check_writable(csv, "--csv");
 
   const auto& params = first["meta"]["params"];
-  engine::System sys;
-  sys.N = params.at("N").get<int>();
-  sys.L = params.at("L").get<double>();
-  sys.d = params.at("d").get<double>();
-  sys.e = params.at("e").get<double>();
-  sys.T0 = params.at("T0").get<double>();
+  const engine::System sys = runs::system_from_params(params, inputs.front());
   nlohmann::json j;
   j["meta"] = first["meta"];
   for (const char* k : {"wall_seconds", "collisions_per_second", "argv", "stop"}) j["meta"].erase(k);

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -66,5 +68,19 @@ std::string csv_table(const std::vector<std::string>& comment, const std::vector
 }
 
 std::string dump_json(const nlohmann::json& j) { return j.dump(1) + "\n"; }
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json numbers_or_null(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(number_or_null(x));
+  return a;
+}
+
+std::vector<double> numbers_or_nan(const nlohmann::json& array) {
+  std::vector<double> v;
+  for (const auto& x : array) v.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  return v;
+}
 
 }  // namespace knudsen

@@ -26,6 +26,11 @@ std::string csv_table(const std::vector<std::string>& comment, const std::vector
 // The JSON text of an output; doubles are printed so that they read back bit-identically.
 std::string dump_json(const nlohmann::json& j);
 
+// JSON has no NaN or infinity: such values are written as null and read back as NaN.
+nlohmann::json number_or_null(double v);
+nlohmann::json numbers_or_null(const std::vector<double>& v);
+std::vector<double> numbers_or_nan(const nlohmann::json& array);
+
 const char* version();
 
 }  // namespace knudsen

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/output.h"
 #include "models/exact_solution.h"
 
 namespace knudsen::models {
@@ -165,8 +166,8 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weight
 
 nlohmann::json to_json(const FitResult& f) {
   return {{"C", f.C},
-          {"C_err", std::isfinite(f.C_err) ? nlohmann::json(f.C_err) : nlohmann::json(nullptr)},
-          {"C_err_scaled", std::isfinite(f.C_err_scaled) ? nlohmann::json(f.C_err_scaled) : nlohmann::json(nullptr)},
+          {"C_err", number_or_null(f.C_err)},
+          {"C_err_scaled", number_or_null(f.C_err_scaled)},
           {"weights", f.weights == FitWeights::Uniform ? "uniform" : "errors"},
           {"chi2", f.chi2},
           {"chi2_reduced", f.chi2_reduced},

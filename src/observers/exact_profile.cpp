@@ -1,7 +1,6 @@
 #include "observers/exact_profile.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace knudsen::observers {
 
@@ -67,17 +66,6 @@ void ExactProfile::merge_pairs() {
     }
   batches_.resize(static_cast<std::size_t>(half) * nbins_);
   batch_length_ *= 2;
-}
-
-void ExactProfile::reset() {
-  clear_current();
-  batches_.clear();
-}
-
-void ExactProfile::append(const ExactProfile& other) {
-  if (other.nbins_ != nbins_ || other.w_ != w_ || other.batch_length_ != batch_length_)
-    throw std::invalid_argument("profiles with different bins or batch lengths cannot be merged");
-  batches_.insert(batches_.end(), other.batches_.begin(), other.batches_.end());
 }
 
 namespace {

@@ -4,32 +4,22 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/output.h"
+#include "runs/md_output.h"
 
 namespace knudsen::pipeline {
 namespace {
 
 std::vector<double> column(const nlohmann::json& j, const char* name, const std::string& path, bool required = true) {
-  std::vector<double> v;
   if (!j.contains(name)) {
     if (required) throw UsageError(path + ": no profile column \"" + name + "\"");
-    return v;
+    return {};
   }
-  for (const auto& x : j.at(name)) v.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
-  return v;
+  return numbers_or_nan(j.at(name));
 }
 
 System system_of(const nlohmann::json& meta, const std::string& path) {
-  const auto& p = value_at(meta, "/params", path);
-  System s;
-  try {
-    s.N = p.at("N").get<int>();
-    s.L = p.at("L").get<double>();
-    s.d = p.at("d").get<double>();
-    s.e = p.at("e").get<double>();
-    s.T0 = p.at("T0").get<double>();
-  } catch (const nlohmann::json::exception&) {
-    throw UsageError(path + ": meta.params lacks one of N, L, d, e, T0");
-  }
+  System s{runs::system_from_params(value_at(meta, "/params", path), path)};
   if (!(s.d > 0)) throw UsageError(path + ": the pipeline needs rods of finite size (d > 0)");
   return s;
 }

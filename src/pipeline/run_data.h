@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/system.h"
+
 namespace knudsen::pipeline {
 
-struct System {
-  int N = 0;
-  double L = 0, d = 0, e = 0, T0 = 0;
+struct System : engine::System {
   double L_over_d() const { return L / d; }
   // x̃1 = L/d - (N - 1): the left edge of a close-packed cluster of N - 1 rods (Eq. (17)).
   double x1_packed() const { return L_over_d() - (N - 1); }

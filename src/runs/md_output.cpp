@@ -8,22 +8,6 @@
 
 namespace knudsen::runs {
 
-namespace {
-
-nlohmann::json finite_or_null(const std::vector<double>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
-  return a;
-}
-
-std::vector<double> doubles_or_nan(const nlohmann::json& a) {
-  std::vector<double> v;
-  for (const auto& x : a) v.push_back(x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>());
-  return v;
-}
-
-}  // namespace
-
 nlohmann::json record_to_json(const ReplicaRecord& r) {
   std::vector<double> t0, t1, t2, ex;
   for (const auto& s : r.totals) {
@@ -45,7 +29,7 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
           {"batches", r.batches},
           {"batch_length", r.batch_length},
           {"sums", {{"time", t0}, {"vel", t1}, {"vel2", t2}, {"exchange", ex}}},
-          {"errors", {{"n", r.n_err}, {"u", finite_or_null(r.u_err)}, {"T", finite_or_null(r.T_err)}, {"E_exch", r.E_err}}},
+          {"errors", {{"n", r.n_err}, {"u", numbers_or_null(r.u_err)}, {"T", numbers_or_null(r.T_err)}, {"E_exch", r.E_err}}},
           {"plateau_reached", {{"bins_visited", r.bins_visited}, {"n", r.n_converged}, {"T", r.T_converged}, {"E_exch", r.E_converged}}},
           {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}}};
 }
@@ -74,10 +58,10 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
       throw UsageError(source + ": replica " + std::to_string(r.index) + " has sums of different lengths");
     for (std::size_t k = 0; k < t0.size(); ++k) r.totals.push_back({t0[k], t1[k], t2[k], ex[k]});
     const auto& e = j.at("errors");
-    r.n_err = doubles_or_nan(e.at("n"));
-    r.u_err = doubles_or_nan(e.at("u"));
-    r.T_err = doubles_or_nan(e.at("T"));
-    r.E_err = doubles_or_nan(e.at("E_exch"));
+    r.n_err = numbers_or_nan(e.at("n"));
+    r.u_err = numbers_or_nan(e.at("u"));
+    r.T_err = numbers_or_nan(e.at("T"));
+    r.E_err = numbers_or_nan(e.at("E_exch"));
     const auto& p = j.at("plateau_reached");
     r.bins_visited = p.at("bins_visited").get<int>();
     r.n_converged = p.at("n").get<int>();
@@ -101,8 +85,8 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   }
   const Combined c = combine(records, x, w);
   j["profile"] = {{"x", c.x},          {"n", c.n},          {"n_err", c.n_err},
-                  {"T", finite_or_null(c.T)}, {"T_err", finite_or_null(c.T_err)},
-                  {"u", finite_or_null(c.u)}, {"u_err", finite_or_null(c.u_err)},
+                  {"T", numbers_or_null(c.T)}, {"T_err", numbers_or_null(c.T_err)},
+                  {"u", numbers_or_null(c.u)}, {"u_err", numbers_or_null(c.u_err)},
                   {"E_exch", c.E},     {"E_exch_err", c.E_err}};
   const double t0 = sys.t0();
   std::vector<double> trace_t;
@@ -142,10 +126,19 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
                  {"all_converged", all}};
 }
 
+engine::System system_from_params(const nlohmann::json& p, const std::string& source) {
+  try {
+    return {p.at("N").get<int>(), p.at("L").get<double>(), p.at("d").get<double>(), p.at("e").get<double>(),
+            p.at("T0").get<double>()};
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(source + ": meta.params lacks one of N, L, d, e, T0");
+  }
+}
+
 std::string profile_csv(const nlohmann::json& j) {
   const std::vector<std::string> names = {"x", "n", "n_err", "T", "T_err", "u", "u_err", "E_exch", "E_exch_err"};
   std::vector<std::vector<double>> cols;
-  for (const auto& n : names) cols.push_back(doubles_or_nan(j.at("profile").at(n)));
+  for (const auto& n : names) cols.push_back(numbers_or_nan(j.at("profile").at(n)));
   std::vector<const std::vector<double>*> ptrs;
   for (const auto& c : cols) ptrs.push_back(&c);
   return csv_table({std::string("knudsen ") + j["meta"]["command"].get<std::string>() + " " + version(),

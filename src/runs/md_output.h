@@ -18,6 +18,9 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
 void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
                    const engine::System& system, double bin);
 
+// The system of a result from its meta.params; UsageError naming `source` when a key is missing.
+engine::System system_from_params(const nlohmann::json& params, const std::string& source);
+
 // The profile as CSV (the columns of j["profile"]).
 std::string profile_csv(const nlohmann::json& j);
 
