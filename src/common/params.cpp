@@ -124,7 +124,12 @@ nlohmann::json convert(const ParamSpec& s, const nlohmann::json& raw, const std:
 std::string Params::usage(const std::string& command, const std::vector<ParamSpec>& specs) {
   std::ostringstream os;
   os << "usage: knudsen " << command << " [--scene FILE.json] [options]\n";
+  std::vector<std::string> foreign;
   for (const auto& s : specs) {
+    if (s.foreign) {
+      foreign.push_back(s.name);
+      continue;
+    }
     os << "  --" << s.name;
     if (s.kind != ParamKind::Switch) os << " " << (s.kind == ParamKind::Choice ? join(s.choices, "|") : "V");
     os << "\n      " << s.help;
@@ -133,6 +138,9 @@ std::string Params::usage(const std::string& command, const std::vector<ParamSpe
     if (!s.scene_key) os << " (flag only)";
     os << "\n";
   }
+  if (!foreign.empty())
+    os << "scene keys of the other commands, allowed in a scene file and not used here: " << join(foreign, ", ")
+       << "\n";
   return os.str();
 }
 
@@ -148,7 +156,8 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
   };
   auto names = [&] {
     std::vector<std::string> n;
-    for (const auto& s : p.specs_) n.push_back(s.name);
+    for (const auto& s : p.specs_)
+      if (!s.foreign) n.push_back(s.name);
     return join(n, ", ");
   };
 
@@ -181,6 +190,9 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
     }
     const ParamSpec* s = find(name);
     if (!s) throw UsageError("unknown flag --" + name + " for knudsen " + command + " (known: scene, " + names() + ")");
+    if (s->foreign)
+      throw UsageError("flag --" + name + " is not a parameter of knudsen " + command + " (" + s->help +
+                       "; in a scene file it is allowed)");
     if (s->kind == ParamKind::Switch && !inline_value) {
       flags[name] = true;
       continue;

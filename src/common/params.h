@@ -20,6 +20,9 @@ struct ParamSpec {
   std::vector<std::string> choices = {};  // for ParamKind::Choice
   bool optional = false;                  // may stay unset (e.g. --csv)
   bool scene_key = true;                  // false: flag only (e.g. --out, --quiet)
+  // A scene key that another command reads (one scene drives md, hydro and hybrid): accepted and
+  // type-checked in a scene file, refused as a flag, since on the command line it would be unused.
+  bool foreign = false;
 };
 
 class Params {

@@ -29,7 +29,8 @@ std::vector<ParamSpec> with_foreign_scene_keys(std::vector<ParamSpec> own) {
   for (const Key& k : keys) {
     const bool declared = std::any_of(own.begin(), own.end(), [&](const ParamSpec& s) { return s.name == k.name; });
     if (!declared)
-      own.push_back({k.name, k.kind, nullptr, std::string("read by knudsen ") + k.reader + " only", {}, true});
+      own.push_back({k.name, k.kind, nullptr, std::string("read by knudsen ") + k.reader + " only", {}, true,
+                     true, true});
   }
   return own;
 }
