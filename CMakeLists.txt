@@ -16,8 +16,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
 
-option(KNUDSEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KNUDSEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (clang; make sanitize)" OFF)
 if(KNUDSEN_SANITIZE)
+  # -O1 with line tables: the tree builds in about 2.5 min on 2 cores, so CI can afford it on
+  # every run, and reports still give file and line.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -67,12 +70,13 @@ target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:k
 add_dependencies(knudsen-tests knudsen)
 catch_discover_tests(knudsen-tests)
 
-# libFuzzer target for the parameter parsing (clang only; `make fuzz` configures build-fuzz).
+# libFuzzer target for the parameter parsing (clang only; built in the sanitizer tree by `make fuzz`).
 option(KNUDSEN_FUZZ "Build the libFuzzer targets" OFF)
 if(KNUDSEN_FUZZ)
   # The parsing sources are compiled into the target itself, so that they carry the coverage
   # instrumentation that guides the fuzzer.
-  add_executable(knudsen-fuzz-params tests/fuzz/params_fuzz.cpp src/common/params.cpp src/common/scene_keys.cpp)
+  add_executable(knudsen-fuzz-params tests/fuzz/params_fuzz.cpp src/common/params.cpp src/common/scene_keys.cpp
+                                     src/common/json_file.cpp)
   target_compile_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
   target_include_directories(knudsen-fuzz-params PRIVATE src)

@@ -5,17 +5,20 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: build deps-build deps-figures deps-report deps-fuzz test unit-tests bench sanitize fuzz bad-input clean distclean help
+.PHONY: build deps-build deps-figures deps-report deps-sanitize test unit-tests bench sanitize-build sanitize fuzz \
+        fuzz-corpus bad-input bad-input-check clean distclean help
 .DEFAULT_GOAL := build
 
 help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
 	@echo "make all         reproduce every figure and paper/report.pdf (FIDELITY=quick|default|paper)"
-	@echo "make test        unit tests, then the figure-data checks at FIDELITY=quick"
+	@echo "make test        unit tests, figure-data checks at FIDELITY=quick, sanitize, fuzz (30 s), bad-input-check"
 	@echo "make bench       engine speed (collisions per second) and solver work-precision"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the scene-file and command-line parsing for FUZZ_SECONDS (60)"
+	@echo "make fuzz-corpus merge the inputs the last make fuzz found into tests/fuzz/corpus/"
 	@echo "make bad-input   regenerate docs/bad-input.md by running every bad input (fails on a crash or hang)"
+	@echo "make bad-input-check  the same inputs through the sanitized binary, against docs/bad-input.md"
 	@echo "make clean       remove generated data, figures and the report"
 
 deps-build:
@@ -24,8 +27,8 @@ deps-figures:
 	@tools/ensure-packages.sh build figures
 deps-report:
 	@tools/ensure-packages.sh build figures report
-deps-fuzz:
-	@tools/ensure-packages.sh build fuzz
+deps-sanitize:
+	@tools/ensure-packages.sh build sanitize
 
 $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -39,33 +42,55 @@ unit-tests: build
 bench: build
 	@for b in $(BUILD)/knudsen-bench-*; do echo "== $$b"; $$b || exit 1; done
 
-# The unit tests built with AddressSanitizer and UndefinedBehaviorSanitizer, in their own tree;
-# the [long] tests (minutes even unsanitized) are left out.
-sanitize: deps-build
-	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNUDSEN_SANITIZE=ON
-	cmake --build build-sanitize -j $(JOBS)
-	build-sanitize/knudsen-tests "~[long]"
+# The sanitizers and the fuzzer share one clang tree, build-sanitize/: AddressSanitizer (with
+# LeakSanitizer) and UndefinedBehaviorSanitizer at -O1, every report fatal.
+SAN := build-sanitize
+export UBSAN_OPTIONS ?= print_stacktrace=1
+$(SAN)/CMakeCache.txt: CMakeLists.txt | deps-sanitize
+	cmake -S . -B $(SAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DKNUDSEN_SANITIZE=ON -DKNUDSEN_FUZZ=ON
 
-# libFuzzer on the parameter parsing for a bounded time. The inputs it finds are merged into a
-# minimal corpus in tests/fuzz/corpus/ (commit it); a crash leaves its input in build-fuzz/.
+sanitize-build: deps-sanitize $(SAN)/CMakeCache.txt
+	cmake --build $(SAN) -j $(JOBS) --target knudsen knudsen-tests knudsen-fuzz-params
+
+# The unit tests, sanitized. Left out: the [long] ones (minutes even unsanitized) and the
+# kill-and-resume test (40 runs of the binary, 90 s sanitized); the checkpoint code it drives runs
+# sanitized in "A saved and loaded run continues bit-identically" and in bad-input-check.
+sanitize: sanitize-build
+	$(SAN)/knudsen-tests "~[long]~[kill]"
+
+# libFuzzer on the scene-file and command-line parsing for FUZZ_SECONDS, starting from the
+# committed corpus tests/fuzz/corpus/. A crash, a leak, a sanitizer report or an input taking over
+# 10 s fails, leaving the input in build-sanitize/fuzz/. New inputs go to build-sanitize/fuzz/found/;
+# `make fuzz-corpus` merges them into a minimal corpus (commit it).
 FUZZ_SECONDS ?= 60
-fuzz: deps-fuzz
-	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DKNUDSEN_FUZZ=ON
-	cmake --build build-fuzz --target knudsen-fuzz-params -j $(JOBS)
-	rm -rf build-fuzz/found build-fuzz/merged && mkdir -p build-fuzz/found build-fuzz/merged
-	build-fuzz/knudsen-fuzz-params -max_total_time=$(FUZZ_SECONDS) -max_len=512 -timeout=10 \
-	  -artifact_prefix=build-fuzz/ build-fuzz/found tests/fuzz/corpus
-	build-fuzz/knudsen-fuzz-params -merge=1 -max_len=512 build-fuzz/merged tests/fuzz/corpus build-fuzz/found
-	rm -rf tests/fuzz/corpus && mv build-fuzz/merged tests/fuzz/corpus
+fuzz: sanitize-build
+	rm -rf $(SAN)/fuzz && mkdir -p $(SAN)/fuzz/found
+	$(SAN)/knudsen-fuzz-params -max_total_time=$(FUZZ_SECONDS) -max_len=512 -timeout=10 -print_final_stats=1 \
+	  -artifact_prefix=$(SAN)/fuzz/ $(SAN)/fuzz/found tests/fuzz/corpus
+
+fuzz-corpus: sanitize-build
+	rm -rf $(SAN)/fuzz/merged && mkdir -p $(SAN)/fuzz/merged $(SAN)/fuzz/found
+	$(SAN)/knudsen-fuzz-params -merge=1 -max_len=512 $(SAN)/fuzz/merged tests/fuzz/corpus $(SAN)/fuzz/found
+	rm -rf tests/fuzz/corpus && mv $(SAN)/fuzz/merged tests/fuzz/corpus
 
 # Every bad input tried, run through the binary, with what the user sees: docs/bad-input.md.
 bad-input: build
 	tools/bad-input-table.sh $(KNUDSEN) docs/bad-input.md
 
+# The same inputs through the sanitized binary; fails on a crash, a hang, a sanitizer report, a
+# file left behind, or when docs/bad-input.md no longer says what the program does.
+bad-input-check: sanitize-build
+	tools/bad-input-table.sh $(SAN)/knudsen $(SAN)/bad-input.md
+	@diff docs/bad-input.md $(SAN)/bad-input.md >/dev/null || { \
+	  echo "docs/bad-input.md is out of date (diff docs/bad-input.md $(SAN)/bad-input.md); run make bad-input" >&2; exit 1; }
+
 distclean: clean
-	rm -rf $(BUILD) build-sanitize build-fuzz
+	rm -rf $(BUILD) $(SAN)
 
 # The figures, the data behind them and the report.
 -include paper/pipeline.mk
 
-test: unit-tests
+# What CI runs (.ci/run). In a fresh clone on 2 cores: builds about 5 min, tests and checks about 4.
+test: FUZZ_SECONDS = 30
+test: unit-tests check-quick sanitize fuzz bad-input-check

@@ -101,8 +101,7 @@ data: $(ALL_DATA)
 figures: $(FIG_PDF) $(FIG_PNG)
 report: $(REPORT)
 
-# `make test`: the unit tests, then the checks on freshly made quick data (C++ only).
-test: check-quick
+# The checks on freshly made quick data (C++ only), part of `make test`.
 check-quick: build
 	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=quick check
 

@@ -18,6 +18,7 @@ printf '[1, 2]' > array.json
 printf '{"N": 20, "colour": "red"}' > unknown-key.json
 printf '{"N": "many"}' > wrong-type.json
 printf '{"N": 1.5}' > fractional.json
+printf '{"e": 4955161E30049551}' > overflow.json
 # A real checkpoint (the run is killed after 3 s), a damaged one, and a file that is none.
 run=(md --N 187 --transient 5000 --duration 100000 --quiet --out killed.json --checkpoint run.ckpt --checkpoint-every 0)
 "$bin" "${run[@]}" 2>/dev/null &
@@ -37,6 +38,7 @@ cases=(
   "the output file missing|md --duration 1"
   "an unknown flag|md --duration 1 --out o.json --colour red"
   "a flag without its value|md --duration 1 --out o.json --N"
+  "another command's parameter as a flag|md --duration 1 --out o.json --C 812"
   "a flag given twice|md --duration 1 --out o.json --N 5 --N 6"
   "a stray positional argument|md --duration 1 --out o.json extra"
   "N = 0|md --duration 1 --out o.json --N 0"
@@ -70,6 +72,7 @@ cases=(
   "a scene key no command knows|md --scene unknown-key.json --duration 1 --out o.json"
   "a scene value of the wrong type|md --scene wrong-type.json --duration 1 --out o.json"
   "a fractional N in a scene|md --scene fractional.json --duration 1 --out o.json"
+  "a scene number beyond double range|md --scene overflow.json --duration 1 --out o.json"
   "inelastic collapse (N(1-e^2) = 35.5)|md --N 187 --e 0.9 --init homogeneous --duration 100 --quiet --out o.json"
   "a negative TC time|md --duration 1 --out o.json --tc -1"
   "a negative checkpoint interval|md --duration 1 --out o.json --checkpoint c.ckpt --checkpoint-every -1"

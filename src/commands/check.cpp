@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "common/command.h"
+#include "common/json_file.h"
 #include "common/params.h"
 #include "pipeline/checks.h"
 #include "pipeline/run_data.h"
@@ -18,7 +19,7 @@ int run_check_command(int argc, char** argv) {
        {"suffix", K::Text, "", "fidelity suffix of the data files (e.g. -quick)", {}, false, false},
        {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false}},
       argc, argv);
-  nlohmann::json plan = pipeline::read_json(p.text("plan"));
+  nlohmann::json plan = read_json_file(p.text("plan"), "plan");
   if (p.has("figure") && plan.contains("checks")) {
     nlohmann::json kept = nlohmann::json::array();
     for (const auto& c : plan["checks"])

@@ -1,11 +1,13 @@
 // knudsen extract: values out of a knudsen JSON for make and gnuplot, which cannot read JSON:
 // one value (--key /meta/C, printed) or columns of arrays (--columns /trace/t,/trace/x_cm --out F);
-// with --rows /shooting the columns are fields of the objects of that array (--columns rtol,cpu_seconds).
+// with --rows /shooting the columns are fields of the objects of that array (--columns
+// rtol,cpu_seconds).
 #include <cstdio>
 #include <sstream>
 
 #include "common/command.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
 #include "pipeline/run_data.h"
@@ -32,8 +34,13 @@ int run_extract_command(int argc, char** argv) {
                       {},
                       true,
                       false},
-                     {"rows", K::Text, nullptr,
-                      "JSON pointer of an array of objects; --columns then names their fields", {}, true, false},
+                     {"rows",
+                      K::Text,
+                      nullptr,
+                      "JSON pointer of an array of objects; --columns then names their fields",
+                      {},
+                      true,
+                      false},
                      {"out",
                       K::Text,
                       nullptr,
@@ -43,7 +50,7 @@ int run_extract_command(int argc, char** argv) {
                       false}},
                     argc, argv);
   const std::string in = p.text("in");
-  const nlohmann::json j = pipeline::read_json(in);
+  const nlohmann::json j = read_json_file(in, "input");
   require(p.has("key") != p.has("columns"), "key/columns", "exactly one of --key and --columns",
           "both or neither");
   if (p.has("key")) {
@@ -55,7 +62,8 @@ int run_extract_command(int argc, char** argv) {
   std::vector<std::string> names;
   std::vector<nlohmann::json> cols;
   std::stringstream list(p.text("columns"));
-  const nlohmann::json rows = p.has("rows") ? pipeline::value_at(j, p.text("rows"), in) : nlohmann::json();
+  const nlohmann::json rows =
+      p.has("rows") ? pipeline::value_at(j, p.text("rows"), in) : nlohmann::json();
   for (std::string key; std::getline(list, key, ',');) {
     if (p.has("rows")) {
       nlohmann::json c = nlohmann::json::array();

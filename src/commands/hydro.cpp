@@ -98,8 +98,10 @@ int run_hydro(int argc, char** argv) {
   pb.epsilon = models::epsilon_of(params.real("e"));
   nlohmann::json meta = provenance("hydro", params, argc, argv);
   if (md) {
-    const models::FitResult fit = models::fit_C(
-        pb, *md, params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform : models::FitWeights::Errors);
+    const models::FitResult fit =
+        models::fit_C(pb, *md,
+                      params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform
+                                                              : models::FitWeights::Errors);
     pb.C = fit.C;
     meta["fit"] = models::to_json(fit);
   } else {

@@ -27,24 +27,93 @@ const std::vector<ParamSpec>& md_specs() {
       {"transient", K::Real, 0.0, "simulated and discarded before averaging, in t0 = L sqrt(m/T0)"},
       {"duration", K::Real, nullptr, "averaging time, in t0"},
       {"seed", K::Integer, 1, "random seed (same seed and binary: same bits)"},
-      {"bin", K::Real, nullptr, "bin width of the profiles [default d, or L/1000 when d = 0]", {}, true},
-      {"trace-every", K::Real, nullptr, "interval of the x_CM trace, in t0 [default duration/4096]", {}, true},
+      {"bin",
+       K::Real,
+       nullptr,
+       "bin width of the profiles [default d, or L/1000 when d = 0]",
+       {},
+       true},
+      {"trace-every",
+       K::Real,
+       nullptr,
+       "interval of the x_CM trace, in t0 [default duration/4096]",
+       {},
+       true},
       {"out", K::Text, nullptr, "output JSON file", {}, false, false},
       {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
       {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},
-      {"duration-scale", K::Real, 1.0, "multiplies the duration (the pipeline's fidelity levels)", {}, false, false},
-      {"replicas", K::Integer, 1, "independent replicas, seeds derived from --seed, merged exactly"},
-      {"first-replica", K::Integer, 0, "index of the first replica (for shards merged later)", {}, false, false},
-      {"threads", K::Integer, 1, "threads running the replicas (the result does not depend on it)", {}, false, false},
-      {"target-error", K::Real, nullptr, "run until the observable's standard error is at most this (duration doubles each round)", {}, true},
-      {"observable", K::Choice, "dilute-n", "what --target-error aims at", {"dilute-n", "plateau-T", "profile-n"}},
-      {"max-duration", K::Real, nullptr, "with --target-error: the longest averaging time, in t0", {}, true},
-      {"snapshot-every", K::Real, nullptr, "sample snapshots at this interval (t0) instead of exact time averages (the paper's protocol, for comparison)", {}, true},
+      {"duration-scale",
+       K::Real,
+       1.0,
+       "multiplies the duration (the pipeline's fidelity levels)",
+       {},
+       false,
+       false},
+      {"replicas", K::Integer, 1,
+       "independent replicas, seeds derived from --seed, merged exactly"},
+      {"first-replica",
+       K::Integer,
+       0,
+       "index of the first replica (for shards merged later)",
+       {},
+       false,
+       false},
+      {"threads",
+       K::Integer,
+       1,
+       "threads running the replicas (the result does not depend on it)",
+       {},
+       false,
+       false},
+      {"target-error",
+       K::Real,
+       nullptr,
+       "run until the observable's standard error is at most this (duration doubles each round)",
+       {},
+       true},
+      {"observable",
+       K::Choice,
+       "dilute-n",
+       "what --target-error aims at",
+       {"dilute-n", "plateau-T", "profile-n"}},
+      {"max-duration",
+       K::Real,
+       nullptr,
+       "with --target-error: the longest averaging time, in t0",
+       {},
+       true},
+      {"snapshot-every",
+       K::Real,
+       nullptr,
+       "sample snapshots at this interval (t0) instead of exact time averages (the paper's "
+       "protocol, for comparison)",
+       {},
+       true},
       // Reliability (issue 6): the TC model against inelastic collapse, checkpoints.
-      {"tc", K::Real, 0.0, "TC model (Luding & McNamara): a collision within this time (t0) of either rod's previous one is elastic; 0: off"},
-      {"checkpoint", K::Text, nullptr, "write the run's whole state to this file now and then (atomically)", {}, true, false},
-      {"checkpoint-every", K::Real, 60.0, "with --checkpoint: seconds of wall time between checkpoints (0: every slice)", {}, false, false},
-      {"resume", K::Text, nullptr, "continue the run from this checkpoint (same binary, same parameters)", {}, true, false},
+      {"tc", K::Real, 0.0,
+       "TC model (Luding & McNamara): a collision within this time (t0) of either rod's previous "
+       "one is elastic; 0: off"},
+      {"checkpoint",
+       K::Text,
+       nullptr,
+       "write the run's whole state to this file now and then (atomically)",
+       {},
+       true,
+       false},
+      {"checkpoint-every",
+       K::Real,
+       60.0,
+       "with --checkpoint: seconds of wall time between checkpoints (0: every slice)",
+       {},
+       false,
+       false},
+      {"resume",
+       K::Text,
+       nullptr,
+       "continue the run from this checkpoint (same binary, same parameters)",
+       {},
+       true,
+       false},
   });
   return specs;
 }
@@ -69,16 +138,19 @@ int run_md_command(int argc, char** argv) {
   const double duration = p.real("duration") * scale, transient = p.real("transient");
   const double bin = p.real("bin"), trace = p.real("trace-every");
   require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", to_text(duration));
-  require(std::isfinite(transient) && transient >= 0, "transient", ">= 0 (in t0)", to_text(transient));
+  require(std::isfinite(transient) && transient >= 0, "transient", ">= 0 (in t0)",
+          to_text(transient));
   require(std::isfinite(bin) && bin > 0 && bin <= c.system.L, "bin", "in (0, L]", to_text(bin));
   require(c.system.L / bin <= 1e6, "bin", "at least L/1e6 (at most a million bins)", to_text(bin));
   require(std::isfinite(trace) && trace > 0, "trace-every", "> 0 (in t0)", to_text(trace));
-  require(duration / trace <= 1e7, "trace-every", "at least duration/1e7 (at most 1e7 samples)", to_text(trace));
-  require(p.integer("seed") >= 0, "seed", "a non-negative integer", std::to_string(p.integer("seed")));
+  require(duration / trace <= 1e7, "trace-every", "at least duration/1e7 (at most 1e7 samples)",
+          to_text(trace));
+  require(p.integer("seed") >= 0, "seed", "a non-negative integer",
+          std::to_string(p.integer("seed")));
   require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
           std::to_string(p.integer("replicas")));
-  require(p.integer("first-replica") >= 0 && p.integer("first-replica") <= 1000000000, "first-replica",
-          "in [0, 1e9]", std::to_string(p.integer("first-replica")));
+  require(p.integer("first-replica") >= 0 && p.integer("first-replica") <= 1000000000,
+          "first-replica", "in [0, 1e9]", std::to_string(p.integer("first-replica")));
   require(p.integer("threads") >= 1 && p.integer("threads") <= 256, "threads", "in [1, 256]",
           std::to_string(p.integer("threads")));
   if (p.has("target-error")) {
@@ -87,7 +159,8 @@ int run_md_command(int argc, char** argv) {
     require(p.has("max-duration"), "max-duration",
             "given with --target-error (the longest averaging time, in t0)", "unset");
     const double longest = p.real("max-duration");
-    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)", to_text(longest));
+    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)",
+            to_text(longest));
     e.target_error = te;
     e.max_duration = longest * t0;
   } else if (p.has("max-duration")) {
@@ -124,7 +197,8 @@ int run_md_command(int argc, char** argv) {
   {
     // The parameters the trajectory depends on: not the files, the progress or the threads.
     nlohmann::json key = p.to_json();
-    for (const char* k : {"out", "csv", "quiet", "threads", "checkpoint", "checkpoint-every", "resume", "scene"})
+    for (const char* k :
+         {"out", "csv", "quiet", "threads", "checkpoint", "checkpoint-every", "resume", "scene"})
       key.erase(k);
     e.checkpoint.params = key.dump();
   }
@@ -138,8 +212,8 @@ int run_md_command(int argc, char** argv) {
   auto progress = [&](double f, double collisions, double wall) {
     if (quiet || wall < last + 2.0) return;
     last = wall;
-    std::fprintf(stderr, "md: %5.1f%% of %s, %.3g collisions, %.3g collisions/s, ETA %.0f s\n", 100 * f,
-                 e.target_error > 0 ? "max-duration" : "the run", collisions,
+    std::fprintf(stderr, "md: %5.1f%% of %s, %.3g collisions, %.3g collisions/s, ETA %.0f s\n",
+                 100 * f, e.target_error > 0 ? "max-duration" : "the run", collisions,
                  collisions / std::max(wall, 1e-9), f > 0 ? wall * (1 - f) / f : 0.0);
   };
   const auto w0 = std::chrono::steady_clock::now();
@@ -157,14 +231,17 @@ int run_md_command(int argc, char** argv) {
   m["averaged_time_per_replica_t0"] = res.averaged_time / t0;
   m["stop"] = {{"reason", res.stop_reason}, {"rounds", res.rounds}};
   if (e.target_error > 0)
-    m["stop"]["target"] = {{"observable", e.observable}, {"target_error", e.target_error},
-                           {"value", res.target.value}, {"error", res.target.error},
+    m["stop"]["target"] = {{"observable", e.observable},
+                           {"target_error", e.target_error},
+                           {"value", res.target.value},
+                           {"error", res.target.error},
                            {"converged", res.target.converged}};
   if (p.has("csv")) write_file_atomically(p.text("csv"), runs::profile_csv(j));
   write_file_atomically(out, dump_json(j));
   if (!quiet)
-    std::fprintf(stderr, "md: %s; %.4g collisions in %.2f s (%.3g /s); wrote %s\n", res.stop_reason.c_str(),
-                 m["collisions"].get<double>(), wall, m["collisions_per_second"].get<double>(), out.c_str());
+    std::fprintf(stderr, "md: %s; %.4g collisions in %.2f s (%.3g /s); wrote %s\n",
+                 res.stop_reason.c_str(), m["collisions"].get<double>(), wall,
+                 m["collisions_per_second"].get<double>(), out.c_str());
   return 0;
 }
 

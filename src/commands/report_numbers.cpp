@@ -1,11 +1,13 @@
 // knudsen report-numbers: every number of paper/report.tex as LaTeX macros, from the data.
+#include "pipeline/report_numbers.h"
+
 #include <sstream>
 
 #include "common/command.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "pipeline/report_numbers.h"
 #include "pipeline/run_data.h"
 
 namespace knudsen {
@@ -20,17 +22,41 @@ std::vector<std::string> words(const std::string& s) {
 
 int run_report_numbers(int argc, char** argv) {
   using K = ParamKind;
-  const Params p = Params::parse(
-      "report-numbers",
-      {{"plan", K::Text, "paper/checks.json", "the check plan (names the data files)", {}, false, false},
-       {"data", K::Text, "data", "directory of the data files", {}, false, false},
-       {"suffix", K::Text, "", "fidelity suffix of the data files", {}, false, false},
-       {"fidelity", K::Choice, "default", "the fidelity named in the report", {"quick", "default", "paper"}, false, false},
-       {"width-scenes", K::Text, "", "MD scenes of the transition-width measurement (space separated)", {}, false, false},
-       {"replicas", K::Text, "", "replica numbers K of the files STEM-rK (space separated)", {}, false, false},
-       {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
-       {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
-      argc, argv);
+  const Params p =
+      Params::parse("report-numbers",
+                    {{"plan",
+                      K::Text,
+                      "paper/checks.json",
+                      "the check plan (names the data files)",
+                      {},
+                      false,
+                      false},
+                     {"data", K::Text, "data", "directory of the data files", {}, false, false},
+                     {"suffix", K::Text, "", "fidelity suffix of the data files", {}, false, false},
+                     {"fidelity",
+                      K::Choice,
+                      "default",
+                      "the fidelity named in the report",
+                      {"quick", "default", "paper"},
+                      false,
+                      false},
+                     {"width-scenes",
+                      K::Text,
+                      "",
+                      "MD scenes of the transition-width measurement (space separated)",
+                      {},
+                      false,
+                      false},
+                     {"replicas",
+                      K::Text,
+                      "",
+                      "replica numbers K of the files STEM-rK (space separated)",
+                      {},
+                      false,
+                      false},
+                     {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
+                     {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
+                    argc, argv);
   check_writable(p.text("out"), "--out");
   std::vector<int> reps;
   for (const auto& w : words(p.text("replicas"))) {
@@ -40,7 +66,8 @@ int run_report_numbers(int argc, char** argv) {
       throw UsageError("parameter replicas must be integers (got '" + w + "')");
     }
   }
-  auto r = pipeline::collect_report_numbers(pipeline::read_json(p.text("plan")), {p.text("data"), p.text("suffix")},
+  auto r = pipeline::collect_report_numbers(read_json_file(p.text("plan"), "plan"),
+                                            {p.text("data"), p.text("suffix")},
                                             words(p.text("width-scenes")), reps);
   r.numbers.set("build", "fidelity", p.text("fidelity"));
   r.numbers.set("build", "suffix", p.text("suffix"));
@@ -50,8 +77,8 @@ int run_report_numbers(int argc, char** argv) {
   return 0;
 }
 
-const CommandRegistration reg{"report-numbers", "the report's numbers as LaTeX macros, from the data",
-                              &run_report_numbers};
+const CommandRegistration reg{
+    "report-numbers", "the report's numbers as LaTeX macros, from the data", &run_report_numbers};
 
 }  // namespace
 }  // namespace knudsen

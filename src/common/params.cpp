@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace knudsen {
 
@@ -24,11 +25,16 @@ namespace {
 
 const char* kind_name(ParamKind k) {
   switch (k) {
-    case ParamKind::Integer: return "an integer";
-    case ParamKind::Real: return "a number";
-    case ParamKind::Text: return "a string";
-    case ParamKind::Choice: return "one of";
-    case ParamKind::Switch: return "true or false";
+    case ParamKind::Integer:
+      return "an integer";
+    case ParamKind::Real:
+      return "a number";
+    case ParamKind::Text:
+      return "a string";
+    case ParamKind::Choice:
+      return "one of";
+    case ParamKind::Switch:
+      return "true or false";
   }
   return "";
 }
@@ -44,7 +50,11 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 bool valid_utf8(const std::string& s) {
   for (std::size_t i = 0; i < s.size();) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
-    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    const int extra = c < 0x80           ? 0
+                      : (c >> 5) == 0x6  ? 1
+                      : (c >> 4) == 0xE  ? 2
+                      : (c >> 3) == 0x1E ? 3
+                                         : -1;
     if (extra < 0 || s.size() - i <= static_cast<std::size_t>(extra)) return false;
     std::uint32_t cp = extra == 0 ? c : c & (0x3F >> extra);
     for (int k = 1; k <= extra; ++k) {
@@ -131,16 +141,19 @@ std::string Params::usage(const std::string& command, const std::vector<ParamSpe
       continue;
     }
     os << "  --" << s.name;
-    if (s.kind != ParamKind::Switch) os << " " << (s.kind == ParamKind::Choice ? join(s.choices, "|") : "V");
+    if (s.kind != ParamKind::Switch)
+      os << " " << (s.kind == ParamKind::Choice ? join(s.choices, "|") : "V");
     os << "\n      " << s.help;
-    if (!s.default_value.is_null()) os << " [default " << s.default_value.dump() << "]";
-    else if (!s.optional) os << " [required]";
+    if (!s.default_value.is_null())
+      os << " [default " << s.default_value.dump() << "]";
+    else if (!s.optional)
+      os << " [required]";
     if (!s.scene_key) os << " (flag only)";
     os << "\n";
   }
   if (!foreign.empty())
-    os << "scene keys of the other commands, allowed in a scene file and not used here: " << join(foreign, ", ")
-       << "\n";
+    os << "scene keys of the other commands, allowed in a scene file and not used here: "
+       << join(foreign, ", ") << "\n";
   return os.str();
 }
 
@@ -154,16 +167,19 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
       if (s.name == name) return &s;
     return nullptr;
   };
-  auto names = [&] {
+  // What may be given as a flag (the command's own parameters) or as a scene key (own and
+  // foreign scene keys).
+  auto names = [&](bool scene) {
     std::vector<std::string> n;
     for (const auto& s : p.specs_)
-      if (!s.foreign) n.push_back(s.name);
+      if (scene ? s.scene_key : !s.foreign) n.push_back(s.name);
     return join(n, ", ");
   };
 
   for (int i = 0; i < argc; ++i)
     if (!valid_utf8(argv[i]))
-      throw UsageError("argument " + std::to_string(i) + " is not valid UTF-8 (outputs record the arguments as JSON text)");
+      throw UsageError("argument " + std::to_string(i) +
+                       " is not valid UTF-8 (outputs record the arguments as JSON text)");
 
   // Pass 1: the flags, in order; --scene is remembered and read afterwards.
   nlohmann::json flags = nlohmann::json::object();
@@ -189,16 +205,19 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
       continue;
     }
     const ParamSpec* s = find(name);
-    if (!s) throw UsageError("unknown flag --" + name + " for knudsen " + command + " (known: scene, " + names() + ")");
+    if (!s)
+      throw UsageError("unknown flag --" + name + " for knudsen " + command + " (known: scene, " +
+                       names(false) + ")");
     if (s->foreign)
-      throw UsageError("flag --" + name + " is not a parameter of knudsen " + command + " (" + s->help +
-                       "; in a scene file it is allowed)");
+      throw UsageError("flag --" + name + " is not a parameter of knudsen " + command + " (" +
+                       s->help + "; in a scene file it is allowed)");
     if (s->kind == ParamKind::Switch && !inline_value) {
       flags[name] = true;
       continue;
     }
     if (!inline_value) {
-      if (i + 1 >= argc) throw UsageError("flag --" + name + " needs a value (" + allowed_text(*s) + ")");
+      if (i + 1 >= argc)
+        throw UsageError("flag --" + name + " needs a value (" + allowed_text(*s) + ")");
       val = argv[++i];
     }
     if (flags.contains(name)) throw UsageError("flag --" + name + " given twice");
@@ -207,21 +226,15 @@ Params Params::parse(const std::string& command, const std::vector<ParamSpec>& s
 
   // Pass 2: the scene file, then the flags on top of it, then the defaults.
   if (!p.scene_.empty()) {
-    std::ifstream in(p.scene_);
-    if (!in) throw UsageError("scene file " + p.scene_ + " cannot be read (missing or unreadable)");
-    nlohmann::json scene;
-    try {
-      scene = nlohmann::json::parse(in, nullptr, true, true);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw UsageError("scene file " + p.scene_ + " is not valid JSON: " + e.what());
-    }
-    if (!scene.is_object()) throw UsageError("scene file " + p.scene_ + " must hold a JSON object {\"key\": value, ...}");
+    const nlohmann::json scene = read_json_file(p.scene_, "scene file", true);
+    if (!scene.is_object())
+      throw UsageError("scene file " + p.scene_ + " must hold a JSON object {\"key\": value, ...}");
     for (auto it = scene.begin(); it != scene.end(); ++it) {
       if (!it.key().empty() && it.key()[0] == '_') continue;  // "_comment" and the like
       const ParamSpec* s = find(it.key());
       if (!s || !s->scene_key)
-        throw UsageError("scene file " + p.scene_ + ": unknown key \"" + it.key() + "\" for knudsen " +
-                         command + " (known: " + names() + ")");
+        throw UsageError("scene file " + p.scene_ + ": unknown key \"" + it.key() +
+                         "\" for knudsen " + command + " (known: " + names(true) + ")");
       p.values_[it.key()] = convert(*s, it.value(), "scene file " + p.scene_);
       p.origins_[it.key()] = "scene " + p.scene_;
     }
@@ -254,7 +267,8 @@ const ParamSpec& Params::spec(const std::string& name) const {
 
 const nlohmann::json& Params::value(const std::string& name) const {
   spec(name);
-  if (!values_.contains(name)) throw std::logic_error("parameter " + name + " is unset; check has() first");
+  if (!values_.contains(name))
+    throw std::logic_error("parameter " + name + " is unset; check has() first");
   return values_.at(name);
 }
 
@@ -262,10 +276,18 @@ bool Params::has(const std::string& name) const {
   spec(name);
   return values_.contains(name);
 }
-long long Params::integer(const std::string& name) const { return value(name).get<long long>(); }
-double Params::real(const std::string& name) const { return value(name).get<double>(); }
-std::string Params::text(const std::string& name) const { return value(name).get<std::string>(); }
-bool Params::on(const std::string& name) const { return value(name).get<bool>(); }
+long long Params::integer(const std::string& name) const {
+  return value(name).get<long long>();
+}
+double Params::real(const std::string& name) const {
+  return value(name).get<double>();
+}
+std::string Params::text(const std::string& name) const {
+  return value(name).get<std::string>();
+}
+bool Params::on(const std::string& name) const {
+  return value(name).get<bool>();
+}
 
 void Params::derive(const std::string& name, const nlohmann::json& value) {
   spec(name);

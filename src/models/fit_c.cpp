@@ -8,19 +8,19 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/error.h"
+#include "common/json_file.h"
 #include "common/output.h"
 #include "models/exact_solution.h"
 
 namespace knudsen::models {
 
 MdProfile read_md_profile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + " cannot be read");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error&) {
-    throw std::invalid_argument(path + " is not valid JSON");
+    j = read_json_file(path, "md result");
+  } catch (const UsageError& e) {
+    throw std::invalid_argument(e.what());
   }
   if (!j.is_object() || !j.contains("profile") || !j["profile"].is_object())
     throw std::invalid_argument(path + " has no \"profile\" object");
@@ -91,7 +91,8 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weight
   std::vector<size_t> used;
   std::vector<double> sigma(md.x.size(), 1.0);
   for (size_t i = 0; i < md.x.size(); ++i) {
-    if ((uniform || md.n_err[i] > 0) && std::isfinite(md.n[i]) && edges[i + 1] > edges[i]) used.push_back(i);
+    if ((uniform || md.n_err[i] > 0) && std::isfinite(md.n[i]) && edges[i + 1] > edges[i])
+      used.push_back(i);
     if (!uniform) sigma[i] = md.n_err[i];
   }
   fit.bins_skipped = static_cast<long long>(md.x.size() - used.size());

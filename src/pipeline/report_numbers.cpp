@@ -1,11 +1,12 @@
 #include "pipeline/report_numbers.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 
+#include "common/json_file.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
 
@@ -63,7 +64,8 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdData& m) {
 
 // The cost of one MD run, its error and the cost of the paper's length here.
 struct MdCost {
-  double averaged_t0 = NAN, per_replica_t0 = NAN, collisions = NAN, cpu = NAN, per_t0 = NAN, per_cpu_second = NAN;
+  double averaged_t0 = NAN, per_replica_t0 = NAN, collisions = NAN, cpu = NAN, per_t0 = NAN,
+         per_cpu_second = NAN;
   double paper_cpu = NAN;  // CPU seconds for kPaperT0 of averaging at this run's rates
 };
 constexpr double kPaperT0 = 5e7;
@@ -78,7 +80,8 @@ MdCost md_cost(const MdData& m) {
   if (!std::isfinite(c.per_cpu_second)) c.per_cpu_second = c.collisions / c.cpu;
   // Collisions per t0 over everything simulated (every replica's transient included, as in the
   // CPU time).
-  const double replicas = m.meta.contains("replica_count") ? m.meta.at("replica_count").get<double>() : 1.0;
+  const double replicas =
+      m.meta.contains("replica_count") ? m.meta.at("replica_count").get<double>() : 1.0;
   double transient = 0;
   if (m.meta.contains("params") && m.meta.at("params").contains("transient"))
     transient = m.meta.at("params").at("transient").get<double>();
@@ -92,7 +95,8 @@ std::string plateau_text(const nlohmann::json& meta, const char* q) {
   if (!e || !e->contains("plateau_reached") || !e->contains("bins_visited")) return "--";
   const auto& pr = e->at("plateau_reached");
   if (!pr.contains(q)) return "--";
-  return std::to_string(pr.at(q).get<long long>()) + "/" + std::to_string(e->at("bins_visited").get<long long>());
+  return std::to_string(pr.at(q).get<long long>()) + "/" +
+         std::to_string(e->at("bins_visited").get<long long>());
 }
 
 // One row of the cost table: scene & N & e & averaged t0 & collisions & CPU s & rel. err. n &
@@ -103,19 +107,21 @@ std::string cost_row(const std::string& stem, const MdData& m) {
   const Estimate n = window_mean(m.x, m.n, m.n_err, w);
   const Estimate T = window_mean(m.x, m.T, m.T_err, w);
   auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
-  return "\\texttt{" + latex_text(stem) + "} & " + std::to_string(m.sys.N) + " & $" + latex_number(m.sys.e, 6) + "$ & " +
-         num(c.averaged_t0) + " & " + num(c.collisions) + " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " +
-         num(T.err / T.value) + " & " + plateau_text(m.meta, "n") + " & " + plateau_text(m.meta, "T") + " & " +
+  return "\\texttt{" + latex_text(stem) + "} & " + std::to_string(m.sys.N) + " & $" +
+         latex_number(m.sys.e, 6) + "$ & " + num(c.averaged_t0) + " & " + num(c.collisions) +
+         " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " + num(T.err / T.value) + " & " +
+         plateau_text(m.meta, "n") + " & " + plateau_text(m.meta, "T") + " & " +
          num(c.paper_cpu / 3600) + "\\\\\n";
 }
 
-// One row of the dilute-density table: scene & measured & 1/(L/d-(N-1)) & sigmas & 1/(L/d-N) & sigmas.
+// One row of the dilute-density table: scene & measured & 1/(L/d-(N-1)) & sigmas & 1/(L/d-N) &
+// sigmas.
 std::string dilute_row(const std::string& stem, const MdData& m) {
   const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
   const double K = commuter_density(m.sys), Cc = commuter_centre_density(m.sys);
-  return "\\texttt{" + latex_text(stem) + "} & $" + latex_pm(n.value, n.err) + "$ & $" + latex_number(K, 5) + "$ & $" +
-         latex_number((n.value - K) / n.err, 2) + "$ & $" + latex_number(Cc, 5) + "$ & $" +
-         latex_number((n.value - Cc) / n.err, 2) + "$\\\\\n";
+  return "\\texttt{" + latex_text(stem) + "} & $" + latex_pm(n.value, n.err) + "$ & $" +
+         latex_number(K, 5) + "$ & $" + latex_number((n.value - K) / n.err, 2) + "$ & $" +
+         latex_number(Cc, 5) + "$ & $" + latex_number((n.value - Cc) / n.err, 2) + "$\\\\\n";
 }
 
 void model_numbers(LatexNumbers& out, const std::string& stem, const ModelData& m) {
@@ -149,7 +155,8 @@ void model_numbers(LatexNumbers& out, const std::string& stem, const ModelData& 
     out.number(stem, "chired", meta_number(f, "chi2_reduced"), 2);
     // The error of C from the scatter of the residuals themselves (C_err sqrt(χ²_red), whatever
     // the weights; for the uniform fit the weights σ = 1 carry no information about the scatter).
-    out.number(stem, "Cerrres", meta_number(f, "C_err") * std::sqrt(meta_number(f, "chi2_reduced")), 2);
+    out.number(stem, "Cerrres", meta_number(f, "C_err") * std::sqrt(meta_number(f, "chi2_reduced")),
+               2);
     out.set(stem, "fitweights", f.value("weights", std::string("?")));
   }
 }
@@ -182,7 +189,8 @@ void hydro_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   out.number(st, "cputight", meta_number(tight, "cpu_seconds"), 2);
   out.number(st, "fevloose", meta_number(loose, "function_evaluations"), 2);
   out.number(st, "fevtight", meta_number(tight, "function_evaluations"), 2);
-  out.number(st, "ratiotight", meta_number(tight, "cpu_seconds") / meta_number(j.at("exact"), "cpu_seconds"), 2);
+  out.number(st, "ratiotight",
+             meta_number(tight, "cpu_seconds") / meta_number(j.at("exact"), "cpu_seconds"), 2);
 }
 
 // Least-squares slope of log(error) against log(CPU seconds).
@@ -238,7 +246,8 @@ void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   if (ser[0].dur.size() == ser[1].dur.size() && !ser[0].dur.empty()) {
     const std::size_t b = ser[0].dur.size() - 1;
     for (int q = 0; q < 4; ++q) {
-      out.number(st, std::string("ratio") + qk[q] + "first", ser[1].err[q][0] / ser[0].err[q][0], 2);
+      out.number(st, std::string("ratio") + qk[q] + "first", ser[1].err[q][0] / ser[0].err[q][0],
+                 2);
       out.number(st, std::string("ratio") + qk[q] + "last", ser[1].err[q][b] / ser[0].err[q][b], 2);
     }
     out.number(st, "cpuratiolast", ser[1].cpu[b] / ser[0].cpu[b], 2);
@@ -253,7 +262,8 @@ void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
         if (i == 0) {
           cpu = sn.cpu[0];
         } else {
-          const double f = std::log(sn.err[q][i - 1] / target) / std::log(sn.err[q][i - 1] / sn.err[q][i]);
+          const double f =
+              std::log(sn.err[q][i - 1] / target) / std::log(sn.err[q][i - 1] / sn.err[q][i]);
           cpu = std::exp(std::log(sn.cpu[i - 1]) + f * std::log(sn.cpu[i] / sn.cpu[i - 1]));
         }
         break;
@@ -277,7 +287,8 @@ std::vector<std::string> stems_of(const nlohmann::json& plan, const char* field)
 }  // namespace
 
 ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where,
-                                     const std::vector<std::string>& width_scenes, const std::vector<int>& replicas) {
+                                     const std::vector<std::string>& width_scenes,
+                                     const std::vector<int>& replicas) {
   ReportNumbers r;
   double md_wall = 0, md_cpu = 0, scene_cpu = 0, paper_cpu = 0;
   std::string cost_table, dilute_table;
@@ -286,7 +297,8 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   // The x_CM trace scenes (read by the x-cm-bound checks) average a fixed window at every fidelity.
   std::set<std::string> trace_stems;
   for (const auto& c : plan.at("checks"))
-    if (c.value("kind", "") == "x-cm-bound" && c.contains("md")) trace_stems.insert(c.at("md").get<std::string>());
+    if (c.value("kind", "") == "x-cm-bound" && c.contains("md"))
+      trace_stems.insert(c.at("md").get<std::string>());
   for (const auto& stem : stems_of(plan, "md")) {
     const MdData m = load_md(where.path(stem));
     md_numbers(r.numbers, stem, m);
@@ -316,13 +328,15 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   std::vector<std::string> models = stems_of(plan, "model");
   for (const char* f : {"other", "models"})
     for (const auto& s : stems_of(plan, f)) models.push_back(s);
-  for (const auto& s : plan.value("report_models", nlohmann::json::array())) models.push_back(s.get<std::string>());
+  for (const auto& s : plan.value("report_models", nlohmann::json::array()))
+    models.push_back(s.get<std::string>());
   for (const auto& stem : models) {
     const ModelData mo = load_model(where.path(stem));
     model_numbers(r.numbers, stem, mo);
     // The model's ñ(0) against the MD dilute density of the scene it was fitted to or run for.
     const auto dash = stem.find("-hydro");
-    const std::string scene = dash == std::string::npos ? stem.substr(0, stem.find("-ideal")) : stem.substr(0, dash);
+    const std::string scene =
+        dash == std::string::npos ? stem.substr(0, stem.find("-ideal")) : stem.substr(0, dash);
     const auto it = dilute_n.find(scene);
     const double n0 = meta_number(mo.meta, "n0");
     if (it != dilute_n.end() && std::isfinite(n0)) {
@@ -344,7 +358,8 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
     }
     const Estimate S = replica_mean(spreads);
     const ModelData h = load_model(where.path(scene + "-hydro"));
-    r.widths.push_back({first.sys.e, S.value, S.err, model_spread(h), static_cast<int>(spreads.size())});
+    r.widths.push_back(
+        {first.sys.e, S.value, S.err, model_spread(h), static_cast<int>(spreads.size())});
     r.numbers.pm(scene, "width", S.value, S.err);
     r.numbers.set(scene, "widthreps", std::to_string(spreads.size()));
     r.numbers.number(scene, "widthhydro", model_spread(h), 3);
@@ -355,8 +370,12 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   // The benchmarks the report discusses: "benchmarks": {"hydro": STEM, "md": STEM}.
   if (plan.contains("benchmarks")) {
     const auto& b = plan.at("benchmarks");
-    if (b.contains("hydro")) hydro_bench_numbers(r.numbers, read_json(where.path(b.at("hydro").get<std::string>())));
-    if (b.contains("md")) md_bench_numbers(r.numbers, read_json(where.path(b.at("md").get<std::string>())));
+    if (b.contains("hydro"))
+      hydro_bench_numbers(r.numbers, read_json_file(where.path(b.at("hydro").get<std::string>()),
+                                                    "benchmark result"));
+    if (b.contains("md"))
+      md_bench_numbers(
+          r.numbers, read_json_file(where.path(b.at("md").get<std::string>()), "benchmark result"));
   }
 
   const auto checks = run_plan(plan, where);
@@ -364,8 +383,10 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   std::string table;
   for (const auto& c : checks) {
     passed += c.passed;
-    table += latex_text(c.figure) + " & " + latex_text(c.quantity) + " & $" + latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) +
-             "$ & $" + latex_number(c.tolerance, 2) + "$ & " + (c.passed ? "pass" : "\\textbf{FAIL}") + "\\\\\n";
+    table += latex_text(c.figure) + " & " + latex_text(c.quantity) + " & $" +
+             latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
+             latex_number(c.tolerance, 2) + "$ & " + (c.passed ? "pass" : "\\textbf{FAIL}") +
+             "\\\\\n";
   }
   r.numbers.set("checks", "passed", std::to_string(passed));
   r.numbers.set("checks", "failed", std::to_string(checks.size() - passed));
@@ -374,10 +395,12 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
 }
 
 std::string width_table(const std::vector<WidthRow>& rows) {
-  std::string t = "# e S_md S_md_err S_hydro replicas (S: rods left of the close-packed boundary)\n";
+  std::string t =
+      "# e S_md S_md_err S_hydro replicas (S: rods left of the close-packed boundary)\n";
   char b[160];
   for (const auto& w : rows) {
-    std::snprintf(b, sizeof b, "%.8g %.8g %.8g %.8g %d\n", w.e, w.md, w.md_err, w.hydro, w.replicas);
+    std::snprintf(b, sizeof b, "%.8g %.8g %.8g %.8g %d\n", w.e, w.md, w.md_err, w.hydro,
+                  w.replicas);
     t += b;
   }
   return t;

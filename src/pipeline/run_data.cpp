@@ -4,13 +4,15 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/json_file.h"
 #include "common/output.h"
 #include "runs/md_output.h"
 
 namespace knudsen::pipeline {
 namespace {
 
-std::vector<double> column(const nlohmann::json& j, const char* name, const std::string& path, bool required = true) {
+std::vector<double> column(const nlohmann::json& j, const char* name, const std::string& path,
+                           bool required = true) {
   if (!j.contains(name)) {
     if (required) throw UsageError(path + ": no profile column \"" + name + "\"");
     return {};
@@ -26,17 +28,8 @@ System system_of(const nlohmann::json& meta, const std::string& path) {
 
 }  // namespace
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read " + path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(path + ": not JSON (" + e.what() + ")");
-  }
-}
-
-nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer, const std::string& path) {
+nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
+                        const std::string& path) {
   try {
     return j.at(nlohmann::json::json_pointer(pointer));
   } catch (const nlohmann::json::exception&) {
@@ -45,7 +38,7 @@ nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer, con
 }
 
 MdData load_md(const std::string& path) {
-  const nlohmann::json j = read_json(path);
+  const nlohmann::json j = read_json_file(path, "data file");
   MdData m;
   m.path = path;
   m.meta = value_at(j, "/meta", path);
@@ -71,7 +64,7 @@ MdData load_md(const std::string& path) {
 }
 
 ModelData load_model(const std::string& path) {
-  const nlohmann::json j = read_json(path);
+  const nlohmann::json j = read_json_file(path, "data file");
   ModelData m;
   m.path = path;
   m.meta = value_at(j, "/meta", path);

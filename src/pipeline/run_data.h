@@ -20,7 +20,7 @@ struct System : engine::System {
 struct MdData {
   std::string path;
   System sys;
-  double bin = 0;  // in d
+  double bin = 0;                                       // in d
   std::vector<double> x, n, n_err, T, T_err, E, E_err;  // x in d, n in 1/d, T in T0
   std::vector<double> trace_t, trace_x_cm;              // t in t0, x_cm in units of length
   nlohmann::json meta;
@@ -38,7 +38,7 @@ MdData load_md(const std::string& path);
 ModelData load_model(const std::string& path);
 
 // The JSON value at a pointer such as "/meta/C"; UsageError naming the file if it is absent.
-nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer, const std::string& path);
-nlohmann::json read_json(const std::string& path);
+nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
+                        const std::string& path);
 
 }  // namespace knudsen::pipeline

@@ -58,7 +58,7 @@ nlohmann::json results(const std::string& path) {
 }  // namespace
 
 TEST_CASE("A run killed at random moments and resumed each time gives the uninterrupted run's bits",
-          "[cli][checkpoint]") {
+          "[cli][checkpoint][kill]") {
   const std::string tag = std::to_string(::getpid());
   const std::string ref = "resume_ref_" + tag + ".json", out = "resume_out_" + tag + ".json";
   const std::string ckpt = "resume_" + tag + ".ckpt";

@@ -39,9 +39,12 @@ const std::vector<ParamSpec>& md_like() {
 
 }  // namespace
 
-TEST_CASE("Flags win over the scene file, the scene over the defaults, and each value says where it came from",
-          "[common][params]") {
-  const std::string scene = test::write_temp(test::scratch("precedence.json"), R"({"N": 20, "e": 0.9})");
+TEST_CASE(
+    "Flags win over the scene file, the scene over the defaults, and each value says where it came "
+    "from",
+    "[common][params]") {
+  const std::string scene =
+      test::write_temp(test::scratch("precedence.json"), R"({"N": 20, "e": 0.9})");
   SECTION("a flag overrides the scene") {
     const Params p = parse_with(md_like(), {"--scene", scene, "--e", "0.99"});
     CHECK(p.real("e") == 0.99);
@@ -56,34 +59,44 @@ TEST_CASE("Flags win over the scene file, the scene over the defaults, and each 
     CHECK_FALSE(p.has("out"));
   }
   SECTION("a parameter without a default must be given") {
-    CHECK_THROWS_WITH(parse_with(md_like(), {"--N", "5"}), Catch::Contains("parameter e is required"));
+    CHECK_THROWS_WITH(parse_with(md_like(), {"--N", "5"}),
+                      Catch::Contains("parameter e is required"));
   }
   std::remove(scene.c_str());
 }
 
-TEST_CASE("A parameter no command reads is an error, in a scene file and as a flag", "[common][params]") {
+TEST_CASE("A parameter no command reads is an error, in a scene file and as a flag",
+          "[common][params]") {
   SECTION("a misspelled flag names itself and the known flags") {
-    CHECK_THROWS_WITH(parse_with(md_like(), {"--e", "0.9", "--NN", "5"}),
-                      Catch::Contains("unknown flag --NN") && Catch::Contains("known: scene, N, e, out"));
+    CHECK_THROWS_WITH(
+        parse_with(md_like(), {"--e", "0.9", "--NN", "5"}),
+        Catch::Contains("unknown flag --NN") && Catch::Contains("known: scene, N, e, out"));
   }
   SECTION("a misspelled scene key names itself") {
-    const std::string scene = test::write_temp(test::scratch("misspelled.json"), R"({"e": 0.9, "T_0": 1})");
-    CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}), Catch::Contains("unknown key \"T_0\""));
+    const std::string scene =
+        test::write_temp(test::scratch("misspelled.json"), R"({"e": 0.9, "T_0": 1})");
+    CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}),
+                      Catch::Contains("unknown key \"T_0\""));
     std::remove(scene.c_str());
   }
-  SECTION("another command's scene key is allowed in the scene, type-checked, but refused as a flag") {
-    const std::string scene = test::write_temp(test::scratch("shared.json"), R"({"e": 0.9, "C": 812})");
+  SECTION(
+      "another command's scene key is allowed in the scene, type-checked, but refused as a flag") {
+    const std::string scene =
+        test::write_temp(test::scratch("shared.json"), R"({"e": 0.9, "C": 812})");
     CHECK(parse_with(md_like(), {"--scene", scene}).real("e") == 0.9);
     CHECK_THROWS_WITH(parse_with(md_like(), {"--e", "0.9", "--C", "812"}),
                       Catch::Contains("flag --C is not a parameter of knudsen md"));
-    const std::string wrong = test::write_temp(test::scratch("shared-wrong.json"), R"({"e": 0.9, "C": "big"})");
+    const std::string wrong =
+        test::write_temp(test::scratch("shared-wrong.json"), R"({"e": 0.9, "C": "big"})");
     CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", wrong}), Catch::Contains("C"));
     std::remove(scene.c_str());
     std::remove(wrong.c_str());
   }
   SECTION("a flag-only parameter is refused in a scene file") {
-    const std::string scene = test::write_temp(test::scratch("flag-only.json"), R"({"e": 0.9, "out": "x.json"})");
-    CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}), Catch::Contains("unknown key \"out\""));
+    const std::string scene =
+        test::write_temp(test::scratch("flag-only.json"), R"({"e": 0.9, "out": "x.json"})");
+    CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}),
+                      Catch::Contains("unknown key \"out\""));
     std::remove(scene.c_str());
   }
 }
@@ -108,5 +121,17 @@ TEST_CASE("An argument that is not UTF-8 is refused when parsed, not when the ou
     CAPTURE(bad);
     CHECK_THROWS_WITH(parse({"--out", bad}), Catch::Contains("not valid UTF-8"));
   }
-  CHECK(parse({"--out", "r\xc3\xa9sultat-\xe2\x82\xac-\xf0\x9f\x98\x80.json"}).to_json().dump().size() > 0);
+  CHECK(parse({"--out", "r\xc3\xa9sultat-\xe2\x82\xac-\xf0\x9f\x98\x80.json"})
+            .to_json()
+            .dump()
+            .size() > 0);
+}
+
+TEST_CASE("A scene number too large for the JSON parser is refused as bad JSON, not as an internal error",
+          "[common][params]") {
+  // Found by the fuzzer: nlohmann's parser reports it as out_of_range, not parse_error.
+  const std::string scene = test::write_temp(test::scratch("overflow.json"), "{\"e\": 4955161E30049551}");
+  CHECK_THROWS_AS(parse_with(md_like(), {"--scene", scene}), UsageError);
+  CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}), Catch::Contains("is not valid JSON"));
+  std::remove(scene.c_str());
 }

@@ -1,0 +1,19 @@
+#include "common/json_file.h"
+
+#include <fstream>
+
+#include "common/error.h"
+
+namespace knudsen {
+
+nlohmann::json read_json_file(const std::string& path, const std::string& what, bool comments) {
+  std::ifstream in(path);
+  if (!in) throw UsageError(what + " " + path + " cannot be read (missing or unreadable)");
+  try {
+    return nlohmann::json::parse(in, nullptr, true, comments);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(what + " " + path + " is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace knudsen

@@ -1,0 +1,15 @@
+#pragma once
+// Reading a JSON file the user names (a scene, an md result, a check plan). Every failure, from a
+// missing file to a number the parser cannot hold (1E30049551 overflows nlohmann's parser with
+// out_of_range, not parse_error), becomes one UsageError naming the file.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace knudsen {
+
+// `what` names the file's role in the message ("scene file", "input"); `comments` allows /* */
+// and // comments (scene files).
+nlohmann::json read_json_file(const std::string& path, const std::string& what,
+                              bool comments = false);
+
+}  // namespace knudsen
