@@ -14,8 +14,8 @@ namespace {
 struct Case {
   int N;
   double e;
-  double seconds;         // how long to time it
-  double events = 0;      // or: exactly this many events (for whole-process A/B timing)
+  double seconds;     // how long to time it
+  double events = 0;  // or: exactly this many events (for whole-process A/B timing)
 };
 
 void run(const Case& c) {
@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   }
   const double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
   std::printf("engine speed, one core, every observable on (time each case: %.1f s)\n", seconds);
-  for (const Case& c : {Case{20, 0.99, seconds}, Case{187, 0.9999, seconds}, Case{567, 0.9999, seconds}})
+  for (const Case& c :
+       {Case{20, 0.99, seconds}, Case{187, 0.9999, seconds}, Case{567, 0.9999, seconds}})
     run(c);
 }

@@ -11,7 +11,9 @@
 
 int main(int argc, char** argv) {
   using namespace knudsen;
-  const std::string usage = std::string("usage: knudsen COMMAND [options]   (knudsen COMMAND --help)\ncommands:\n") + command_list();
+  const std::string usage =
+      std::string("usage: knudsen COMMAND [options]   (knudsen COMMAND --help)\ncommands:\n") +
+      command_list();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::fputs(usage.c_str(), argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
@@ -22,7 +24,8 @@ int main(int argc, char** argv) {
   }
   CommandFn fn = find_command(argv[1]);
   if (!fn) {
-    std::fprintf(stderr, "knudsen: error: unknown command '%s' (commands: see knudsen --help)\n", argv[1]);
+    std::fprintf(stderr, "knudsen: error: unknown command '%s' (commands: see knudsen --help)\n",
+                 argv[1]);
     return 2;
   }
   try {

@@ -19,7 +19,8 @@ struct CliRun {
 
 inline CliRun run_cli(const std::string& args) {
   const std::string errfile = std::to_string(::getpid()) + "_cli_stderr.txt";
-  const std::string cmd = std::string(KNUDSEN_BINARY) + " " + args + " 2>" + errfile + " >/dev/null";
+  const std::string cmd =
+      std::string(KNUDSEN_BINARY) + " " + args + " 2>" + errfile + " >/dev/null";
   const int rc = std::system(cmd.c_str());
   std::ifstream in(errfile);
   std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -27,10 +28,14 @@ inline CliRun run_cli(const std::string& args) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, err};
 }
 
-inline bool file_exists(const std::string& f) { return std::ifstream(f).good(); }
+inline bool file_exists(const std::string& f) {
+  return std::ifstream(f).good();
+}
 
 // A scratch file name of this process: ctest runs test cases as parallel processes in one folder.
-inline std::string scratch(const std::string& name) { return std::to_string(::getpid()) + "_" + name; }
+inline std::string scratch(const std::string& name) {
+  return std::to_string(::getpid()) + "_" + name;
+}
 
 inline nlohmann::json read_json(const std::string& f) {
   std::ifstream in(f);

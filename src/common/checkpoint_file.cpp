@@ -29,7 +29,8 @@ std::uint64_t fnv1a(std::string_view bytes) {
   return h;
 }
 
-void write_checkpoint(const std::string& path, const std::string& params, const std::string& payload) {
+void write_checkpoint(const std::string& path, const std::string& params,
+                      const std::string& payload) {
   StateWriter w;
   w.u64(kFormat);
   w.text(version());
@@ -54,12 +55,13 @@ std::string read_checkpoint(const std::string& path, const std::string& params) 
                        std::to_string(kFormat));
     const std::string written_by = r.text();
     if (written_by != version())
-      throw UsageError(where + "written by knudsen " + written_by + ", this is knudsen " + version() +
-                       "; a run can only be resumed by the binary that started it");
+      throw UsageError(where + "written by knudsen " + written_by + ", this is knudsen " +
+                       version() + "; a run can only be resumed by the binary that started it");
     const std::uint64_t hash = r.u64();
     if (hash != fnv1a(params))
-      throw UsageError(where + "written with other parameters (hash " + hex(hash) + ", these give " +
-                       hex(fnv1a(params)) + "); resume with exactly the parameters of the run that wrote it");
+      throw UsageError(where + "written with other parameters (hash " + hex(hash) +
+                       ", these give " + hex(fnv1a(params)) +
+                       "); resume with exactly the parameters of the run that wrote it");
     std::string payload = r.text();
     if (r.u64() != fnv1a(payload) || !r.at_end()) throw CorruptState("checksum mismatch");
     return payload;

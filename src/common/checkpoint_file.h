@@ -16,7 +16,8 @@ namespace knudsen {
 std::uint64_t fnv1a(std::string_view bytes);
 
 // `params` is the canonical text of the parameters the state depends on; only its hash is stored.
-void write_checkpoint(const std::string& path, const std::string& params, const std::string& payload);
+void write_checkpoint(const std::string& path, const std::string& params,
+                      const std::string& payload);
 // The payload, after checking the header against this binary and `params`.
 std::string read_checkpoint(const std::string& path, const std::string& params);
 

@@ -25,7 +25,8 @@ CommandFn find_command(const std::string& name) {
 
 std::string command_list() {
   std::string out;
-  for (const auto& [name, e] : registry()) out += "  " + name + std::string(8 - std::min<size_t>(7, name.size()), ' ') + e.summary + "\n";
+  for (const auto& [name, e] : registry())
+    out += "  " + name + std::string(8 - std::min<size_t>(7, name.size()), ' ') + e.summary + "\n";
   return out;
 }
 

@@ -4,10 +4,10 @@
 
 #include <cerrno>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "common/error.h"
@@ -15,12 +15,16 @@
 
 namespace knudsen {
 
-const char* version() { return KNUDSEN_VERSION; }
+const char* version() {
+  return KNUDSEN_VERSION;
+}
 
 void check_writable(const std::string& path, const std::string& flag) {
   const std::string probe = path + ".probe." + std::to_string(::getpid());
   std::FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) throw UsageError("flag " + flag + ": cannot create " + path + " (" + std::strerror(errno) + ")");
+  if (!f)
+    throw UsageError("flag " + flag + ": cannot create " + path + " (" + std::strerror(errno) +
+                     ")");
   std::fclose(f);
   std::remove(probe.c_str());
 }
@@ -52,7 +56,8 @@ nlohmann::json provenance(const std::string& command, const Params& params, int 
   return meta;
 }
 
-std::string csv_table(const std::vector<std::string>& comment, const std::vector<std::string>& names,
+std::string csv_table(const std::vector<std::string>& comment,
+                      const std::vector<std::string>& names,
                       const std::vector<const std::vector<double>*>& columns) {
   std::ostringstream os;
   os.precision(17);
@@ -67,9 +72,13 @@ std::string csv_table(const std::vector<std::string>& comment, const std::vector
   return os.str();
 }
 
-std::string dump_json(const nlohmann::json& j) { return j.dump(1) + "\n"; }
+std::string dump_json(const nlohmann::json& j) {
+  return j.dump(1) + "\n";
+}
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json numbers_or_null(const std::vector<double>& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -79,7 +88,8 @@ nlohmann::json numbers_or_null(const std::vector<double>& v) {
 
 std::vector<double> numbers_or_nan(const nlohmann::json& array) {
   std::vector<double> v;
-  for (const auto& x : array) v.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  for (const auto& x : array)
+    v.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
   return v;
 }
 

@@ -20,7 +20,8 @@ void check_writable(const std::string& path, const std::string& flag);
 nlohmann::json provenance(const std::string& command, const Params& params, int argc, char** argv);
 
 // A CSV table with a header line; `comment` lines go first, each prefixed with '#'.
-std::string csv_table(const std::vector<std::string>& comment, const std::vector<std::string>& names,
+std::string csv_table(const std::vector<std::string>& comment,
+                      const std::vector<std::string>& names,
                       const std::vector<const std::vector<double>*>& columns);
 
 // The JSON text of an output; doubles are printed so that they read back bit-identically.

@@ -44,8 +44,10 @@ long double StateReader::f80() {
 std::size_t StateReader::length(std::size_t expected, std::size_t max, std::size_t item) {
   const std::uint64_t n = u64();
   if (expected != npos && n != expected)
-    throw CorruptState("a stored length is " + std::to_string(n) + ", expected " + std::to_string(expected));
-  if ((max != npos && n > max) || n > (in_.size() - pos_) / item) throw CorruptState("a stored length is too large");
+    throw CorruptState("a stored length is " + std::to_string(n) + ", expected " +
+                       std::to_string(expected));
+  if ((max != npos && n > max) || n > (in_.size() - pos_) / item)
+    throw CorruptState("a stored length is too large");
   return static_cast<std::size_t>(n);
 }
 

@@ -102,13 +102,16 @@ void Chain::init_state(const std::vector<double>& centres, const std::vector<dou
     throw std::invalid_argument("init_state needs N centres and N velocities");
   for (int i = 0; i < sys_.N; ++i) {
     y_[i] = std::clamp(centres[i] - offset_[i], 0.0, lf_);
-    if (i > 0 && y_[i] < y_[i - 1]) throw std::invalid_argument("init_state: rods overlap or are out of order");
+    if (i > 0 && y_[i] < y_[i - 1])
+      throw std::invalid_argument("init_state: rods overlap or are out of order");
     v_[i] = velocities[i];
   }
   reschedule_all();
 }
 
-double Chain::centre(int i) const { return x_of(i, std::clamp(y_now(i), 0.0, lf_)); }
+double Chain::centre(int i) const {
+  return x_of(i, std::clamp(y_now(i), 0.0, lf_));
+}
 
 double Chain::gap(int k) const {
   const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
@@ -126,7 +129,6 @@ double Chain::sum_centres(int first) const {
   for (int i = first; i < sys_.N; ++i) s += centre(i);
   return s;
 }
-
 
 void save(StateWriter& out, const Counters& c) {
   out.u64(c.collisions);
@@ -181,7 +183,8 @@ void Chain::load(StateReader& in) {
   if (!rng) throw CorruptState("the stored random-number state does not parse");
   counters_ = load_counters(in);
   const double tc = in.f64();
-  if (!(tc >= 0) || last.size() != (tc > 0 ? N : 0)) throw CorruptState("the stored TC state is inconsistent");
+  if (!(tc >= 0) || last.size() != (tc > 0 ? N : 0))
+    throw CorruptState("the stored TC state is inconsistent");
   tc_ = tc;
   last_ = std::move(last);
   const double mark_time = in.f64();

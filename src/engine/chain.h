@@ -144,9 +144,9 @@ class Chain {
 
   System sys_;
   Rng rng_;
-  double lf_;          // free length L - N d
-  double base_ = 0;    // total time of the current epoch's origin
-  double now_ = 0;     // time since the epoch's origin
+  double lf_;                               // free length L - N d
+  double base_ = 0;                         // total time of the current epoch's origin
+  double now_ = 0;                          // time since the epoch's origin
   std::vector<double> y_, t_, v_, offset_;  // per rod: reduced position at t_, velocity
   std::vector<double> g_, gt_, rate_;       // per gap: value at gt_, rate of change
   EventTree tree_;

@@ -34,7 +34,7 @@ struct InelasticCollapse : UsageError {
 class CollapseWatch {
  public:
   static constexpr std::uint64_t kEvery = std::uint64_t{1} << 20;  // collisions between checks
-  static constexpr double kSpan = 1e-6;                             // in t0
+  static constexpr double kSpan = 1e-6;                            // in t0
 
   CollapseWatch() = default;
   explicit CollapseWatch(const System& sys);

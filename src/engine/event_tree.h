@@ -33,7 +33,7 @@ class EventTree {
 
  private:
   struct Node {
-    std::uint64_t key;   // bit pattern of the event time
+    std::uint64_t key;  // bit pattern of the event time
     std::uint64_t slot;
   };
   // The earlier of a left and a right node, the left one on a tie. Applied to the two children

@@ -6,7 +6,9 @@
 
 namespace knudsen::engine {
 
-double System::t0() const { return L / std::sqrt(T0); }
+double System::t0() const {
+  return L / std::sqrt(T0);
+}
 
 void System::validate() const {
   const auto s = to_text;

@@ -11,8 +11,8 @@ struct System {
   double L = 0, d = 0, e = 0, T0 = 0;
 
   double free_length() const { return L - N * d; }  // the box of the equivalent point gas
-  double epsilon() const { return 1.0 - e * e; }      // energy fraction lost per collision
-  double t0() const;                                  // L sqrt(m / T0), the paper's time unit
+  double epsilon() const { return 1.0 - e * e; }    // energy fraction lost per collision
+  double t0() const;                                // L sqrt(m / T0), the paper's time unit
   double max_x_cm() const { return L - d * (N - 1) / 2.0; }  // close-packed cluster at the wall
 
   // Throws UsageError naming the first parameter that is out of range.

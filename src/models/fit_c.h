@@ -39,7 +39,8 @@ struct FitResult {
 };
 
 // `base` gives the model and the scene parameters that the MD file does not state.
-FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weights = FitWeights::Errors);
+FitResult fit_C(const HydroProblem& base, const MdProfile& md,
+                FitWeights weights = FitWeights::Errors);
 
 // Bin averages of the closed-form ñ over [edges[i], edges[i+1]].
 std::vector<double> bin_averaged_density(const HydroProblem& pb, const std::vector<double>& edges);

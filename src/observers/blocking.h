@@ -14,9 +14,9 @@ namespace knudsen::observers {
 
 struct BlockingResult {
   double mean = 0;
-  double error = 0;    // standard error of the mean
-  int level = 0;       // the blocking level used
-  int blocks = 0;      // blocks at that level
+  double error = 0;  // standard error of the mean
+  int level = 0;     // the blocking level used
+  int blocks = 0;    // blocks at that level
   bool converged = false;
 };
 

@@ -61,8 +61,8 @@ void ExactProfile::merge_pairs() {
     for (int k = 0; k < nbins_; ++k) {
       const BinSums& x = batch(2 * b, k);
       const BinSums& y = batch(2 * b + 1, k);
-      batches_[static_cast<std::size_t>(b) * nbins_ + k] = {x.time + y.time, x.vel + y.vel,
-                                                        x.vel2 + y.vel2, x.exchange + y.exchange};
+      batches_[static_cast<std::size_t>(b) * nbins_ + k] = {
+          x.time + y.time, x.vel + y.vel, x.vel2 + y.vel2, x.exchange + y.exchange};
     }
   batches_.resize(static_cast<std::size_t>(half) * nbins_);
   batch_length_ *= 2;

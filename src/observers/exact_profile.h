@@ -39,7 +39,9 @@ class ExactProfile {
   int batch_count() const { return static_cast<int>(batches_.size() / nbins_); }
   // Sum over the closed batches of bin k, and one batch's sums.
   BinSums total(int k) const;
-  const BinSums& batch(int b, int k) const { return batches_[static_cast<std::size_t>(b) * nbins_ + k]; }
+  const BinSums& batch(int b, int k) const {
+    return batches_[static_cast<std::size_t>(b) * nbins_ + k];
+  }
   double averaged_time() const { return batch_count() * batch_length_; }
 
   void add_segment(double x_a, double x_b, double dt, double v) {

@@ -40,8 +40,8 @@ class Recorder {
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
 
-  // The profile, the trace, the snapshots and the schedule, for checkpoints; load() needs a recorder constructed
-  // with the same arguments.
+  // The profile, the trace, the snapshots and the schedule, for checkpoints; load() needs a
+  // recorder constructed with the same arguments.
   void save(StateWriter& out) const {
     profile.save(out);
     out.f64s(trace_t);
@@ -69,7 +69,8 @@ class Recorder {
   void stop(const Chain& chain) {
     const double now = chain.time();
     if (now >= next_snapshot_) {  // before a batch that ends now is closed: it belongs there
-      for (int i = 0; i < chain.size(); ++i) profile.add_point(chain.centre(i), chain.velocity(i), snapshot_every_);
+      for (int i = 0; i < chain.size(); ++i)
+        profile.add_point(chain.centre(i), chain.velocity(i), snapshot_every_);
       ++snapshot_count_;
       next_snapshot_ = start_ + (snapshot_count_ + 1) * snapshot_every_;
     }

@@ -22,19 +22,29 @@ std::string field(const nlohmann::json& entry, const char* name) {
   return entry.at(name).get<std::string>();
 }
 
-CheckResult within(const std::string& quantity, const std::string& file, double value, double expected, double tol) {
-  CheckResult r{"", quantity, file, value, expected, tol, std::abs(value - expected) <= tol,
+CheckResult within(const std::string& quantity, const std::string& file, double value,
+                   double expected, double tol) {
+  CheckResult r{"",
+                quantity,
+                file,
+                value,
+                expected,
+                tol,
+                std::abs(value - expected) <= tol,
                 "|value - expected| <= tolerance"};
   if (!std::isfinite(value)) r.passed = false;
   return r;
 }
 
-CheckResult exceeds(const std::string& quantity, const std::string& file, double value, double tol) {
+CheckResult exceeds(const std::string& quantity, const std::string& file, double value,
+                    double tol) {
   return {"", quantity, file, value, 0.0, tol, value > tol, "value > expected + tolerance"};
 }
 
-CheckResult at_most(const std::string& quantity, const std::string& file, double value, double bound, double tol) {
-  return {"", quantity, file, value, bound, tol, value <= bound + tol, "value <= expected + tolerance"};
+CheckResult at_most(const std::string& quantity, const std::string& file, double value,
+                    double bound, double tol) {
+  return {
+      "", quantity, file, value, bound, tol, value <= bound + tol, "value <= expected + tolerance"};
 }
 
 // The trapezoid rule's error, bounded by the difference between the rule on every sample and on
@@ -74,15 +84,15 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
   // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
   // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
   const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
-  return {within("dilute density n against 1/(L/d - (N-1))", m.path, n.value, commuter_density(m.sys),
-                 kSigmas * n.err + resolution)};
+  return {within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
+                 commuter_density(m.sys), kSigmas * n.err + resolution)};
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdData m = load_md(w.path(field(c, "md")));
   const Estimate T = window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
-  return {within("dilute temperature T against footnote 27", m.path, T.value, footnote27_temperature(m.sys),
-                 kSigmas * T.err + footnote27_ambiguity(m.sys))};
+  return {within("dilute temperature T against footnote 27", m.path, T.value,
+                 footnote27_temperature(m.sys), kSigmas * T.err + footnote27_ambiguity(m.sys))};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
@@ -95,29 +105,31 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
       dil = std::max(dil, std::abs(m.E[i]));
       dil_err = std::max(dil_err, m.E_err[i]);
     }
-  out.push_back(at_most("largest |E_exch| in the dilute region", m.path, dil, 0.0, kSigmas * dil_err));
+  out.push_back(
+      at_most("largest |E_exch| in the dilute region", m.path, dil, 0.0, kSigmas * dil_err));
 
   // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
   // a quarter of the cluster's length inside it.
   const double lo = first_reaching(m.x, m.n, 0.01).value_or(m.sys.L_over_d());
   const double hi = m.sys.x1_packed() + (m.sys.N - 1) / 4.0;
   const double xm = argmax_position(m.x, m.E);
-  out.push_back(within("position of the largest E_exch against the cluster edge", m.path, xm, (lo + hi) / 2,
-                       (hi - lo) / 2));
+  out.push_back(within("position of the largest E_exch against the cluster edge", m.path, xm,
+                       (lo + hi) / 2, (hi - lo) / 2));
 
   // At the insulating wall the exchange has fallen well below its maximum.
-  const std::size_t imax = static_cast<std::size_t>(std::max_element(m.E.begin(), m.E.end()) - m.E.begin());
+  const std::size_t imax =
+      static_cast<std::size_t>(std::max_element(m.E.begin(), m.E.end()) - m.E.begin());
   const std::size_t last = m.E.size() - 1;
-  out.push_back(exceeds("largest E_exch minus E_exch at the right wall", m.path, m.E[imax] - m.E[last],
-                        kSigmas * (m.E_err[imax] + m.E_err[last])));
+  out.push_back(exceeds("largest E_exch minus E_exch at the right wall", m.path,
+                        m.E[imax] - m.E[last], kSigmas * (m.E_err[imax] + m.E_err[last])));
   return out;
 }
 
 std::vector<CheckResult> x_cm_check(const nlohmann::json& c, const DataLocation& w) {
   const MdData m = load_md(w.path(field(c, "md")));
   if (m.trace_x_cm.empty()) throw UsageError(m.path + ": no x_CM trace");
-  return {at_most("largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m), x_cm_bound(m.sys),
-                  1e-9 * m.sys.L_over_d())};
+  return {at_most("largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m),
+                  x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
 }
 
 std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocation& w) {
@@ -125,12 +137,13 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
     throw UsageError("check plan entry " + c.dump() + " needs \"models\": at least two stems");
   std::vector<ModelData> ms;
   for (const auto& s : c.at("models")) ms.push_back(load_model(w.path(s.get<std::string>())));
-  std::sort(ms.begin(), ms.end(), [](const ModelData& a, const ModelData& b) { return a.sys.e < b.sys.e; });
+  std::sort(ms.begin(), ms.end(),
+            [](const ModelData& a, const ModelData& b) { return a.sys.e < b.sys.e; });
   std::vector<CheckResult> out;
   for (std::size_t i = 1; i < ms.size(); ++i) {
     char q[160];
-    std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)", ms[i].sys.e,
-                  ms[i - 1].sys.e);
+    std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)",
+                  ms[i].sys.e, ms[i - 1].sys.e);
     const double dS = model_spread(ms[i]) - model_spread(ms[i - 1]);
     const double tol = kSigmas * (quadrature_error(ms[i]) + quadrature_error(ms[i - 1]));
     out.push_back(exceeds(q, ms[i].path, dS, tol));
@@ -143,13 +156,16 @@ std::vector<CheckResult> shooting_check(const nlohmann::json& c, const DataLocat
   const ModelData sh = load_model(w.path(field(c, "other")));
   const double rtol = value_at(sh.meta, "/params/rtol", sh.path).get<double>();
   double worst = 0;
-  for (std::size_t i = 0; i < sh.x.size(); ++i) worst = std::max(worst, std::abs(sh.T[i] - interpolate(ex.x, ex.T, sh.x[i])));
-  const double n0e = value_at(ex.meta, "/n0", ex.path).get<double>(), n0s = value_at(sh.meta, "/n0", sh.path).get<double>();
+  for (std::size_t i = 0; i < sh.x.size(); ++i)
+    worst = std::max(worst, std::abs(sh.T[i] - interpolate(ex.x, ex.T, sh.x[i])));
+  const double n0e = value_at(ex.meta, "/n0", ex.path).get<double>(),
+               n0s = value_at(sh.meta, "/n0", sh.path).get<double>();
   // The shooting integrator's tolerance, amplified by the conditioning of the boundary-value
   // problem, bounds how far it may be from the closed form.
   const double tol = 1e4 * rtol;
   return {within("shooting n(0) relative to the exact solution's", sh.path, n0s / n0e, 1.0, tol),
-          within("shooting T(x) against the exact solution, largest difference", sh.path, worst, 0.0, tol)};
+          within("shooting T(x) against the exact solution, largest difference", sh.path, worst,
+                 0.0, tol)};
 }
 
 const std::map<std::string, Runner>& runners() {
@@ -213,8 +229,8 @@ std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation
 std::string describe(const CheckResult& r) {
   char b[1024];
   std::snprintf(b, sizeof b, "%s %s: %s = %.10g, expected %.10g, tolerance %.3g (%s) [%s]",
-                r.passed ? "PASS" : "FAIL", r.figure.c_str(), r.quantity.c_str(), r.value, r.expected, r.tolerance,
-                r.relation.c_str(), r.file.c_str());
+                r.passed ? "PASS" : "FAIL", r.figure.c_str(), r.quantity.c_str(), r.value,
+                r.expected, r.tolerance, r.relation.c_str(), r.file.c_str());
   return b;
 }
 

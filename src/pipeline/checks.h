@@ -15,7 +15,8 @@ struct CheckResult {
   std::string figure, quantity, file;
   double value = 0, expected = 0, tolerance = 0;
   bool passed = false;
-  std::string relation;  // how value, expected and tolerance relate, e.g. "|value - expected| <= tol"
+  std::string
+      relation;  // how value, expected and tolerance relate, e.g. "|value - expected| <= tol"
 };
 
 struct DataLocation {

@@ -50,7 +50,8 @@ std::string latex_pm(double v, double err) {
   const int ve = v != 0 ? static_cast<int>(std::floor(std::log10(std::abs(v)))) : ee;
   if (ve >= -3 && ve <= 5) return fixed(v, -ee) + " \\pm " + fixed(err, -ee);
   const double s = std::pow(10.0, ve);
-  return "(" + fixed(v / s, ve - ee) + " \\pm " + fixed(err / s, ve - ee) + ")\\times10^{" + std::to_string(ve) + "}";
+  return "(" + fixed(v / s, ve - ee) + " \\pm " + fixed(err / s, ve - ee) + ")\\times10^{" +
+         std::to_string(ve) + "}";
 }
 
 void LatexNumbers::set(const std::string& stem, const std::string& key, const std::string& latex) {

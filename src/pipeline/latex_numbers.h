@@ -21,7 +21,9 @@ class LatexNumbers {
   void number(const std::string& stem, const std::string& key, double v, int digits = 3) {
     set(stem, key, latex_number(v, digits));
   }
-  void pm(const std::string& stem, const std::string& key, double v, double err) { set(stem, key, latex_pm(v, err)); }
+  void pm(const std::string& stem, const std::string& key, double v, double err) {
+    set(stem, key, latex_pm(v, err));
+  }
   // The file: one \expandafter\def\csname kn@STEM@KEY\endcsname{...} per value.
   std::string text() const;
 

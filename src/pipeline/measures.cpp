@@ -6,30 +6,40 @@
 
 namespace knudsen::pipeline {
 
-double commuter_density(const System& s) { return 1.0 / s.x1_packed(); }
+double commuter_density(const System& s) {
+  return 1.0 / s.x1_packed();
+}
 
-double commuter_centre_density(const System& s) { return 1.0 / (s.L_over_d() - s.N); }
+double commuter_centre_density(const System& s) {
+  return 1.0 / (s.L_over_d() - s.N);
+}
 
-double footnote27_temperature(const System& s) { return std::pow(1.0 - (1.0 - s.e) / 2.0, 2.0 * (s.N - 1)); }
+double footnote27_temperature(const System& s) {
+  return std::pow(1.0 - (1.0 - s.e) / 2.0, 2.0 * (s.N - 1));
+}
 
 double footnote27_ambiguity(const System& s) {
   const double a = footnote27_temperature(s);
   return std::abs(a - (1.0 + a * a) / 2.0);
 }
 
-Window dilute_window(const System& s) { return {2.0, 0.1 * s.x1_packed()}; }
+Window dilute_window(const System& s) {
+  return {2.0, 0.1 * s.x1_packed()};
+}
 
-Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& err,
-                     Window w) {
+Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
+                     const std::vector<double>& err, Window w) {
   double sum = 0, worst = 0;
   int k = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (x[i] < w.lo || x[i] > w.hi || !std::isfinite(v[i])) continue;
     sum += v[i];
-    worst = std::max(worst, std::isfinite(err[i]) ? err[i] : std::numeric_limits<double>::infinity());
+    worst =
+        std::max(worst, std::isfinite(err[i]) ? err[i] : std::numeric_limits<double>::infinity());
     ++k;
   }
-  if (k == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  if (k == 0)
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
   return {sum / k, worst};
 }
 
@@ -57,7 +67,9 @@ double trapezoid_to(const std::vector<double>& x, const std::vector<double>& f, 
 
 }  // namespace
 
-double model_mass(const ModelData& m) { return trapezoid_to(m.x, m.n, m.x.back()); }
+double model_mass(const ModelData& m) {
+  return trapezoid_to(m.x, m.n, m.x.back());
+}
 
 Estimate md_spread(const MdData& m) {
   const double x1 = m.sys.x1_packed(), nk = commuter_density(m.sys);
@@ -79,7 +91,8 @@ double model_spread(const ModelData& m) {
   return trapezoid_to(m.x, excess, m.sys.x1_packed());
 }
 
-std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n, double level) {
+std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n,
+                                     double level) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (n[i] >= level) return x[i];
   return std::nullopt;
@@ -98,19 +111,23 @@ double max_x_cm(const MdData& m) {
   return r;
 }
 
-double x_cm_bound(const System& s) { return s.L_over_d() - (s.N - 1) / 2.0; }
+double x_cm_bound(const System& s) {
+  return s.L_over_d() - (s.N - 1) / 2.0;
+}
 
 double interpolate(const std::vector<double>& x, const std::vector<double>& v, double xq) {
   if (xq <= x.front()) return v.front();
   if (xq >= x.back()) return v.back();
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin());
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin());
   const double w = (xq - x[i - 1]) / (x[i] - x[i - 1]);
   return v[i - 1] + w * (v[i] - v[i - 1]);
 }
 
 Estimate replica_mean(const std::vector<double>& values) {
   const double k = static_cast<double>(values.size());
-  if (values.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  if (values.empty())
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
   double mean = 0;
   for (double v : values) mean += v / k;
   if (values.size() < 2) return {mean, std::numeric_limits<double>::infinity()};

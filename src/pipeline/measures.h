@@ -31,8 +31,8 @@ Window dilute_window(const System& s);
 
 // Mean over the window's bins; the error is the largest bin error, since every bin there sees the
 // same single rod and the bin errors are fully correlated.
-Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v, const std::vector<double>& err,
-                     Window w);
+Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
+                     const std::vector<double>& err, Window w);
 
 // ∫ñ dx̃: a sum over MD bins, the trapezoid rule over a model's samples. The MD error adds the
 // bin errors linearly (the bins are correlated, so this bounds the true error).
@@ -48,7 +48,8 @@ Estimate md_spread(const MdData& m);
 double model_spread(const ModelData& m);
 
 // First bin centre, scanning from the hot wall, where ñ reaches `level`; nullopt if never.
-std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n, double level);
+std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n,
+                                     double level);
 
 // Position of the largest E_exch.
 double argmax_position(const std::vector<double>& x, const std::vector<double>& v);

@@ -3,10 +3,9 @@
 // the system, cost, dilute-region density and temperature against their predictions, the
 // spread of the cluster and where E_exch peaks; per model run C, ñ(0), p̃ and the spread; the
 // MD transition width from independent replicas; the outcome of every check.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "pipeline/checks.h"
 #include "pipeline/latex_numbers.h"
@@ -27,7 +26,8 @@ struct ReportNumbers {
 // width_scenes: MD stems whose replicas STEM-rK (K in replicas, plus STEM itself) give the MD
 // spread; STEM-hydro gives the model's.
 ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where,
-                                     const std::vector<std::string>& width_scenes, const std::vector<int>& replicas);
+                                     const std::vector<std::string>& width_scenes,
+                                     const std::vector<int>& replicas);
 
 // The table behind the transition-width figure: e, S_md, S_md_err, S_hydro, replicas.
 std::string width_table(const std::vector<WidthRow>& rows);

@@ -7,7 +7,11 @@
 namespace knudsen::runs {
 
 Checkpointer::Checkpointer(const CheckpointConfig& config, int replicas, int first_replica)
-    : config_(config), first_replica_(first_replica), snapshots_(replicas), taken_(replicas), written_(Clock::now()) {}
+    : config_(config),
+      first_replica_(first_replica),
+      snapshots_(replicas),
+      taken_(replicas),
+      written_(Clock::now()) {}
 
 EnsembleStage Checkpointer::restore(std::vector<Replica>& replicas) {
   const std::string payload = read_checkpoint(config_.resume, config_.params);
@@ -36,7 +40,9 @@ void Checkpointer::slice(const Replica& replica, int slot) {
   if (config_.path.empty()) return;
   const auto now = Clock::now();
   // Only this replica's thread writes its slot, so reading it unlocked is safe.
-  if (!snapshots_[slot].empty() && now - taken_[slot] < std::chrono::duration<double>(config_.every)) return;
+  if (!snapshots_[slot].empty() &&
+      now - taken_[slot] < std::chrono::duration<double>(config_.every))
+    return;
   StateWriter w;
   replica.save(w);
   std::lock_guard<std::mutex> lock(mutex_);

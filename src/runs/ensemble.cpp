@@ -130,7 +130,8 @@ std::vector<observers::BinSums> region_series(const Replica& r, int bins) {
 
 }  // namespace
 
-TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::string& observable) {
+TargetEstimate target_estimate(const std::vector<Replica>& replicas,
+                               const std::string& observable) {
   TargetEstimate est;
   est.converged = true;
   if (observable == "profile-n") {
@@ -158,7 +159,8 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::
     for (int k = 0; k < bins; ++k) width += p.bin_size(k);
     if (observable == "dilute-n") {
       std::vector<double> n(series.size());
-      for (std::size_t b = 0; b < series.size(); ++b) n[b] = series[b].time / (p.batch_length() * width);
+      for (std::size_t b = 0; b < series.size(); ++b)
+        n[b] = series[b].time / (p.batch_length() * width);
       const auto res = observers::blocking_error(n);
       values.push_back(res.mean);
       errors.push_back(res.error);
@@ -210,7 +212,8 @@ void parallel_for(int n, int threads, const Job& job, const std::function<void()
       --running;
     });
   while (running > 0) {
-    for (int s = 0; s < 20 && running > 0; ++s) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int s = 0; s < 20 && running > 0; ++s)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (poll && running > 0) poll();
   }
   for (auto& th : pool) th.join();
@@ -227,7 +230,8 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
   std::vector<std::atomic<double>> time_done(R);
   std::vector<std::atomic<std::uint64_t>> collisions_done(R);
   for (int r = 0; r < R; ++r) time_done[r] = 0, collisions_done[r] = 0;
-  const double planned = cfg.md.transient + (cfg.target_error > 0 ? cfg.max_duration : cfg.md.duration);
+  const double planned =
+      cfg.md.transient + (cfg.target_error > 0 ? cfg.max_duration : cfg.md.duration);
   Checkpointer checkpoints(cfg.checkpoint, R, cfg.first_replica);
   EnsembleStage stage{0, cfg.md.duration};
   if (!cfg.checkpoint.resume.empty()) stage = checkpoints.restore(replicas);
@@ -242,16 +246,19 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
     if (!progress) return;
     double t = 0, n = 0;
     for (int r = 0; r < R; ++r) t += time_done[r], n += collisions_done[r];
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     progress(t / (planned * R), n, wall);
   };
 
-  parallel_for(R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
+  parallel_for(
+      R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
   EnsembleResult res;
   res.rounds = stage.rounds;
   double averaging = stage.averaging;
   for (;;) {
-    parallel_for(R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
+    parallel_for(
+        R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
     ++res.rounds;
     if (!(cfg.target_error > 0)) {
       res.stop_reason = "duration reached";
@@ -264,8 +271,9 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
     }
     const double next = std::min(2 * averaging, cfg.max_duration);
     if (!(next > averaging * (1 + 1e-12))) {
-      res.stop_reason = res.target.converged ? "max-duration reached before the target error"
-                                             : "max-duration reached before the error estimate converged";
+      res.stop_reason = res.target.converged
+                            ? "max-duration reached before the target error"
+                            : "max-duration reached before the error estimate converged";
       break;
     }
     averaging = next;

@@ -25,12 +25,23 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
           {"hot_wall_hits", r.hot_wall_hits},
           {"collisions_total", r.collisions_total},
           {"elastic_by_tc", r.elastic_by_tc},
-          {"energy", {{"injected", r.energy_injected}, {"dissipated", r.energy_dissipated}, {"kinetic_now", r.kinetic_energy}}},
+          {"energy",
+           {{"injected", r.energy_injected},
+            {"dissipated", r.energy_dissipated},
+            {"kinetic_now", r.kinetic_energy}}},
           {"batches", r.batches},
           {"batch_length", r.batch_length},
           {"sums", {{"time", t0}, {"vel", t1}, {"vel2", t2}, {"exchange", ex}}},
-          {"errors", {{"n", r.n_err}, {"u", numbers_or_null(r.u_err)}, {"T", numbers_or_null(r.T_err)}, {"E_exch", r.E_err}}},
-          {"plateau_reached", {{"bins_visited", r.bins_visited}, {"n", r.n_converged}, {"T", r.T_converged}, {"E_exch", r.E_converged}}},
+          {"errors",
+           {{"n", r.n_err},
+            {"u", numbers_or_null(r.u_err)},
+            {"T", numbers_or_null(r.T_err)},
+            {"E_exch", r.E_err}}},
+          {"plateau_reached",
+           {{"bins_visited", r.bins_visited},
+            {"n", r.n_converged},
+            {"T", r.T_converged},
+            {"E_exch", r.E_converged}}},
           {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}}};
 }
 
@@ -52,10 +63,13 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.batches = j.at("batches").get<int>();
     r.batch_length = j.at("batch_length").get<double>();
     const auto& s = j.at("sums");
-    const auto t0 = s.at("time").get<std::vector<double>>(), t1 = s.at("vel").get<std::vector<double>>(),
-               t2 = s.at("vel2").get<std::vector<double>>(), ex = s.at("exchange").get<std::vector<double>>();
+    const auto t0 = s.at("time").get<std::vector<double>>(),
+               t1 = s.at("vel").get<std::vector<double>>(),
+               t2 = s.at("vel2").get<std::vector<double>>(),
+               ex = s.at("exchange").get<std::vector<double>>();
     if (t1.size() != t0.size() || t2.size() != t0.size() || ex.size() != t0.size())
-      throw UsageError(source + ": replica " + std::to_string(r.index) + " has sums of different lengths");
+      throw UsageError(source + ": replica " + std::to_string(r.index) +
+                       " has sums of different lengths");
     for (std::size_t k = 0; k < t0.size(); ++k) r.totals.push_back({t0[k], t1[k], t2[k], ex[k]});
     const auto& e = j.at("errors");
     r.n_err = numbers_or_nan(e.at("n"));
@@ -84,10 +98,15 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
     x.push_back(geometry.bin_lo(k) + 0.5 * w.back());
   }
   const Combined c = combine(records, x, w);
-  j["profile"] = {{"x", c.x},          {"n", c.n},          {"n_err", c.n_err},
-                  {"T", numbers_or_null(c.T)}, {"T_err", numbers_or_null(c.T_err)},
-                  {"u", numbers_or_null(c.u)}, {"u_err", numbers_or_null(c.u_err)},
-                  {"E_exch", c.E},     {"E_exch_err", c.E_err}};
+  j["profile"] = {{"x", c.x},
+                  {"n", c.n},
+                  {"n_err", c.n_err},
+                  {"T", numbers_or_null(c.T)},
+                  {"T_err", numbers_or_null(c.T_err)},
+                  {"u", numbers_or_null(c.u)},
+                  {"u_err", numbers_or_null(c.u_err)},
+                  {"E_exch", c.E},
+                  {"E_exch_err", c.E_err}};
   const double t0 = sys.t0();
   std::vector<double> trace_t;
   std::vector<double> trace_x;
@@ -119,31 +138,35 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["collisions_per_cpu_second"] = collisions / std::max(cpu, 1e-9);
   m["averaged_time_t0"] = c.averaged_time / t0;
   const bool all = c.n_converged == c.bins_visited && c.T_converged == c.bins_visited;
-  m["errors"] = {{"method", "batch means of 1024 batches per replica with automatic blocking "
-                            "(Flyvbjerg-Petersen levels, Jonsson's test); replicas combined as independent"},
-                 {"bins_visited", c.bins_visited},
-                 {"plateau_reached", {{"n", c.n_converged}, {"T", c.T_converged}, {"E_exch", c.E_converged}}},
-                 {"all_converged", all}};
+  m["errors"] = {
+      {"method",
+       "batch means of 1024 batches per replica with automatic blocking "
+       "(Flyvbjerg-Petersen levels, Jonsson's test); replicas combined as independent"},
+      {"bins_visited", c.bins_visited},
+      {"plateau_reached", {{"n", c.n_converged}, {"T", c.T_converged}, {"E_exch", c.E_converged}}},
+      {"all_converged", all}};
 }
 
 engine::System system_from_params(const nlohmann::json& p, const std::string& source) {
   try {
-    return {p.at("N").get<int>(), p.at("L").get<double>(), p.at("d").get<double>(), p.at("e").get<double>(),
-            p.at("T0").get<double>()};
+    return {p.at("N").get<int>(), p.at("L").get<double>(), p.at("d").get<double>(),
+            p.at("e").get<double>(), p.at("T0").get<double>()};
   } catch (const nlohmann::json::exception&) {
     throw UsageError(source + ": meta.params lacks one of N, L, d, e, T0");
   }
 }
 
 std::string profile_csv(const nlohmann::json& j) {
-  const std::vector<std::string> names = {"x", "n", "n_err", "T", "T_err", "u", "u_err", "E_exch", "E_exch_err"};
+  const std::vector<std::string> names = {"x", "n",     "n_err",  "T",         "T_err",
+                                          "u", "u_err", "E_exch", "E_exch_err"};
   std::vector<std::vector<double>> cols;
   for (const auto& n : names) cols.push_back(numbers_or_nan(j.at("profile").at(n)));
   std::vector<const std::vector<double>*> ptrs;
   for (const auto& c : cols) ptrs.push_back(&c);
-  return csv_table({std::string("knudsen ") + j["meta"]["command"].get<std::string>() + " " + version(),
-                    "params " + j["meta"]["params"].dump()},
-                   names, ptrs);
+  return csv_table(
+      {std::string("knudsen ") + j["meta"]["command"].get<std::string>() + " " + version(),
+       "params " + j["meta"]["params"].dump()},
+      names, ptrs);
 }
 
 }  // namespace knudsen::runs

@@ -57,7 +57,8 @@ void Replica::advance_to(double averaging, const Progress& progress) {
   const double from = chain.time();
   // The last slice ends exactly where a batch does (batch_end counts from the transient's
   // end), so that batch is closed.
-  const long long batches = static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
+  const long long batches =
+      static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
   const double to = recorder.batch_end(batches);
   for (int s = 1; s <= kSlices; ++s) {
     chain.run_until(s == kSlices ? to : from + (to - from) * s / kSlices, recorder);
@@ -76,7 +77,8 @@ void Replica::save(StateWriter& out) const {
 }
 
 void Replica::load(StateReader& in) {
-  if (in.u64() != static_cast<std::uint64_t>(index)) throw CorruptState("the replicas are stored in another order");
+  if (in.u64() != static_cast<std::uint64_t>(index))
+    throw CorruptState("the replicas are stored in another order");
   transient_done = in.u64() != 0;
   at_start = engine::load_counters(in);
   chain.load(in);

@@ -18,8 +18,8 @@ struct MdConfig {
   double duration = 0;           // averaging time of the first (or only) round, time units
   std::uint64_t seed = 1;
   double bin = 1;
-  double trace_every = 0;  // time units; 0: no trace
-  double tc = 0;           // TC model time (0: off), time units
+  double trace_every = 0;     // time units; 0: no trace
+  double tc = 0;              // TC model time (0: off), time units
   double snapshot_every = 0;  // time units; 0: exact time averages, else the paper's snapshots
 };
 
@@ -53,7 +53,9 @@ class Replica {
   void load(StateReader& in);
 
   std::uint64_t collisions() const { return chain.counters().collisions - at_start.collisions; }
-  std::uint64_t hot_wall_hits() const { return chain.counters().hot_wall_hits - at_start.hot_wall_hits; }
+  std::uint64_t hot_wall_hits() const {
+    return chain.counters().hot_wall_hits - at_start.hot_wall_hits;
+  }
 
  private:
   double transient_;

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -41,7 +41,8 @@ bool run_or_kill(const std::vector<std::string>& args, double delay) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay);
   int status = 0;
   while (std::chrono::steady_clock::now() < end) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ::kill(pid, SIGKILL);
@@ -52,7 +53,9 @@ bool run_or_kill(const std::vector<std::string>& args, double delay) {
 nlohmann::json results(const std::string& path) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
-  return {{"profile", j.at("profile")}, {"trace", j.at("trace")}, {"collisions", j.at("meta").at("collisions")}};
+  return {{"profile", j.at("profile")},
+          {"trace", j.at("trace")},
+          {"collisions", j.at("meta").at("collisions")}};
 }
 
 }  // namespace
@@ -64,13 +67,15 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
   const std::string ckpt = "resume_" + tag + ".ckpt";
   // A few seconds of work: transient and averaging, cluster start, with the trace on.
   // Slices of ~0.02 s, and ~4 s of work (2.9e7 collisions) in all.
-  const std::vector<std::string> base = {"md", "--N", "187", "--e", "0.9999", "--transient", "5000",
-                                         "--duration", "100000", "--seed", "5", "--quiet"};
+  const std::vector<std::string> base = {"md",     "--N",         "187",  "--e",
+                                         "0.9999", "--transient", "5000", "--duration",
+                                         "100000", "--seed",      "5",    "--quiet"};
   std::vector<std::string> plain = base;
   plain.insert(plain.end(), {"--out", ref});
   const auto start = std::chrono::steady_clock::now();
   REQUIRE(run_or_kill(plain, 600));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json expected = results(ref);
 
   std::mt19937_64 rng(20240611);
@@ -91,7 +96,8 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
       if (!done) kills.push_back(delay);
     }
     CAPTURE(trial, kills, seconds);
-    std::printf("checkpoint kill-and-resume trial %d: killed after %zu runs of", trial, kills.size());
+    std::printf("checkpoint kill-and-resume trial %d: killed after %zu runs of", trial,
+                kills.size());
     for (double k : kills) std::printf(" %.2f s", k);
     std::printf(" (uninterrupted: %.2f s)\n", seconds);
     CHECK(kills.size() >= 1);
@@ -101,5 +107,6 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
   // A kill during a write leaves the temporary file of the write behind (the target is intact).
   for (const auto& entry : std::filesystem::directory_iterator("."))
     for (const auto& f : {ckpt, out})
-      if (entry.path().filename().string().rfind(f + ".tmp.", 0) == 0) std::filesystem::remove(entry.path());
+      if (entry.path().filename().string().rfind(f + ".tmp.", 0) == 0)
+        std::filesystem::remove(entry.path());
 }

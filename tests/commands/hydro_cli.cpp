@@ -14,7 +14,9 @@ using Run = knudsen::test::CliRun;
 
 namespace {
 
-Run run(const std::string& args) { return knudsen::test::run_cli(args); }
+Run run(const std::string& args) {
+  return knudsen::test::run_cli(args);
+}
 
 const std::string kOut = scratch("hydro_cli_out.json");
 const std::string kSynthetic =

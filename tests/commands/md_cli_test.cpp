@@ -47,7 +47,8 @@ TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]"
 }
 
 TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
-  const std::string scene = write_temp(scratch("md_cli_scene.json"), "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
+  const std::string scene = write_temp(scratch("md_cli_scene.json"),
+                                       "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
   const CliRun r = run_cli("md --scene " + scene + " --e 0.8 --out " + kOut + " --quiet");
   REQUIRE(r.status == 0);
   std::ifstream in(kOut);

@@ -40,7 +40,8 @@ std::string refusal(const std::string& path, const std::string& params) {
 
 }  // namespace
 
-TEST_CASE("A checkpoint is read back by the same binary with the same parameters", "[common][checkpoint]") {
+TEST_CASE("A checkpoint is read back by the same binary with the same parameters",
+          "[common][checkpoint]") {
   const std::string path = temp_path("ok.ckpt");
   const std::string payload("state\0with\0zeros", 16);
   write_checkpoint(path, "N=187 e=0.9", payload);
@@ -48,7 +49,8 @@ TEST_CASE("A checkpoint is read back by the same binary with the same parameters
   std::remove(path.c_str());
 }
 
-TEST_CASE("A checkpoint that does not fit is refused with one line saying why", "[common][checkpoint]") {
+TEST_CASE("A checkpoint that does not fit is refused with one line saying why",
+          "[common][checkpoint]") {
   const std::string path = temp_path("bad.ckpt");
   write_checkpoint(path, "N=187 e=0.9", "payload");
   const std::string good = slurp(path);
@@ -74,7 +76,8 @@ TEST_CASE("A checkpoint that does not fit is refused with one line saying why", 
     CHECK(msg.find("damaged") != std::string::npos);
   }
   SECTION("a truncated file, an empty file, no file, another file") {
-    for (const std::string& bytes : {good.substr(0, good.size() / 2), std::string(), std::string("{\"N\": 1}")}) {
+    for (const std::string& bytes :
+         {good.substr(0, good.size() / 2), std::string(), std::string("{\"N\": 1}")}) {
       spit(path, bytes);
       msg = refusal(path, "N=187 e=0.9");
       CAPTURE(bytes.size(), msg);

@@ -127,11 +127,14 @@ TEST_CASE("An argument that is not UTF-8 is refused when parsed, not when the ou
             .size() > 0);
 }
 
-TEST_CASE("A scene number too large for the JSON parser is refused as bad JSON, not as an internal error",
-          "[common][params]") {
+TEST_CASE(
+    "A scene number too large for the JSON parser is refused as bad JSON, not as an internal error",
+    "[common][params]") {
   // Found by the fuzzer: nlohmann's parser reports it as out_of_range, not parse_error.
-  const std::string scene = test::write_temp(test::scratch("overflow.json"), "{\"e\": 4955161E30049551}");
+  const std::string scene =
+      test::write_temp(test::scratch("overflow.json"), "{\"e\": 4955161E30049551}");
   CHECK_THROWS_AS(parse_with(md_like(), {"--scene", scene}), UsageError);
-  CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}), Catch::Contains("is not valid JSON"));
+  CHECK_THROWS_WITH(parse_with(md_like(), {"--scene", scene}),
+                    Catch::Contains("is not valid JSON"));
   std::remove(scene.c_str());
 }

@@ -30,7 +30,8 @@ inline void check_energy_budget(const engine::Chain& chain, double ke_start, dou
   const double budget = static_cast<double>(c.energy_injected - c.energy_dissipated);
   const double change = chain.kinetic_energy() - ke_start;
   // The energy turned over: the hot wall both gives and takes, so its net input can be small.
-  const double scale = ke_start + chain.kinetic_energy() + std::fabs(static_cast<double>(c.energy_injected)) +
+  const double scale = ke_start + chain.kinetic_energy() +
+                       std::fabs(static_cast<double>(c.energy_injected)) +
                        static_cast<double>(c.energy_dissipated);
   CAPTURE(budget, change, scale, c.collisions);
   CHECK(std::fabs(budget - change) <= rel * scale);

@@ -53,9 +53,11 @@ TEST_CASE("Rods at rest stay at rest: no event is ever scheduled", "[engine]") {
   CHECK(chain.time() == 1e6);
 }
 
-TEST_CASE("Point particles (d = 0) and rods near close packing keep the energy budget", "[engine]") {
-  for (auto [N, L, d, e] : {std::tuple{20, 1000.0, 0.0, 0.99}, std::tuple{2, 10.0, 1.0, 0.9},
-                            std::tuple{99, 100.0, 1.0, 0.99999}, std::tuple{50, 1000.0, 1.0, 1.0 - 1e-9}}) {
+TEST_CASE("Point particles (d = 0) and rods near close packing keep the energy budget",
+          "[engine]") {
+  for (auto [N, L, d, e] :
+       {std::tuple{20, 1000.0, 0.0, 0.99}, std::tuple{2, 10.0, 1.0, 0.9},
+        std::tuple{99, 100.0, 1.0, 0.99999}, std::tuple{50, 1000.0, 1.0, 1.0 - 1e-9}}) {
     System sys{N, L, d, e, 1.0};
     Chain chain(sys, 17);
     chain.init_homogeneous();

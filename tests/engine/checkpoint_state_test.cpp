@@ -27,7 +27,8 @@ struct Run {
 }  // namespace
 
 TEST_CASE("A saved and loaded run continues bit-identically", "[engine][checkpoint]") {
-  for (auto [N, e, tc] : {std::tuple{187, 0.9999, 0.0}, std::tuple{187, 0.9, 1.0}, std::tuple{1, 0.5, 0.0}}) {
+  for (auto [N, e, tc] :
+       {std::tuple{187, 0.9999, 0.0}, std::tuple{187, 0.9, 1.0}, std::tuple{1, 0.5, 0.0}}) {
     const engine::System sys{N, 1000.0, 1.0, e, 1.0};
     CAPTURE(N, e, tc);
     Run a(sys, 11, tc);
@@ -49,7 +50,8 @@ TEST_CASE("A saved and loaded run continues bit-identically", "[engine][checkpoi
   }
 }
 
-TEST_CASE("A state that ends early or has other sizes is refused, not read past its end", "[engine][checkpoint]") {
+TEST_CASE("A state that ends early or has other sizes is refused, not read past its end",
+          "[engine][checkpoint]") {
   const engine::System sys{10, 100.0, 1.0, 0.99, 1.0};
   Run a(sys, 1, 0);
   a.chain.init_homogeneous();

@@ -22,8 +22,9 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-TEST_CASE("A collapsing chain is stopped within seconds with a message naming N epsilon and the remedy",
-          "[engine][collapse]") {
+TEST_CASE(
+    "A collapsing chain is stopped within seconds with a message naming N epsilon and the remedy",
+    "[engine][collapse]") {
   for (bool cluster : {false, true}) {
     CAPTURE(cluster);
     Chain chain(kCollapsing, 1);
@@ -49,7 +50,8 @@ TEST_CASE("A collapsing chain is stopped within seconds with a message naming N 
   }
 }
 
-TEST_CASE("With the TC model the same chain runs through, and the energy budget holds", "[engine][collapse]") {
+TEST_CASE("With the TC model the same chain runs through, and the energy budget holds",
+          "[engine][collapse]") {
   Chain chain(kCollapsing, 1);
   chain.set_tc(1e-6 * kCollapsing.t0());
   chain.init_homogeneous();
@@ -65,7 +67,8 @@ TEST_CASE("With the TC model the same chain runs through, and the energy budget 
   check_energy_budget(chain, ke0);
 }
 
-TEST_CASE("A TC time shorter than every interval between collisions changes no bit", "[engine][collapse]") {
+TEST_CASE("A TC time shorter than every interval between collisions changes no bit",
+          "[engine][collapse]") {
   const System sys{20, 1000.0, 1.0, 0.99, 1.0};
   Chain plain(sys, 7), tc(sys, 7);
   tc.set_tc(1e-300);

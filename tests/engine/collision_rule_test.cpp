@@ -6,7 +6,8 @@ using knudsen::engine::collide;
 using knudsen::engine::collision_energy_loss;
 using knudsen::test::approx;
 
-TEST_CASE("The two-body rule conserves momentum and scales the relative velocity by -e", "[engine]") {
+TEST_CASE("The two-body rule conserves momentum and scales the relative velocity by -e",
+          "[engine]") {
   for (double e : {0.1, 0.5, 0.9, 0.9999, 1.0}) {
     for (auto [v1, v2] : {std::pair{1.0, -0.5}, std::pair{2.5, 0.25}, std::pair{-0.1, -3.0}}) {
       CAPTURE(e, v1, v2);
@@ -23,7 +24,8 @@ TEST_CASE("The energy lost in a collision is (1 - e^2) (v1 - v2)^2 / 4", "[engin
   for (double e : {0.3, 0.9, 0.99}) {
     const double v1 = 1.3, v2 = -0.7;
     const auto out = collide(v1, v2, e);
-    const double before = 0.5 * (v1 * v1 + v2 * v2), after = 0.5 * (out.left * out.left + out.right * out.right);
+    const double before = 0.5 * (v1 * v1 + v2 * v2),
+                 after = 0.5 * (out.left * out.left + out.right * out.right);
     CAPTURE(e, before, after);
     CHECK(before - after == approx(collision_energy_loss(v1, v2, e), 1e-13));
   }

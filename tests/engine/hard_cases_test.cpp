@@ -25,8 +25,8 @@ struct Outcome {
 
 // Runs `events` events unobserved (at most), then `duration` time units with a Recorder whose
 // bins are `bin` wide, checking the invariants every `check_every` events.
-Outcome run_checked(const System& sys, const std::string& init, std::uint64_t events, double duration,
-                    double bin, std::uint64_t check_every = 10000000) {
+Outcome run_checked(const System& sys, const std::string& init, std::uint64_t events,
+                    double duration, double bin, std::uint64_t check_every = 10000000) {
   CAPTURE(sys.N, sys.L, sys.d, sys.e, init, events, duration);
   Chain chain(sys, 42);
   init == "cluster" ? chain.init_cluster() : chain.init_homogeneous();
@@ -58,7 +58,8 @@ Outcome run_checked(const System& sys, const std::string& init, std::uint64_t ev
 
 }  // namespace
 
-TEST_CASE("A close-packed chain of 990 rods in L = 1000 keeps its order and its energy budget", "[engine][hard]") {
+TEST_CASE("A close-packed chain of 990 rods in L = 1000 keeps its order and its energy budget",
+          "[engine][hard]") {
   // Free length 10 d for 990 rods: the mean gap is 0.01 d, and far less in the cluster.
   const System sys{990, 1000.0, 1.0, 0.9999, 1.0};
   const Outcome o = run_checked(sys, "homogeneous", 20000000, 20, 1.0);
@@ -81,7 +82,8 @@ TEST_CASE("An impact on a close-packed cluster of 990 rods is resolved, not take
   check_energy_budget(chain, ke0);
 }
 
-TEST_CASE("A nearly elastic chain (e = 1 - 1e-9) dissipates what the budget says", "[engine][hard]") {
+TEST_CASE("A nearly elastic chain (e = 1 - 1e-9) dissipates what the budget says",
+          "[engine][hard]") {
   const System sys{187, 1000.0, 1.0, 1.0 - 1e-9, 1.0};
   for (const std::string init : {"cluster", "homogeneous"}) {
     const Outcome o = run_checked(sys, init, 10000000, 1e5, 1.0);

@@ -36,11 +36,19 @@ void use(const knudsen::Params& p) {
   for (const auto& s : specs()) {
     if (!p.has(s.name)) continue;
     switch (s.kind) {
-      case knudsen::ParamKind::Integer: (void)p.integer(s.name); break;
-      case knudsen::ParamKind::Real: (void)p.real(s.name); break;
+      case knudsen::ParamKind::Integer:
+        (void)p.integer(s.name);
+        break;
+      case knudsen::ParamKind::Real:
+        (void)p.real(s.name);
+        break;
       case knudsen::ParamKind::Text:
-      case knudsen::ParamKind::Choice: (void)p.text(s.name); break;
-      case knudsen::ParamKind::Switch: (void)p.on(s.name); break;
+      case knudsen::ParamKind::Choice:
+        (void)p.text(s.name);
+        break;
+      case knudsen::ParamKind::Switch:
+        (void)p.on(s.name);
+        break;
     }
     (void)p.origin(s.name);
   }
@@ -50,7 +58,8 @@ void use(const knudsen::Params& p) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string scene_path = "/tmp/knudsen-fuzz-scene-" + std::to_string(::getpid()) + ".json";
+  static const std::string scene_path =
+      "/tmp/knudsen-fuzz-scene-" + std::to_string(::getpid()) + ".json";
   const std::string input(reinterpret_cast<const char*>(data), size);
   const std::size_t cut = input.find('\0');
   const std::string scene = input.substr(0, cut);
@@ -62,7 +71,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   for (std::size_t at = cut; at != std::string::npos && at < input.size() && args.size() < 40;) {
     const std::size_t next = input.find('\0', at + 1);
-    args.push_back(input.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1));
+    args.push_back(
+        input.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1));
     at = next;
   }
   std::vector<char*> argv;

@@ -1,9 +1,10 @@
 // The pipeline's measures on profiles whose answers are known by construction.
+#include "pipeline/measures.h"
+
 #include <cmath>
 
 #include "approx.h"
 #include "pipeline/latex_numbers.h"
-#include "pipeline/measures.h"
 
 using knudsen::test::approx;
 namespace pl = knudsen::pipeline;
@@ -28,7 +29,9 @@ pl::MdData packed_md(int N, double L) {
 
 TEST_CASE("A packed cluster with one commuter has the right mass and no spread", "[pipeline]") {
   const pl::MdData m = packed_md(187, 1000);
-  SECTION("the binned density integrates to N") { CHECK(pl::md_mass(m).value == approx(187, 1e-12)); }
+  SECTION("the binned density integrates to N") {
+    CHECK(pl::md_mass(m).value == approx(187, 1e-12));
+  }
   SECTION("no rod beyond the commuter lies left of the packed boundary") {
     CHECK(pl::md_spread(m).value == approx(0, 0, 1e-12));
   }
@@ -59,6 +62,10 @@ TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
   SECTION("an error keeps two significant digits and the value the same decimals") {
     CHECK(pl::latex_pm(0.97211, 0.012684) == "0.972 \\pm 0.013");
   }
-  SECTION("small numbers use powers of ten") { CHECK(pl::latex_number(1.23e-5, 3) == "1.23\\times10^{-5}"); }
-  SECTION("text loses its LaTeX specials") { CHECK(pl::latex_text("E_exch -> 0") == "E\\_exch $\\to$ 0"); }
+  SECTION("small numbers use powers of ten") {
+    CHECK(pl::latex_number(1.23e-5, 3) == "1.23\\times10^{-5}");
+  }
+  SECTION("text loses its LaTeX specials") {
+    CHECK(pl::latex_text("E_exch -> 0") == "E\\_exch $\\to$ 0");
+  }
 }

@@ -42,8 +42,10 @@ TEST_CASE("Shards merged from their JSON records equal one run of all replicas",
   std::vector<runs::ReplicaRecord> merged;
   for (const auto* part : {&second, &first})
     for (const auto& r : runs::run_ensemble(*part).records)
-      merged.push_back(runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test"));
-  std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+      merged.push_back(
+          runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test"));
+  std::sort(merged.begin(), merged.end(),
+            [](const auto& a, const auto& b) { return a.index < b.index; });
   CHECK(results(merged)["profile"] == results(all.records)["profile"]);
 }
 
@@ -53,14 +55,16 @@ TEST_CASE("Four replicas halve the error of one", "[runs][physics]") {
   const auto four = results(runs::run_ensemble(small_run(4, 2)).records);
   double e1 = 0, e4 = 0;
   for (int k = 0; k < 400; ++k) {
-    e1 += four["profile"]["n_err"][k].get<double>() == 0 ? 0 : one["profile"]["n_err"][k].get<double>();
+    e1 += four["profile"]["n_err"][k].get<double>() == 0 ? 0
+                                                         : one["profile"]["n_err"][k].get<double>();
     e4 += four["profile"]["n_err"][k].get<double>();
   }
   CAPTURE(e1, e4);
   CHECK(e4 / e1 == Approx(0.5).epsilon(0.3));
 }
 
-TEST_CASE("A target error stops the run once the estimate is converged and small enough", "[runs]") {
+TEST_CASE("A target error stops the run once the estimate is converged and small enough",
+          "[runs]") {
   auto e = small_run(2, 2);
   e.target_error = 0.01;
   e.observable = "dilute-n";
@@ -93,7 +97,8 @@ TEST_CASE("The output counts the collisions the TC model made elastic", "[runs]"
   CAPTURE(r.collisions, r.elastic_by_tc);
   CHECK(r.elastic_by_tc > 0);
   CHECK(r.elastic_by_tc < r.collisions);
-  const auto back = runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test");
+  const auto back =
+      runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test");
   CHECK(back.elastic_by_tc == r.elastic_by_tc);
   CHECK(results(res.records)["meta"]["collisions_made_elastic_by_tc"] == r.elastic_by_tc);
 }

@@ -32,7 +32,9 @@ double hard_rod_density(int N, double L, double d, double a, double b) {
   double mass = 0;
   for (int i = 0; i < N; ++i) {
     const double o = 0.5 * d + i * d;
-    auto F = [&](double x) { return gsl_cdf_beta_P(std::clamp((x - o) / lf, 0.0, 1.0), i + 1, N - i); };
+    auto F = [&](double x) {
+      return gsl_cdf_beta_P(std::clamp((x - o) / lf, 0.0, 1.0), i + 1, N - i);
+    };
     mass += F(b) - F(a);
   }
   return mass / (b - a);
@@ -75,8 +77,8 @@ TEST_CASE("At e = 1 the rods are in equilibrium at the wall temperature", "[runs
 }
 
 TEST_CASE("The time-averaged density integrates to N to round-off", "[runs]") {
-  for (auto [N, d, e] : {std::tuple{1, 1.0, 0.9}, std::tuple{2, 1.0, 0.99}, std::tuple{20, 1.0, 0.99},
-                         std::tuple{20, 0.0, 0.99}}) {
+  for (auto [N, d, e] : {std::tuple{1, 1.0, 0.9}, std::tuple{2, 1.0, 0.99},
+                         std::tuple{20, 1.0, 0.99}, std::tuple{20, 0.0, 0.99}}) {
     runs::MdConfig c = config(N, 1000.0, d, e, 200, 5);
     c.bin = 1.0;
     const runs::Replica run = runs::run_md(c);
@@ -114,7 +116,8 @@ TEST_CASE("The paper's steady state: one rod commutes between the hot wall and t
   }
   SECTION("the centre of mass of the cluster never exceeds L - d (N - 1) / 2") {
     const double bound = c.system.max_x_cm();
-    const double top = *std::max_element(run.recorder.trace_x_cm.begin(), run.recorder.trace_x_cm.end());
+    const double top =
+        *std::max_element(run.recorder.trace_x_cm.begin(), run.recorder.trace_x_cm.end());
     INFO("max x_CM " << top << ", bound " << bound);
     CHECK(top <= bound * (1 + 1e-12));
     CHECK(top > bound - 5.0);
@@ -127,7 +130,8 @@ TEST_CASE("The paper's steady state: one rod commutes between the hot wall and t
     double dilute = 0;
     for (int k = 0; k < 600; ++k) dilute = std::max(dilute, std::fabs(st.E[k]));
     INFO("E_exch peaks at x = " << st.x[peak] << " with " << st.E[peak] << " +- " << st.E_err[peak]
-                                << "; cluster edge at " << edge << "; max |E_exch| in x < 600: " << dilute);
+                                << "; cluster edge at " << edge
+                                << "; max |E_exch| in x < 600: " << dilute);
     CHECK(std::abs(peak - edge) <= 10);
     CHECK(st.E[peak] > 10 * st.E_err[peak]);
     CHECK(dilute < 1e-3 * st.E[peak]);
@@ -139,13 +143,15 @@ TEST_CASE("The same seed gives the same run bit for bit", "[runs]") {
   const runs::Replica a = runs::run_md(c), b = runs::run_md(c);
   REQUIRE(a.chain.counters().collisions == b.chain.counters().collisions);
   for (int i = 0; i < 20; ++i) CHECK(a.chain.velocity(i) == b.chain.velocity(i));
-  for (int k = 0; k < a.recorder.profile.bins(); ++k) CHECK(a.recorder.profile.total(k).time == b.recorder.profile.total(k).time);
+  for (int k = 0; k < a.recorder.profile.bins(); ++k)
+    CHECK(a.recorder.profile.total(k).time == b.recorder.profile.total(k).time);
   c.seed = 78;
   const runs::Replica other = runs::run_md(c);
   CHECK(other.chain.counters().collisions != a.chain.counters().collisions);
 }
 
-TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error bars", "[runs][physics]") {
+TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error bars",
+          "[runs][physics]") {
   // The paper's protocol, at e = 1 where the exact density is known. Snapshots draw no random
   // numbers, so both runs follow the same trajectory and the snapshot estimate is the exact one
   // plus sampling noise.
@@ -170,7 +176,8 @@ TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error b
     err_snap += sn.n_err[k];
     ++bins;
   }
-  INFO("chi^2 per bin " << chi2 / bins << ", summed errors: exact " << err_exact << ", snapshots " << err_snap);
+  INFO("chi^2 per bin " << chi2 / bins << ", summed errors: exact " << err_exact << ", snapshots "
+                        << err_snap);
   CHECK(chi2 / bins < 2.0);
   CHECK(snap_run.chain.counters().collisions == exact_run.chain.counters().collisions);
   CHECK(err_snap > err_exact);
