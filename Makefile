@@ -5,7 +5,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: build deps-build deps-figures deps-report deps-sanitize test unit-tests bench sanitize-build sanitize fuzz \
+.PHONY: build deps-build deps-figures deps-report deps-sanitize deps-lint format format-check test unit-tests bench sanitize-build sanitize fuzz \
         fuzz-corpus bad-input bad-input-check clean distclean help
 .DEFAULT_GOAL := build
 
@@ -19,6 +19,7 @@ help:
 	@echo "make fuzz-corpus merge the inputs the last make fuzz found into tests/fuzz/corpus/"
 	@echo "make bad-input   regenerate docs/bad-input.md by running every bad input (fails on a crash or hang)"
 	@echo "make bad-input-check  the same inputs through the sanitized binary, against docs/bad-input.md"
+	@echo "make format      lay out every C++ source as .clang-format says (make format-check: only look)"
 	@echo "make clean       remove generated data, figures and the report"
 
 deps-build:
@@ -29,6 +30,8 @@ deps-report:
 	@tools/ensure-packages.sh build figures report
 deps-sanitize:
 	@tools/ensure-packages.sh build sanitize
+deps-lint:
+	@tools/ensure-packages.sh lint
 
 $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -85,6 +88,13 @@ bad-input-check: sanitize-build
 	@diff docs/bad-input.md $(SAN)/bad-input.md >/dev/null || { \
 	  echo "docs/bad-input.md is out of date (diff docs/bad-input.md $(SAN)/bad-input.md); run make bad-input" >&2; exit 1; }
 
+# Every C++ source laid out as .clang-format says; `make format` rewrites them so.
+SOURCES = $(shell git ls-files '*.cpp' '*.h' 2>/dev/null)
+format-check: deps-lint
+	@clang-format --dry-run -Werror $(SOURCES) || { echo "sources not formatted: run make format" >&2; exit 1; }
+format: deps-lint
+	clang-format -i $(SOURCES)
+
 distclean: clean
 	rm -rf $(BUILD) $(SAN)
 
@@ -93,4 +103,4 @@ distclean: clean
 
 # What CI runs (.ci/run). In a fresh clone on 2 cores: builds about 5 min, tests and checks about 4.
 test: FUZZ_SECONDS = 30
-test: unit-tests check-quick sanitize fuzz bad-input-check
+test: format-check unit-tests check-quick sanitize fuzz bad-input-check
