@@ -70,15 +70,24 @@ target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:k
 add_dependencies(knudsen-tests knudsen)
 catch_discover_tests(knudsen-tests)
 
-# libFuzzer target for the parameter parsing (clang only; built in the sanitizer tree by `make fuzz`).
-option(KNUDSEN_FUZZ "Build the libFuzzer targets" OFF)
+# The libFuzzer targets, one per tests/fuzz/NAME_fuzz.cpp: knudsen-fuzz-NAME (clang only; built in
+# the sanitizer tree by `make fuzz`). The sources a target explores are compiled into it with the
+# coverage instrumentation that guides the fuzzer, and their objects take precedence over the
+# library's; the rest comes uninstrumented from the library. (Instrumenting the whole library
+# instead slows the sanitized unit tests from 50 s to 2 min.)
+option(KNUDSEN_FUZZ "Build the libFuzzer targets (clang, with KNUDSEN_SANITIZE)" OFF)
+set(KNUDSEN_FUZZ_params src/common/params.cpp src/common/scene_keys.cpp src/common/json_file.cpp)
+set(KNUDSEN_FUZZ_checkpoint src/common/checkpoint_file.cpp src/common/state_io.cpp src/runs/checkpoint.cpp
+    src/runs/replica.cpp src/engine/chain.cpp src/engine/event_tree.cpp src/engine/collapse_watch.cpp
+    src/observers/exact_profile.cpp)
 if(KNUDSEN_FUZZ)
-  # The parsing sources are compiled into the target itself, so that they carry the coverage
-  # instrumentation that guides the fuzzer.
-  add_executable(knudsen-fuzz-params tests/fuzz/params_fuzz.cpp src/common/params.cpp src/common/scene_keys.cpp
-                                     src/common/json_file.cpp)
-  target_compile_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(knudsen-fuzz-params PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_include_directories(knudsen-fuzz-params PRIVATE src)
-  target_link_libraries(knudsen-fuzz-params PRIVATE nlohmann_json::nlohmann_json)
+  file(GLOB KNUDSEN_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/*_fuzz.cpp)
+  foreach(src ${KNUDSEN_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "_fuzz$" "" name ${name})
+    add_executable(knudsen-fuzz-${name} ${src} ${KNUDSEN_FUZZ_${name}})
+    target_compile_options(knudsen-fuzz-${name} PRIVATE -fsanitize=fuzzer-no-link)
+    target_link_options(knudsen-fuzz-${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(knudsen-fuzz-${name} PRIVATE knudsen_core)
+  endforeach()
 endif()

@@ -12,11 +12,11 @@ CMAKE_FLAGS ?=
 help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
 	@echo "make all         reproduce every figure and paper/report.pdf (FIDELITY=quick|default|paper)"
-	@echo "make test        unit tests, figure-data checks at FIDELITY=quick, sanitize, fuzz (30 s), bad-input-check"
+	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, sanitize, fuzz, bad-input-check"
 	@echo "make bench       engine speed (collisions per second) and solver work-precision"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
-	@echo "make fuzz        libFuzzer on the scene-file and command-line parsing for FUZZ_SECONDS (60)"
-	@echo "make fuzz-corpus merge the inputs the last make fuzz found into tests/fuzz/corpus/"
+	@echo "make fuzz        libFuzzer on the parsing and on damaged checkpoints, FUZZ_SECONDS (60) each"
+	@echo "make fuzz-corpus merge the inputs the last make fuzz found into tests/fuzz/corpus/NAME/"
 	@echo "make bad-input   regenerate docs/bad-input.md by running every bad input (fails on a crash or hang)"
 	@echo "make bad-input-check  the same inputs through the sanitized binary, against docs/bad-input.md"
 	@echo "make format      lay out every C++ source as .clang-format says (make format-check: only look)"
@@ -54,7 +54,7 @@ $(SAN)/CMakeCache.txt: CMakeLists.txt | deps-sanitize
 	  -DKNUDSEN_SANITIZE=ON -DKNUDSEN_FUZZ=ON
 
 sanitize-build: deps-sanitize $(SAN)/CMakeCache.txt
-	cmake --build $(SAN) -j $(JOBS) --target knudsen knudsen-tests knudsen-fuzz-params
+	cmake --build $(SAN) -j $(JOBS) --target knudsen knudsen-tests $(FUZZ_TARGETS:%=knudsen-fuzz-%)
 
 # The unit tests, sanitized. Left out: the [long] ones (minutes even unsanitized) and the
 # kill-and-resume test (40 runs of the binary, 90 s sanitized); the checkpoint code it drives runs
@@ -62,20 +62,29 @@ sanitize-build: deps-sanitize $(SAN)/CMakeCache.txt
 sanitize: sanitize-build
 	$(SAN)/knudsen-tests "~[long]~[kill]"
 
-# libFuzzer on the scene-file and command-line parsing for FUZZ_SECONDS, starting from the
-# committed corpus tests/fuzz/corpus/. A crash, a leak, a sanitizer report or an input taking over
-# 10 s fails, leaving the input in build-sanitize/fuzz/. New inputs go to build-sanitize/fuzz/found/;
-# `make fuzz-corpus` merges them into a minimal corpus (commit it).
+# The fuzzers (tests/fuzz/NAME_fuzz.cpp): libFuzzer on the scene-file and command-line parsing
+# (params) and on resuming from a damaged checkpoint (checkpoint), each for FUZZ_SECONDS, starting
+# from its committed corpus tests/fuzz/corpus/NAME/. A crash, a leak, a sanitizer report or an
+# input taking over 10 s fails, leaving the input as build-sanitize/fuzz/NAME-crash-*. New inputs
+# go to build-sanitize/fuzz/NAME-found/; `make fuzz-corpus` merges them into minimal corpora
+# (commit them).
+FUZZ_TARGETS := $(patsubst tests/fuzz/%_fuzz.cpp,%,$(wildcard tests/fuzz/*_fuzz.cpp))
 FUZZ_SECONDS ?= 60
 fuzz: sanitize-build
-	rm -rf $(SAN)/fuzz && mkdir -p $(SAN)/fuzz/found
-	$(SAN)/knudsen-fuzz-params -max_total_time=$(FUZZ_SECONDS) -max_len=512 -timeout=10 -print_final_stats=1 \
-	  -artifact_prefix=$(SAN)/fuzz/ $(SAN)/fuzz/found tests/fuzz/corpus
+	rm -rf $(SAN)/fuzz && mkdir -p $(SAN)/fuzz
+	@for t in $(FUZZ_TARGETS); do \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; mkdir -p $(SAN)/fuzz/$$t-found tests/fuzz/corpus/$$t; \
+	  (cd $(SAN)/fuzz && ../knudsen-fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -max_len=512 -timeout=10 \
+	    -print_final_stats=1 -artifact_prefix=$$t- $$t-found $(CURDIR)/tests/fuzz/corpus/$$t) || exit 1; \
+	done
 
 fuzz-corpus: sanitize-build
-	rm -rf $(SAN)/fuzz/merged && mkdir -p $(SAN)/fuzz/merged $(SAN)/fuzz/found
-	$(SAN)/knudsen-fuzz-params -merge=1 -max_len=512 $(SAN)/fuzz/merged tests/fuzz/corpus $(SAN)/fuzz/found
-	rm -rf tests/fuzz/corpus && mv $(SAN)/fuzz/merged tests/fuzz/corpus
+	@for t in $(FUZZ_TARGETS); do \
+	  rm -rf $(SAN)/fuzz/$$t-merged && mkdir -p $(SAN)/fuzz/$$t-merged $(SAN)/fuzz/$$t-found tests/fuzz/corpus/$$t; \
+	  (cd $(SAN)/fuzz && ../knudsen-fuzz-$$t -merge=1 -max_len=512 $$t-merged $(CURDIR)/tests/fuzz/corpus/$$t $$t-found) \
+	    || exit 1; \
+	  rm -rf tests/fuzz/corpus/$$t && mv $(SAN)/fuzz/$$t-merged tests/fuzz/corpus/$$t; \
+	done
 
 # Every bad input tried, run through the binary, with what the user sees: docs/bad-input.md.
 bad-input: build
@@ -102,5 +111,5 @@ distclean: clean
 -include paper/pipeline.mk
 
 # What CI runs (.ci/run). In a fresh clone on 2 cores: builds about 5 min, tests and checks about 4.
-test: FUZZ_SECONDS = 30
+test: FUZZ_SECONDS = 20
 test: format-check unit-tests check-quick sanitize fuzz bad-input-check

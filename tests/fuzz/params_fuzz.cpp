@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -58,8 +60,11 @@ void use(const knudsen::Params& p) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string scene_path =
-      "/tmp/knudsen-fuzz-scene-" + std::to_string(::getpid()) + ".json";
+  static const std::string scene_path = [] {
+    static const std::string path = "knudsen-fuzz-scene-" + std::to_string(::getpid()) + ".json";
+    std::atexit([] { std::remove(path.c_str()); });
+    return path;
+  }();
   const std::string input(reinterpret_cast<const char*>(data), size);
   const std::size_t cut = input.find('\0');
   const std::string scene = input.substr(0, cut);
