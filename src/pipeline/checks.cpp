@@ -84,8 +84,12 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
   // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
   // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
   const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
+  // The sharper statement the data support (see the report): the density of the commuter's
+  // centre, within the error bar alone.
   return {within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
-                 commuter_density(m.sys), kSigmas * n.err + resolution)};
+                 commuter_density(m.sys), kSigmas * n.err + resolution),
+          within("dilute density n against 1/(L/d - N)", m.path, n.value,
+                 commuter_centre_density(m.sys), kSigmas * n.err)};
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
