@@ -84,11 +84,18 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
   // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
   // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
   const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
-  // The sharper statement the data support (see the report): the density of the commuter's
-  // centre, within the error bar alone.
   return {within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
-                 commuter_density(m.sys), kSigmas * n.err + resolution),
-          within("dilute density n against 1/(L/d - N)", m.path, n.value,
+                 commuter_density(m.sys), kSigmas * n.err + resolution)};
+}
+
+// The sharper statement the data support (see the report): one rod whose centre ranges over
+// L/d - N, within the error bar alone. It holds while the cluster stays packed; a small cluster
+// that expands now and then (N = 20, Fig. 3(a)) puts more than the commuter in the dilute region.
+std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
+                                                     const DataLocation& w) {
+  const MdData m = load_md(w.path(field(c, "md")));
+  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  return {within("dilute density n against 1/(L/d - N)", m.path, n.value,
                  commuter_centre_density(m.sys), kSigmas * n.err)};
 }
 
@@ -177,6 +184,7 @@ const std::map<std::string, Runner>& runners() {
       {"mass", md_mass_check},
       {"model-mass", model_mass_check},
       {"dilute-density", dilute_density_check},
+      {"dilute-centre-density", dilute_centre_density_check},
       {"dilute-temperature", dilute_temperature_check},
       {"exchange", exchange_checks},
       {"x-cm-bound", x_cm_check},
