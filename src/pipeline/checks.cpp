@@ -47,6 +47,12 @@ CheckResult at_most(const std::string& quantity, const std::string& file, double
       "", quantity, file, value, bound, tol, value <= bound + tol, "value <= expected + tolerance"};
 }
 
+CheckResult at_least(const std::string& quantity, const std::string& file, double value,
+                     double bound, double tol) {
+  return {
+      "", quantity, file, value, bound, tol, value >= bound - tol, "value >= expected - tolerance"};
+}
+
 // The trapezoid rule's error, bounded by the difference between the rule on every sample and on
 // every other sample (no Richardson factor: near the cluster the integrand is not smooth).
 double quadrature_error(const ModelData& m) {
@@ -90,13 +96,24 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 
 // The sharper statement the data support (see the report): one rod whose centre ranges over
 // L/d - N, within the error bar alone. It holds while the cluster stays packed; a small cluster
-// that expands now and then (N = 20, Fig. 3(a)) puts more than the commuter in the dilute region.
+// that expands now and then (N = 20, Fig. 3(a)) puts more than the commuter in the dilute region
+// (dilute-density-lower-bound).
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
   const MdData m = load_md(w.path(field(c, "md")));
   const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
   return {within("dilute density n against 1/(L/d - N)", m.path, n.value,
                  commuter_centre_density(m.sys), kSigmas * n.err)};
+}
+
+// For a cluster that expands now and then, only a bound: an expansion shortens the commuter's
+// range and can let a second rod into the dilute region, and both raise the density there.
+std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
+                                                          const DataLocation& w) {
+  const MdData m = load_md(w.path(field(c, "md")));
+  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  return {at_least("dilute density n at least 1/(L/d - N)", m.path, n.value,
+                   commuter_centre_density(m.sys), kSigmas * n.err)};
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
@@ -185,6 +202,7 @@ const std::map<std::string, Runner>& runners() {
       {"model-mass", model_mass_check},
       {"dilute-density", dilute_density_check},
       {"dilute-centre-density", dilute_centre_density_check},
+      {"dilute-density-lower-bound", dilute_density_lower_bound_check},
       {"dilute-temperature", dilute_temperature_check},
       {"exchange", exchange_checks},
       {"x-cm-bound", x_cm_check},
