@@ -189,6 +189,28 @@ void Chain::load(StateReader& in) {
   last_ = std::move(last);
   const double mark_time = in.f64();
   watch_.restore(mark_time, in.u64());
+  validate_loaded();
+}
+
+// A checksum guards against damage on disk, not against a writer bug; a state that could not
+// have been saved is refused here rather than run into wrong numbers.
+void Chain::validate_loaded() const {
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!std::isfinite(base_) || !(now_ >= 0 && now_ <= 2 * kEpoch))
+    throw CorruptState("the stored clock is out of range");
+  if (!finite(y_) || !finite(t_) || !finite(v_) || !finite(g_) || !finite(gt_) || !finite(rate_))
+    throw CorruptState("a stored rod or gap value is not finite");
+  // -inf: a rod that has not collided yet under the TC model.
+  if (!std::all_of(last_.begin(), last_.end(), [&](double t) { return t <= now_; }))
+    throw CorruptState("a stored TC collision time is not a past time");
+  for (int k = 0; k <= sys_.N; ++k)
+    if (g_[k] < 0 || gt_[k] > now_ || std::isnan(tree_.time(k)))
+      throw CorruptState("stored gap " + std::to_string(k) +
+                         " is negative, in the future or unscheduled");
+  for (int i = 0; i < sys_.N; ++i)
+    if (t_[i] > now_) throw CorruptState("stored rod " + std::to_string(i) + " is in the future");
 }
 
 }  // namespace knudsen::engine

@@ -138,6 +138,7 @@ class Chain {
   }
   double y_now(int i) const { return y_[i] + v_[i] * (now_ - t_[i]); }
   void reschedule_all();
+  void validate_loaded() const;  // throws CorruptState
   void new_epoch();
   template <bool kTc, class Observer>
   std::uint64_t advance(std::uint64_t events, double t_end, Observer& obs);

@@ -1,5 +1,9 @@
 // A chain and its recorder saved mid-run and loaded into fresh objects continue bit-identically.
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
+#include <utility>
 
 #include "approx.h"
 #include "engine/chain.h"
@@ -70,4 +74,34 @@ TEST_CASE("A state that ends early or has other sizes is refused, not read past 
     StateReader r(saved);
     CHECK_THROWS_AS(b.chain.load(r), CorruptState);
   }
+}
+
+TEST_CASE("A state that could not have been saved is refused, not run", "[engine][checkpoint]") {
+  // Layout of Chain::save: N (u64), base, now, then each vector as its length and its values;
+  // y_ comes first, then t_, v_ and the gaps.
+  const engine::System sys{10, 100.0, 1.0, 0.99, 1.0};
+  Run a(sys, 1, 0);
+  a.chain.init_homogeneous();
+  a.chain.run_until(sys.t0(), a.rec);
+  const std::string saved = a.state();
+  auto patched = [&](std::size_t offset, double value) {
+    std::string s = saved;
+    std::memcpy(s.data() + offset, &value, sizeof value);
+    return s;
+  };
+  const std::size_t y0 = 4 * 8, t0 = y0 + 8 * 10 + 8, v0 = t0 + 8 * 10 + 8, g0 = v0 + 8 * 10 + 8;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (auto [what, bytes] : {std::pair{"a NaN position", patched(y0, nan)},
+                             std::pair{"an infinite velocity", patched(v0 + 8, HUGE_VAL)},
+                             std::pair{"a rod's last event in the future", patched(t0, 1e9)},
+                             std::pair{"a negative gap", patched(g0 + 8, -1.0)},
+                             std::pair{"a clock far beyond its epoch", patched(16, 1e12)}}) {
+    CAPTURE(what);
+    Run b(sys, 1, 0);
+    StateReader r(bytes);
+    CHECK_THROWS_AS(b.chain.load(r), CorruptState);
+  }
+  Run c(sys, 1, 0);
+  StateReader r(saved);
+  CHECK_NOTHROW(c.chain.load(r));
 }
