@@ -74,16 +74,11 @@ class ExactProfile {
 
   // Closes the current batch (its length is batch_length()).
   void close_batch();
-  // Forgets everything accumulated (the end of a transient).
-  void reset();
 
   // Everything accumulated (batches, the current batch's sums and difference arrays, the batch
   // length), for checkpoints; load() needs a profile constructed with the same bins.
   void save(StateWriter& out) const;
   void load(StateReader& in);
-
-  // Adds another profile's batches (same bins and batch length) after this one's.
-  void append(const ExactProfile& other);
 
  private:
   int bin_of(double x) const {

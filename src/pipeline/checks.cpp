@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "common/error.h"
 #include "pipeline/measures.h"
@@ -84,9 +85,19 @@ std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLoc
                  kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
 }
 
-std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
+// The md data an entry names and the mean density of its dilute window.
+struct DiluteDensity {
+  MdData m;
+  Estimate n;
+};
+DiluteDensity dilute_density(const nlohmann::json& c, const DataLocation& w) {
+  MdData m = load_md(w.path(field(c, "md")));
   const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  return {std::move(m), n};
+}
+
+std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
+  const auto [m, n] = dilute_density(c, w);
   // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
   // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
   const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
@@ -100,8 +111,7 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 // (dilute-density-lower-bound).
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
-  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  const auto [m, n] = dilute_density(c, w);
   return {within("dilute density n against 1/(L/d - N)", m.path, n.value,
                  commuter_centre_density(m.sys), kSigmas * n.err)};
 }
@@ -110,8 +120,7 @@ std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
 // range and can let a second rod into the dilute region, and both raise the density there.
 std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
                                                           const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
-  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  const auto [m, n] = dilute_density(c, w);
   return {at_least("dilute density n at least 1/(L/d - N)", m.path, n.value,
                    commuter_centre_density(m.sys), kSigmas * n.err)};
 }
