@@ -144,8 +144,11 @@ std::string Params::usage(const std::string& command, const std::vector<ParamSpe
     if (s.kind != ParamKind::Switch)
       os << " " << (s.kind == ParamKind::Choice ? join(s.choices, "|") : "V");
     os << "\n      " << s.help;
+    // A switch without a default is simply off unless given, never required.
     if (!s.default_value.is_null())
       os << " [default " << s.default_value.dump() << "]";
+    else if (s.kind == ParamKind::Switch)
+      os << " [default off]";
     else if (!s.optional)
       os << " [required]";
     if (!s.scene_key) os << " (flag only)";

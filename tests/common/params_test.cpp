@@ -138,3 +138,34 @@ TEST_CASE(
                     Catch::Contains("is not valid JSON"));
   std::remove(scene.c_str());
 }
+
+TEST_CASE("The usage text marks only parameters without a default as required",
+          "[common][params]") {
+  const std::vector<ParamSpec> specs = {
+      {"quiet", ParamKind::Switch, nullptr, "no progress", {}, false, false},
+      {"duration", ParamKind::Real, nullptr, "averaging time"},
+      {"csv", ParamKind::Text, nullptr, "also write CSV", {}, true, false},
+      {"N", ParamKind::Integer, 187, "number of rods"},
+  };
+  const std::string text = Params::usage("md", specs);
+  INFO(text);
+  // The line after each flag's own line holds its help and its default.
+  auto help_of = [&](const std::string& flag) {
+    const auto at = text.find("--" + flag + "\n") != std::string::npos
+                        ? text.find("--" + flag + "\n")
+                        : text.find("--" + flag + " ");
+    REQUIRE(at != std::string::npos);
+    const auto start = text.find('\n', at) + 1;
+    return text.substr(start, text.find('\n', start) - start);
+  };
+  CHECK(help_of("quiet").find("[required]") == std::string::npos);
+  CHECK(help_of("quiet").find("[default off]") != std::string::npos);
+  CHECK(help_of("duration").find("[required]") != std::string::npos);
+  CHECK(help_of("csv").find("[required]") == std::string::npos);
+  CHECK(help_of("N").find("[default 187]") != std::string::npos);
+  // A switch left out is off, not an error.
+  const std::vector<std::string> args = {"knudsen", "md", "--duration", "1"};
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  CHECK_FALSE(Params::parse("md", specs, 4, argv.data()).on("quiet"));
+}
