@@ -1,4 +1,5 @@
 // knudsen md: event-driven molecular dynamics of the horizontal array (paper Sec. II).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -6,6 +7,7 @@
 
 #include "common/command.h"
 #include "common/error.h"
+#include "common/number_list.h"
 #include "common/output.h"
 #include "common/params.h"
 #include "common/scene_keys.h"
@@ -87,6 +89,13 @@ const std::vector<ParamSpec>& md_specs() {
        nullptr,
        "sample snapshots at this interval (t0) instead of exact time averages (the paper's "
        "protocol, for comparison)",
+       {},
+       true},
+      {"snapshot-at",
+       K::Text,
+       nullptr,
+       "write the configuration (every rod's centre and velocity) at these comma-separated times "
+       "in t0 from the initial condition, e.g. 0,1000, into the JSON's \"snapshots\"",
        {},
        true},
       // Reliability (issue 6): the TC model against inelastic collapse, checkpoints.
@@ -171,6 +180,20 @@ int run_md_command(int argc, char** argv) {
     require(std::isfinite(every) && every > 0 && duration / every <= 1e9, "snapshot-every",
             "> 0 and at least duration/1e9 (in t0)", to_text(every));
     c.snapshot_every = every * t0;
+  }
+  if (p.has("snapshot-at")) {
+    // Every time must lie within the run; with a target the run may last up to max-duration.
+    const double last = transient + (e.target_error > 0 ? e.max_duration / t0 : duration);
+    const std::string allowed =
+        "comma-separated times in t0, each in [0, transient + duration] = [0, " + to_text(last) +
+        "], at most 10000 of them";
+    std::vector<double> at = parse_number_list(p.text("snapshot-at"), "snapshot-at", allowed);
+    for (double t : at) require(t >= 0 && t <= last, "snapshot-at", allowed, to_text(t));
+    require(at.size() <= 10000 && at.size() * static_cast<double>(c.system.N) <= 1e8, "snapshot-at",
+            allowed + " and at most 1e8 rod positions in all",
+            std::to_string(at.size()) + " times");
+    std::sort(at.begin(), at.end());
+    for (double t : at) c.snapshot_at.push_back(t * t0);
   }
   e.observable = p.text("observable");
   e.replicas = static_cast<int>(p.integer("replicas"));

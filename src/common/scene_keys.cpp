@@ -35,6 +35,7 @@ std::vector<ParamSpec> with_foreign_scene_keys(std::vector<ParamSpec> own) {
       {"observable", ParamKind::Text, "md"},
       {"max-duration", ParamKind::Real, "md"},
       {"snapshot-every", ParamKind::Real, "md"},
+      {"snapshot-at", ParamKind::Text, "md"},
       {"fit-weights", ParamKind::Text, "hydro"},
       {"tc", ParamKind::Real, "md"},
   };

@@ -40,6 +40,7 @@ ReplicaRecord make_record(const Replica& r) {
   rec.n_converged = st.n_converged;
   rec.T_converged = st.T_converged;
   rec.E_converged = st.E_converged;
+  rec.configurations = r.configurations;
   if (r.index == 0) {
     rec.trace_t = r.recorder.trace_t;
     rec.trace_x_cm = r.recorder.trace_x_cm;

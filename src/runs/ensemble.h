@@ -31,7 +31,8 @@ struct ReplicaRecord {
   std::vector<observers::BinSums> totals;
   std::vector<double> n_err, u_err, T_err, E_err;
   int bins_visited = 0, n_converged = 0, T_converged = 0, E_converged = 0;
-  std::vector<double> trace_t, trace_x_cm;  // total time units; kept for replica 0 only
+  std::vector<double> trace_t, trace_x_cm;    // total time units; kept for replica 0 only
+  std::vector<Configuration> configurations;  // --snapshot-at, total time units
 };
 
 ReplicaRecord make_record(const Replica& replica);

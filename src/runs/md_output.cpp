@@ -8,6 +8,16 @@
 
 namespace knudsen::runs {
 
+namespace {
+
+nlohmann::json configurations_to_json(const std::vector<Configuration>& cs, double time_unit) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& c : cs) a.push_back({{"t", c.t / time_unit}, {"x", c.x}, {"v", c.v}});
+  return a;
+}
+
+}  // namespace
+
 nlohmann::json record_to_json(const ReplicaRecord& r) {
   std::vector<double> t0, t1, t2, ex;
   for (const auto& s : r.totals) {
@@ -42,7 +52,8 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
             {"n", r.n_converged},
             {"T", r.T_converged},
             {"E_exch", r.E_converged}}},
-          {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}}};
+          {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}},
+          {"snapshots", configurations_to_json(r.configurations, 1.0)}};
 }
 
 ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source) {
@@ -83,6 +94,10 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.E_converged = p.at("E_exch").get<int>();
     r.trace_t = j.at("trace").at("t").get<std::vector<double>>();
     r.trace_x_cm = j.at("trace").at("x_cm").get<std::vector<double>>();
+    if (j.contains("snapshots"))  // absent in results of runs without --snapshot-at
+      for (const auto& c : j.at("snapshots"))
+        r.configurations.push_back({c.at("t").get<double>(), c.at("x").get<std::vector<double>>(),
+                                    c.at("v").get<std::vector<double>>()});
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(source + ": not a knudsen md result (" + e.what() + ")");
@@ -116,6 +131,13 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
       trace_x = r.trace_x_cm;
     }
   j["trace"] = {{"t", trace_t}, {"x_cm", trace_x}};
+  // The configurations of every replica, times in t0 from the initial condition.
+  j["snapshots"] = nlohmann::json::array();
+  for (const auto& r : records)
+    for (auto c : configurations_to_json(r.configurations, t0)) {
+      c["replica"] = r.index;
+      j["snapshots"].push_back(std::move(c));
+    }
   j["replicas"] = nlohmann::json::array();
   std::uint64_t collisions = 0, hits = 0, elastic = 0;
   double cpu = 0;

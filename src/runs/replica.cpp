@@ -28,7 +28,8 @@ Replica::Replica(const MdConfig& c, int i)
       chain(c.system, seed),
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
                c.transient, c.snapshot_every),
-      transient_(c.transient) {
+      transient_(c.transient),
+      snapshot_at_(c.snapshot_at) {
   chain.set_tc(c.tc);
   if (c.init == "homogeneous") {
     chain.init_homogeneous();
@@ -42,10 +43,10 @@ void Replica::run_transient(const Progress& progress) {
   const double cpu0 = thread_cpu_seconds();
   engine::NullObserver none;
   for (int s = 1; s <= kSlices && transient_ > 0; ++s) {
-    chain.run_until(transient_ * s / kSlices, none);
+    run_to(transient_ * s / kSlices, none);
     if (progress) progress(*this);
   }
-  chain.run_until(transient_, none);
+  run_to(transient_, none);
   chain.flush(none);  // flights before this point are not averaged
   at_start = chain.counters();
   transient_done = true;
@@ -61,7 +62,7 @@ void Replica::advance_to(double averaging, const Progress& progress) {
       static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
   const double to = recorder.batch_end(batches);
   for (int s = 1; s <= kSlices; ++s) {
-    chain.run_until(s == kSlices ? to : from + (to - from) * s / kSlices, recorder);
+    run_to(s == kSlices ? to : from + (to - from) * s / kSlices, recorder);
     if (progress) progress(*this);
   }
   cpu_seconds += thread_cpu_seconds() - cpu0;
@@ -74,6 +75,12 @@ void Replica::save(StateWriter& out) const {
   engine::save(out, at_start);
   chain.save(out);
   recorder.save(out);
+  out.u64(configurations.size());
+  for (const auto& c : configurations) {
+    out.f64(c.t);
+    out.f64s(c.x);
+    out.f64s(c.v);
+  }
 }
 
 void Replica::load(StateReader& in) {
@@ -83,6 +90,16 @@ void Replica::load(StateReader& in) {
   at_start = engine::load_counters(in);
   chain.load(in);
   recorder.load(in);
+  const std::uint64_t taken = in.u64();
+  if (taken > snapshot_at_.size()) throw CorruptState("more configurations than requested");
+  configurations.clear();
+  for (std::uint64_t k = 0; k < taken; ++k) {
+    Configuration c;
+    c.t = in.f64();
+    c.x = in.f64s(static_cast<std::size_t>(chain.size()));
+    c.v = in.f64s(static_cast<std::size_t>(chain.size()));
+    configurations.push_back(std::move(c));
+  }
 }
 
 Replica run_md(const MdConfig& config, int index) {

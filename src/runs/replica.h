@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "engine/chain.h"
 #include "observers/recorder.h"
@@ -21,6 +22,15 @@ struct MdConfig {
   double trace_every = 0;     // time units; 0: no trace
   double tc = 0;              // TC model time (0: off), time units
   double snapshot_every = 0;  // time units; 0: exact time averages, else the paper's snapshots
+  // Total simulated times (from the initial condition, time units), ascending, at which each
+  // replica records its configuration; they may fall in the transient or the averaging.
+  std::vector<double> snapshot_at;
+};
+
+// The rods' centres (length units) and velocities at one total simulated time.
+struct Configuration {
+  double t = 0;
+  std::vector<double> x, v;
 };
 
 // Replica 0 runs with the seed itself, so one replica is the plain run of that seed; the others
@@ -42,7 +52,8 @@ class Replica {
   std::uint64_t seed;
   engine::Chain chain;
   observers::Recorder recorder;
-  engine::Counters at_start;  // the counters when averaging began
+  engine::Counters at_start;                  // the counters when averaging began
+  std::vector<Configuration> configurations;  // at MdConfig::snapshot_at, those passed so far
   double cpu_seconds = 0;
 
   bool transient_done = false;  // run_transient() returns at once when set (a resumed replica)
@@ -58,7 +69,25 @@ class Replica {
   }
 
  private:
+  // Runs the chain to total time t, stopping on the way at each requested configuration time.
+  // Stopping adds no event and flushes nothing into the observer, so the trajectory and the
+  // averages are the same bits as without configurations.
+  template <class Observer>
+  void run_to(double t, Observer& obs) {
+    while (configurations.size() < snapshot_at_.size() &&
+           snapshot_at_[configurations.size()] <= t) {
+      chain.run_until(snapshot_at_[configurations.size()], obs);
+      Configuration c{chain.time(), {}, {}};
+      for (int i = 0; i < chain.size(); ++i) {
+        c.x.push_back(chain.centre(i));
+        c.v.push_back(chain.velocity(i));
+      }
+      configurations.push_back(std::move(c));
+    }
+    chain.run_until(t, obs);
+  }
   double transient_;
+  std::vector<double> snapshot_at_;
 };
 
 // A single replica run for its whole duration (the md command with one replica).

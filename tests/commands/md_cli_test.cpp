@@ -75,3 +75,10 @@ TEST_CASE("merge refuses shards of different runs and repeated replicas", "[cli]
   std::remove(kA.c_str());
   std::remove(kB.c_str());
 }
+
+TEST_CASE("md refuses snapshot times outside the run or not numbers", "[cli][md][snapshots]") {
+  expect_refused("--N 5 --L 50 --duration 2 --snapshot-at 0,abc", "snapshot-at");
+  expect_refused("--N 5 --L 50 --duration 2 --snapshot-at 3", "snapshot-at");
+  expect_refused("--N 5 --L 50 --duration 2 --snapshot-at -1", "snapshot-at");
+  expect_refused("--N 5 --L 50 --duration 2 --snapshot-at 1,,2", "snapshot-at");
+}

@@ -33,7 +33,8 @@ runs::MdConfig config() {
   c.seed = 7;
   c.bin = 2.0;
   c.trace_every = 1.0;
-  c.tc = 1e-6;  // so that the TC state is stored too
+  c.tc = 1e-6;                 // so that the TC state is stored too
+  c.snapshot_at = {0.0, 4.0};  // and configurations, one taken before the checkpoint
   return c;
 }
 
