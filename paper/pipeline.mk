@@ -15,8 +15,9 @@ SCENES   := paper/scenes
 QUICK_SCALE    := 0.05
 PAPER_DURATION := 5e7
 PAPER_DURATION_fig5-N567 := 5e6
-# The x_CM traces show a window of the dynamics, the same at every fidelity.
-TRACE_SCENES := fig3a fig3b
+# The x_CM traces and the configurations of Fig. 1(a, b) show a window of the dynamics, the same
+# at every fidelity.
+TRACE_SCENES := fig3a fig3b fig1ab
 
 ifeq ($(FIDELITY),quick)
   SFX := -quick
@@ -44,9 +45,9 @@ fitted_C = $$($(KNUDSEN) extract --in $(C_FILE) --key /meta/C)
 WIDTH_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187
 REPLICAS     := 2 3 4
 
-MD_SCENES    := fig1 fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+MD_SCENES    := fig1 fig1ab fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-FIGURES      := fig1 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision \
+FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision \
                 md-work-precision
 
 # The MD work-precision benchmark (N = 20, e = 0.99): the reference length and the averaging
@@ -64,16 +65,21 @@ MODEL_DATA  := $(HYDRO_DATA) $(call d,fig5-N187-shooting).json $(call d,fig5-N18
                $(call d,fig5-N567-hybrid).json $(call d,fig5-N567-hybrid-footnote).json
 # The fit of C with error weights, quoted beside the unweighted one the figures use.
 ERRFIT_DATA := $(call d,$(C_SCENE)-hydro-errfit).json $(call d,$(C_SCENE)-ideal-errfit).json
+# C fitted again on the N = 567 profile alone, with the C scene's weights, beside the one C.
+CFIT_DATA   := $(call d,fig5-N567-Cfit).json
 REPLICA_DATA := $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(call d,$(s)-r$(r)).json))
 BENCH_DATA  := $(call d,work-precision).json $(call d,md-work-precision).json
-CHECK_DATA  := $(MD_DATA) $(MODEL_DATA)
-ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(REPLICA_DATA) $(BENCH_DATA)
+COLLISION_DATA := $(call d,fig2).json
+CHECK_DATA  := $(MD_DATA) $(MODEL_DATA) $(COLLISION_DATA)
+ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(CFIT_DATA) $(REPLICA_DATA) $(BENCH_DATA)
 REPORT      := paper/report$(SFX).pdf
 NUMBERS     := paper/generated/report$(SFX)-numbers.tex
 WIDTHS      := $(call d,transition-width).dat
 
 # Which data each figure draws.
 FIG_DATA_fig1 := $(call d,fig1).csv
+FIG_DATA_fig1ab := $(call d,fig1ab-a).dat $(call d,fig1ab-b).dat $(call d,fig1ab-geometry).dat
+FIG_DATA_fig2 := $(call d,fig2).csv
 FIG_DATA_fig3 := $(call d,fig3a-trace).dat $(call d,fig3b-trace).dat
 FIG_DATA_fig4 := $(foreach s,fig4-e0.999 fig4-e0.9995 fig5-N187,$(call d,$(s)).csv $(call d,$(s)-hydro).csv)
 FIG_DATA_fig5 := $(foreach s,fig5-N187 fig5-N567,$(call d,$(s)).csv $(call d,$(s)-hydro).csv)
@@ -144,6 +150,10 @@ $(call d,$(C_SCENE)-hydro-errfit).json: $(SCENES)/$(C_SCENE).json $(call d,$(C_S
 $(call d,$(C_SCENE)-ideal-errfit).json: $(SCENES)/$(C_SCENE).json $(call d,$(C_SCENE)).json | $(KNUDSEN)
 	$(KNUDSEN) hydro --scene $< --model ideal --fit $(call d,$(C_SCENE)).json --fit-weights errors --out $@
 
+$(call d,fig5-N567-Cfit).json: $(SCENES)/fig5-N567.json $(call d,fig5-N567).json $(C_FILE) | $(KNUDSEN)
+	$(KNUDSEN) hydro --scene $< --fit $(call d,fig5-N567).json \
+	  --fit-weights $$($(KNUDSEN) extract --in $(C_FILE) --key /meta/params/fit-weights) --out $@
+
 # Du-Li-Kadanoff's ideal gas gets its own best C, fitted on the same MD profile.
 data/%-ideal$(SFX).json data/%-ideal$(SFX).csv: $(SCENES)/%.json data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) hydro --scene $< --model ideal --fit data/$*$(SFX).json \
@@ -155,6 +165,19 @@ data/%-hybrid$(SFX).json data/%-hybrid$(SFX).csv: $(SCENES)/%.json | $(KNUDSEN)
 data/%-hybrid-footnote$(SFX).json data/%-hybrid-footnote$(SFX).csv: $(SCENES)/%.json | $(KNUDSEN)
 	$(KNUDSEN) hybrid --scene $< --plateau footnote \
 	  --out data/$*-hybrid-footnote$(SFX).json --csv data/$*-hybrid-footnote$(SFX).csv
+
+# Fig. 1(a, b): the configurations (centre, velocity) at the scene's two snapshot times, and L, d.
+$(call d,fig1ab-a).dat: $(call d,fig1ab).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /snapshots/0/x,/snapshots/0/v --out $@
+$(call d,fig1ab-b).dat: $(call d,fig1ab).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /snapshots/1/x,/snapshots/1/v --out $@
+$(call d,fig1ab-geometry).dat: $(call d,fig1ab).json | $(KNUDSEN)
+	L=$$($(KNUDSEN) extract --in $< --key /meta/params/L) && dd=$$($(KNUDSEN) extract --in $< --key /meta/params/d) \
+	  && printf '%s %s\n' "$$L" "$$dd" > $@
+
+# Fig. 2: one collision by the engine's rule (no averaging: the same at every fidelity).
+$(call d,fig2).json $(call d,fig2).csv &: $(SCENES)/fig2.json | $(KNUDSEN)
+	$(KNUDSEN) collision --scene $< --out $(call d,fig2).json --csv $(call d,fig2).csv
 
 data/%-trace$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --columns /trace/t,/trace/x_cm --out $@

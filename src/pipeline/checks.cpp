@@ -9,8 +9,10 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/json_file.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "runs/two_rods.h"
 
 namespace knudsen::pipeline {
 namespace {
@@ -205,6 +207,23 @@ std::vector<CheckResult> shooting_check(const nlohmann::json& c, const DataLocat
                  0.0, tol)};
 }
 
+// Fig. 2: the velocities read off the engine's worldlines obey the paper's rule, Eqs. (1)-(2):
+// momentum conserved and the relative velocity reversed and scaled by e, to round-off (the
+// slopes of positions of order L sampled a time step apart); the rods touch and never overlap.
+std::vector<CheckResult> collision_rule_check(const nlohmann::json& c, const DataLocation& w) {
+  const std::string path = w.path(field(c, "collision"));
+  const nlohmann::json j = read_json_file(path, "collision result");
+  const runs::MeasuredCollision m = runs::measure_collision(runs::worldlines_from_json(j, path));
+  const double e = value_at(j, "/meta/params/e", path).get<double>();
+  const double d = value_at(j, "/meta/params/d", path).get<double>();
+  const double scale = std::abs(m.v1) + std::abs(m.v2), tol = 1e-9 * scale;
+  return {
+      within("momentum v1' + v2' against v1 + v2", path, m.v1_after + m.v2_after, m.v1 + m.v2, tol),
+      within("relative velocity v2' - v1' against -e (v2 - v1)", path, m.v2_after - m.v1_after,
+             -e * (m.v2 - m.v1), tol),
+      within("closest approach of the centres against d", path, m.closest, d, 1e-9 * d)};
+}
+
 const std::map<std::string, Runner>& runners() {
   static const std::map<std::string, Runner> r = {
       {"mass", md_mass_check},
@@ -217,6 +236,7 @@ const std::map<std::string, Runner>& runners() {
       {"x-cm-bound", x_cm_check},
       {"hydro-widening", widening_check},
       {"shooting-vs-exact", shooting_check},
+      {"collision-rule", collision_rule_check},
   };
   return r;
 }

@@ -3,7 +3,8 @@
 // what the physics requires, within a tolerance made from the data's own error bars (or, for a
 // model profile, its own discretisation error). The plan (paper/checks.json) lists them:
 //   {"checks": [{"figure": "fig5", "kind": "dilute-density", "md": "fig5-N187"}, ...]}
-// where "md", "model", "other" and "models" name data files by their stem; the file read is
+// where "md", "model", "other", "models" and "collision" (a `knudsen collision` result) name data
+// files by their stem; the file read is
 // DIR/STEM SUFFIX.json, so one plan serves every fidelity.
 #include <nlohmann/json.hpp>
 #include <string>
