@@ -53,11 +53,11 @@ int run_collision_command(int argc, char** argv) {
       x2_lo.push_back(w.x2[k] - 0.5 * s.d);
       x2_hi.push_back(w.x2[k] + 0.5 * s.d);
     }
-    write_file_atomically(
-        p.text("csv"),
-        csv_table({std::string("knudsen collision ") + version(), "params " + meta["params"].dump()},
-                  {"t", "x1", "x2", "x1_lo", "x1_hi", "x2_lo", "x2_hi"},
-                  {&w.t, &w.x1, &w.x2, &x1_lo, &x1_hi, &x2_lo, &x2_hi}));
+    write_file_atomically(p.text("csv"),
+                          csv_table({std::string("knudsen collision ") + version(),
+                                     "params " + meta["params"].dump()},
+                                    {"t", "x1", "x2", "x1_lo", "x1_hi", "x2_lo", "x2_hi"},
+                                    {&w.t, &w.x1, &w.x2, &x1_lo, &x1_hi, &x2_lo, &x2_hi}));
   }
   write_file_atomically(p.text("out"), dump_json(j));
   return 0;

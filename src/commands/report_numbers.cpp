@@ -8,6 +8,8 @@
 #include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
+#include "pipeline/claims.h"
+#include "pipeline/figure_numbers.h"
 #include "pipeline/run_data.h"
 
 namespace knudsen {
@@ -66,9 +68,11 @@ int run_report_numbers(int argc, char** argv) {
       throw UsageError("parameter replicas must be integers (got '" + w + "')");
     }
   }
-  auto r = pipeline::collect_report_numbers(read_json_file(p.text("plan"), "plan"),
-                                            {p.text("data"), p.text("suffix")},
-                                            words(p.text("width-scenes")), reps);
+  const nlohmann::json plan = read_json_file(p.text("plan"), "plan");
+  const pipeline::DataLocation where{p.text("data"), p.text("suffix")};
+  auto r = pipeline::collect_report_numbers(plan, where, words(p.text("width-scenes")), reps);
+  pipeline::figure_numbers(r.numbers, plan, where);
+  pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
   r.numbers.set("build", "fidelity", p.text("fidelity"));
   r.numbers.set("build", "suffix", p.text("suffix"));
   r.numbers.set("build", "version", version());

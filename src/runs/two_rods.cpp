@@ -61,9 +61,9 @@ Worldlines two_rod_collision(const TwoRodSetup& s) {
   if (w.t.size() < times.size()) sampler.stop(chain);  // the last time is the end itself
   const auto& c = chain.counters();
   if (c.collisions != 1 || c.hot_wall_hits != 0 || c.right_wall_hits != 0)
-    throw std::logic_error("two-rod collision: the engine made " + std::to_string(c.collisions) +
-                           " collisions and " + std::to_string(c.hot_wall_hits + c.right_wall_hits) +
-                           " wall hits, not one collision");
+    throw std::logic_error(
+        "two-rod collision: the engine made " + std::to_string(c.collisions) + " collisions and " +
+        std::to_string(c.hot_wall_hits + c.right_wall_hits) + " wall hits, not one collision");
   return w;
 }
 

@@ -31,8 +31,8 @@ TEST_CASE("The worldlines of one collision conserve momentum and scale the relat
     CHECK(m.v1_after + m.v2_after == approx(v1 + v2, kSlope, kSlope));
     CHECK(m.v2_after - m.v1_after == approx(-e * (v2 - v1), kSlope, kSlope));
     // The energy lost is the fraction 1 - e^2 of the relative motion's, (1 - e^2) u^2 / 4.
-    const double lost = 0.5 * (v1 * v1 + v2 * v2 - m.v1_after * m.v1_after -
-                               m.v2_after * m.v2_after);
+    const double lost =
+        0.5 * (v1 * v1 + v2 * v2 - m.v1_after * m.v1_after - m.v2_after * m.v2_after);
     CHECK(lost == approx(0.25 * (1 - e * e) * (v1 - v2) * (v1 - v2), kSlope, kSlope));
     CHECK(m.closest == approx(1.0, 1e-12, 1e-12));
   }

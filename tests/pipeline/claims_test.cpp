@@ -1,0 +1,51 @@
+// The verdict rule of the claims table: a verdict only when the 3-sigma range of the measurement
+// lies wholly inside or wholly outside what the claim allows.
+#include "pipeline/claims.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+
+using namespace knudsen::pipeline;
+
+namespace {
+Claim claim(double v, double s, double lo, double hi, bool converged = true) {
+  Claim c;
+  c.value = v;
+  c.error = s;
+  c.lo = lo;
+  c.hi = hi;
+  c.converged = converged;
+  return c;
+}
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+TEST_CASE("A claim is confirmed only when the whole 3-sigma range lies inside its interval",
+          "[pipeline][claims]") {
+  CHECK(verdict(claim(0.05, 0.001, 0.045, 0.055)) == Verdict::Confirmed);
+  CHECK(verdict(claim(0.05, 0.00166, 0.045, 0.055)) == Verdict::Confirmed);   // 3s = 0.00498
+  CHECK(verdict(claim(0.05, 0.00168, 0.045, 0.055)) == Verdict::NotSettled);  // 3s = 0.00504
+  CHECK(verdict(claim(0.05, 0.002, 0.045, 0.055)) == Verdict::NotSettled);
+  // An exact number (s = 0) is decided by the interval alone.
+  CHECK(verdict(claim(-0.02, 0.0, -kInf, 0.0)) == Verdict::Confirmed);
+  CHECK(verdict(claim(0.02, 0.0, -kInf, 0.0)) == Verdict::Disagrees);
+}
+
+TEST_CASE("A claim disagrees only when the whole 3-sigma range lies outside its interval",
+          "[pipeline][claims]") {
+  CHECK(verdict(claim(1.0, 0.1, -kInf, 0.0)) == Verdict::Disagrees);   // 1 - 0.3 > 0
+  CHECK(verdict(claim(0.25, 0.1, -kInf, 0.0)) == Verdict::NotSettled);  // 0.25 - 0.3 < 0
+  CHECK(verdict(claim(-1.0, 0.1, 0.0, kInf)) == Verdict::Disagrees);
+  CHECK(verdict(claim(-74.9, 0.0, -kInf, -kInf)) == Verdict::Disagrees);  // log 0 claimed
+}
+
+TEST_CASE("A measurement whose error is not converged or not finite settles nothing",
+          "[pipeline][claims]") {
+  CHECK(verdict(claim(0.05, 0.0001, 0.045, 0.055, false)) == Verdict::NotSettled);
+  CHECK(verdict(claim(5.0, 0.0001, 0.045, 0.055, false)) == Verdict::NotSettled);
+  CHECK(verdict(claim(NAN, 0.0, 0.0, 1.0)) == Verdict::NotSettled);
+  CHECK(verdict(claim(0.5, NAN, 0.0, 1.0)) == Verdict::NotSettled);
+  CHECK(std::string(verdict_name(Verdict::NotSettled)) == "not settled");
+}
