@@ -58,9 +58,13 @@ Observed dilute_n(const MdData& m) {
 Observed plateau_T(const MdData& m) {
   return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
 }
-Observed spread_S(const MdData& m) { return observed(m, "spread_S", md_spread(m)); }
+Observed spread_S(const MdData& m) {
+  return observed(m, "spread_S", md_spread(m));
+}
 
-std::string scene(const std::string& stem) { return "\\texttt{" + latex_text(stem) + "}"; }
+std::string scene(const std::string& stem) {
+  return "\\texttt{" + latex_text(stem) + "}";
+}
 
 // "N = 187, e = 0.9999" of a scene, for the measured column.
 std::string system_text(const System& s) {
@@ -100,12 +104,11 @@ Claim plateau_claim(const MdData& m, const std::string& stem) {
   const double lin = 1 - (m.sys.N - 1) * (1 - m.sys.e), fn = footnote27_temperature(m.sys);
   const double amb = footnote27_ambiguity(m.sys);
   const double lo = std::min(lin, fn) - amb, hi = std::max(lin, fn) + amb;
-  return interval_claim("plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
-                        "$\\tilde T$ in the dilute window, " + scene(stem) + ", " +
-                            system_text(m.sys),
-                        "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) +
-                            "]$ (both forms of footnote 27)",
-                        plateau_T(m), lo, hi, 5);
+  return interval_claim(
+      "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
+      "$\\tilde T$ in the dilute window, " + scene(stem) + ", " + system_text(m.sys),
+      "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)",
+      plateau_T(m), lo, hi, 5);
 }
 
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
@@ -145,8 +148,8 @@ Claim x_cm_closer_claim(const MdData& rough, const MdData& smooth, const std::st
                         const std::string& b) {
   const Observed da = distance_below_bound(rough), db = distance_below_bound(smooth);
   return interval_claim(
-      "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_number(smooth.sys.e, 6) + "$ than at $" +
-          latex_number(rough.sys.e, 6) + "$",
+      "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_number(smooth.sys.e, 6) +
+          "$ than at $" + latex_number(rough.sys.e, 6) + "$",
       "mean distance below the bound, " + scene(a) + " minus " + scene(b) + " (blocking errors)",
       "$>0$", {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
       0.0, kInf, 3);
@@ -157,7 +160,8 @@ std::vector<Claim> width_claims(std::vector<WidthRow> w) {
   if (w.size() < 2) throw UsageError("check plan: the claims need at least two width scenes");
   std::sort(w.begin(), w.end(), [](const WidthRow& a, const WidthRow& b) { return a.e < b.e; });
   const WidthRow &lo = w.front(), &hi = w.back();
-  const std::string es = "$e=" + latex_number(hi.e, 6) + "$ minus $e=" + latex_number(lo.e, 6) + "$";
+  const std::string es =
+      "$e=" + latex_number(hi.e, 6) + "$ minus $e=" + latex_number(lo.e, 6) + "$";
   // The replica scatter of the width scenes is the error; it is an estimate with few degrees of
   // freedom, but an honest one (each replica an independent run).
   return {interval_claim("MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
@@ -181,11 +185,10 @@ Claim exchange_zero_claim(const MdData& m, const std::string& stem) {
   // No collision at all in the window is exact for this run; otherwise the blocking errors
   // must have converged.
   const bool exact = largest == 0 && err == 0;
-  return interval_claim("$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
-                        "largest $|E_{\\mathrm{exch}}|$ in the dilute window over the peak, " +
-                            scene(stem),
-                        "$[0, 0.01]$", {largest / peak, err / peak, exact || all_bins_converged(m)},
-                        0.0, 0.01, 2);
+  return interval_claim(
+      "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
+      "largest $|E_{\\mathrm{exch}}|$ in the dilute window over the peak, " + scene(stem),
+      "$[0, 0.01]$", {largest / peak, err / peak, exact || all_bins_converged(m)}, 0.0, 0.01, 2);
 }
 
 // Fig. 6: E_exch peaks at the cluster's edge: within a tenth of the cluster's length of x̃1.
@@ -205,11 +208,10 @@ Claim exchange_peak_claim(const std::vector<MdData>& runs, const std::vector<std
     where += " and " + std::to_string(runs.size() - 1) + " replicas";
   }
   const double tenth = 0.1 * (m.sys.N - 1);
-  return interval_claim("$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
-                        "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " +
-                            where,
-                        "$\\pm" + latex_number(tenth, 3) + "$ (a tenth of the cluster)", o, -tenth,
-                        tenth, 3);
+  return interval_claim(
+      "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
+      "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " + where,
+      "$\\pm" + latex_number(tenth, 3) + "$ (a tenth of the cluster)", o, -tenth, tenth, 3);
 }
 
 // Figs. 4, 5: across the dilute region the MD T̃ is flat while the model's falls almost linearly.
@@ -217,24 +219,24 @@ Claim exchange_peak_claim(const std::vector<MdData>& runs, const std::vector<std
 // reaches one half), minus that in the dilute window next to the hot wall. Model: T̃ halfway to
 // x̃½, against the straight line from T̃(0) = 1 to 0 at x̃½.
 std::vector<Claim> temperature_shape_claims(const MdData& md, const ModelData& h,
-                                            const std::string& md_stem,
-                                            const std::string& h_stem) {
+                                            const std::string& md_stem, const std::string& h_stem) {
   const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
   const Window near = dilute_window(md.sys);
   const Estimate a = window_mean(md.x, md.T, md.T_err, near);
   const Estimate b = window_mean(md.x, md.T, md.T_err, {0.8 * xh, 0.9 * xh});
   const double mid = interpolate(h.x, h.T, 0.5 * xh);
-  return {interval_claim("MD $\\tilde T$ flat across the dilute region (Figs.~4, 5)",
-                         "$\\tilde T$ over $[0.8, 0.9]\\,\\tilde x_{1/2}$ minus next to the wall, " +
-                             scene(md_stem),
-                         "$[-0.05, 0.05]$ (within 5\\,\\% of $T_0$)",
-                         {b.value - a.value, std::hypot(a.err, b.err), all_bins_converged(md)},
-                         -0.05, 0.05, 3),
-          interval_claim("hydrodynamic $\\tilde T$ falls almost linearly over the dilute region "
-                         "(Figs.~4, 5)",
-                         "model $\\tilde T$ at $\\tilde x_{1/2}/2$, " + scene(h_stem),
-                         "$0.5\\pm0.1$ (the straight line from 1 to 0 at $\\tilde x_{1/2}$)",
-                         {mid, 0.0, true}, 0.4, 0.6, 3)};
+  return {
+      interval_claim("MD $\\tilde T$ flat across the dilute region (Figs.~4, 5)",
+                     "$\\tilde T$ over $[0.8, 0.9]\\,\\tilde x_{1/2}$ minus next to the wall, " +
+                         scene(md_stem),
+                     "$[-0.05, 0.05]$ (within 5\\,\\% of $T_0$)",
+                     {b.value - a.value, std::hypot(a.err, b.err), all_bins_converged(md)}, -0.05,
+                     0.05, 3),
+      interval_claim("hydrodynamic $\\tilde T$ falls almost linearly over the dilute region "
+                     "(Figs.~4, 5)",
+                     "model $\\tilde T$ at $\\tilde x_{1/2}/2$, " + scene(h_stem),
+                     "$0.5\\pm0.1$ (the straight line from 1 to 0 at $\\tilde x_{1/2}$)",
+                     {mid, 0.0, true}, 0.4, 0.6, 3)};
 }
 
 // Fig. 7: the hybrid model's density jumps to the packed value at x̃1 = L/d - (N - 1). The MD's
@@ -260,10 +262,10 @@ Claim hybrid_density_claim(const MdData& m, const std::string& stem) {
 // the wall is sech²(sN/2) > 0; its log is exact (no statistics).
 Claim vanishing_claim(const ModelData& h, const std::string& stem) {
   const double lnTL = h.meta.value("lnT_L", NAN);
-  return interval_claim("$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ (Sec.~III)",
-                        "$\\log_{10}\\tilde T$ at the elastic wall (closed form), " + scene(stem),
-                        "$-\\infty$ ($\\tilde T=0$)", {lnTL / std::log(10.0), 0.0, true}, -kInf,
-                        -kInf, 4);
+  return interval_claim(
+      "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ (Sec.~III)",
+      "$\\log_{10}\\tilde T$ at the elastic wall (closed form), " + scene(stem),
+      "$-\\infty$ ($\\tilde T=0$)", {lnTL / std::log(10.0), 0.0, true}, -kInf, -kInf, 4);
 }
 
 // Sec. III: one C serves every scene: C fitted on each scene alone, the same within 10 %.
@@ -336,16 +338,15 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   out.push_back(exchange_zero_claim(exr.front(), ex.front()));
   out.push_back(exchange_peak_claim(exr, ex));
   const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
-  for (auto& c : temperature_shape_claims(load_md(where.path(tm)), load_model(where.path(th)), tm,
-                                          th))
+  for (auto& c :
+       temperature_shape_claims(load_md(where.path(tm)), load_model(where.path(th)), tm, th))
     out.push_back(std::move(c));
-  out.push_back(hybrid_density_claim(load_md(where.path(stem_at(cl, "hybrid"))),
-                                     stem_at(cl, "hybrid")));
-  out.push_back(vanishing_claim(load_model(where.path(stem_at(cl, "vanishing"))),
-                                stem_at(cl, "vanishing")));
-  const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
   out.push_back(
-      one_c_claim(load_model(where.path(c0)), load_model(where.path(c1)), c0, c1));
+      hybrid_density_claim(load_md(where.path(stem_at(cl, "hybrid"))), stem_at(cl, "hybrid")));
+  out.push_back(
+      vanishing_claim(load_model(where.path(stem_at(cl, "vanishing"))), stem_at(cl, "vanishing")));
+  const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
+  out.push_back(one_c_claim(load_model(where.path(c0)), load_model(where.path(c1)), c0, c1));
   return out;
 }
 

@@ -64,8 +64,9 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
     const auto& b = plan.at("benchmarks");
     if (b.contains("hydro")) {
       const std::string f = where.path(b.at("hydro").get<std::string>());
-      out.number("hwp", "L", value_at(read_json_file(f, "benchmark result"), "/problem/L_over_d", f)
-                                 .get<double>(), 4);
+      out.number(
+          "hwp", "L",
+          value_at(read_json_file(f, "benchmark result"), "/problem/L_over_d", f).get<double>(), 4);
     }
     if (b.contains("md")) {
       const std::string f = where.path(b.at("md").get<std::string>());
@@ -141,8 +142,8 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
     rows[4] += " & $" + latex_number(f.xhalf_md, 4) + "$";
   }
   // The whole tabular: its column count follows the plan.
-  std::string table = "\\begin{tabular}{l" + std::string(fits.size(), 'c') + "}\\toprule\n" +
-                      head + "\\\\\n\\midrule\n";
+  std::string table = "\\begin{tabular}{l" + std::string(fits.size(), 'c') + "}\\toprule\n" + head +
+                      "\\\\\n\\midrule\n";
   for (const auto& r : rows) table += r + "\\\\\n";
   out.set("cfits", "table", table + "\\bottomrule\n\\end{tabular}");
   if (fits.size() >= 2) out.number("cfits", "ratio", fits[1].C / fits[0].C, 3);

@@ -35,7 +35,7 @@ TEST_CASE("A claim is confirmed only when the whole 3-sigma range lies inside it
 
 TEST_CASE("A claim disagrees only when the whole 3-sigma range lies outside its interval",
           "[pipeline][claims]") {
-  CHECK(verdict(claim(1.0, 0.1, -kInf, 0.0)) == Verdict::Disagrees);   // 1 - 0.3 > 0
+  CHECK(verdict(claim(1.0, 0.1, -kInf, 0.0)) == Verdict::Disagrees);    // 1 - 0.3 > 0
   CHECK(verdict(claim(0.25, 0.1, -kInf, 0.0)) == Verdict::NotSettled);  // 0.25 - 0.3 < 0
   CHECK(verdict(claim(-1.0, 0.1, 0.0, kInf)) == Verdict::Disagrees);
   CHECK(verdict(claim(-74.9, 0.0, -kInf, -kInf)) == Verdict::Disagrees);  // log 0 claimed
