@@ -78,8 +78,8 @@ catch_discover_tests(knudsen-tests)
 option(KNUDSEN_FUZZ "Build the libFuzzer targets (clang, with KNUDSEN_SANITIZE)" OFF)
 set(KNUDSEN_FUZZ_params src/common/params.cpp src/common/scene_keys.cpp src/common/json_file.cpp)
 set(KNUDSEN_FUZZ_checkpoint src/common/checkpoint_file.cpp src/common/state_io.cpp src/runs/checkpoint.cpp
-    src/runs/replica.cpp src/engine/chain.cpp src/engine/event_tree.cpp src/engine/collapse_watch.cpp
-    src/observers/exact_profile.cpp)
+    src/runs/replica.cpp src/runs/interruption.cpp src/engine/chain.cpp src/engine/event_tree.cpp
+    src/engine/collapse_watch.cpp src/observers/exact_profile.cpp)
 if(KNUDSEN_FUZZ)
   file(GLOB KNUDSEN_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/*_fuzz.cpp)
   foreach(src ${KNUDSEN_FUZZ_SOURCES})

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <limits>
 
@@ -12,6 +13,7 @@
 #include "common/params.h"
 #include "common/scene_keys.h"
 #include "runs/ensemble.h"
+#include "runs/interruption.h"
 #include "runs/md_output.h"
 
 namespace knudsen {
@@ -239,8 +241,25 @@ int run_md_command(int argc, char** argv) {
                  100 * f, e.target_error > 0 ? "max-duration" : "the run", collisions,
                  collisions / std::max(wall, 1e-9), f > 0 ? wall * (1 - f) / f : 0.0);
   };
+  // With a checkpoint, SIGTERM (a scheduler's time limit, preemption, scancel) and SIGINT save
+  // the run and end it; without one they end it at once, as they always do.
+  if (!e.checkpoint.path.empty()) runs::stop_on_signals();
   const auto w0 = std::chrono::steady_clock::now();
-  const runs::EnsembleResult res = runs::run_ensemble(e, progress);
+  runs::EnsembleResult res;
+  try {
+    res = runs::run_ensemble(e, progress);
+  } catch (const runs::Interrupted& stop) {
+    std::fprintf(stderr,
+                 "md: stopped by %s; the run is saved in %s (rerun with --resume %s to continue "
+                 "it)\n",
+                 stop.signal == SIGINT ? "SIGINT" : "SIGTERM", e.checkpoint.path.c_str(),
+                 e.checkpoint.path.c_str());
+    if (stop.signal == SIGINT) {  // end as interrupted, so that a calling shell stops too
+      std::signal(SIGINT, SIG_DFL);
+      std::raise(SIGINT);
+    }
+    return runs::kInterruptedStatus;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
 
   nlohmann::json j;

@@ -38,17 +38,11 @@ EnsembleStage Checkpointer::restore(std::vector<Replica>& replicas) {
 
 void Checkpointer::slice(const Replica& replica, int slot) {
   if (config_.path.empty()) return;
-  const auto now = Clock::now();
   // Only this replica's thread writes its slot, so reading it unlocked is safe.
   if (!snapshots_[slot].empty() &&
-      now - taken_[slot] < std::chrono::duration<double>(config_.every))
+      Clock::now() - taken_[slot] < std::chrono::duration<double>(config_.every))
     return;
-  StateWriter w;
-  replica.save(w);
-  std::lock_guard<std::mutex> lock(mutex_);
-  snapshots_[slot] = w.bytes();
-  taken_[slot] = now;
-  fresh_ = true;
+  take(replica, slot);
 }
 
 void Checkpointer::write_if_due(const EnsembleStage& stage) {
@@ -57,6 +51,26 @@ void Checkpointer::write_if_due(const EnsembleStage& stage) {
   if (!fresh_ || Clock::now() - written_ < std::chrono::duration<double>(config_.every)) return;
   for (const auto& s : snapshots_)
     if (s.empty()) return;  // a replica that has not finished its first slice yet
+  write(stage);
+}
+
+void Checkpointer::write_now(const std::vector<Replica>& replicas, const EnsembleStage& stage) {
+  if (config_.path.empty()) return;
+  for (std::size_t i = 0; i < replicas.size(); ++i) take(replicas[i], static_cast<int>(i));
+  std::lock_guard<std::mutex> lock(mutex_);
+  write(stage);
+}
+
+void Checkpointer::take(const Replica& replica, int slot) {
+  StateWriter w;
+  replica.save(w);
+  std::lock_guard<std::mutex> lock(mutex_);
+  snapshots_[slot] = w.bytes();
+  taken_[slot] = Clock::now();
+  fresh_ = true;
+}
+
+void Checkpointer::write(const EnsembleStage& stage) {
   StateWriter w;
   w.i64(stage.rounds);
   w.f64(stage.averaging);

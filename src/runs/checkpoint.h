@@ -41,6 +41,9 @@ class Checkpointer {
   void slice(const Replica& replica, int slot);
   // From the main thread: writes the file when the interval has passed and a snapshot is new.
   void write_if_due(const EnsembleStage& stage);
+  // A run that stops early: with every replica thread ended, snapshots each replica where it
+  // stands and writes the file at once.
+  void write_now(const std::vector<Replica>& replicas, const EnsembleStage& stage);
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -51,6 +54,9 @@ class Checkpointer {
   std::vector<Clock::time_point> taken_;
   Clock::time_point written_;
   bool fresh_ = false;
+
+  void take(const Replica& replica, int slot);
+  void write(const EnsembleStage& stage);  // with mutex_ held
 };
 
 }  // namespace knudsen::runs

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "observers/profile_statistics.h"
+#include "runs/interruption.h"
 
 namespace knudsen::runs {
 
@@ -252,33 +253,39 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
     progress(t / (planned * R), n, wall);
   };
 
-  parallel_for(
-      R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
   EnsembleResult res;
   res.rounds = stage.rounds;
-  double averaging = stage.averaging;
-  for (;;) {
+  try {
     parallel_for(
-        R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
-    ++res.rounds;
-    if (!(cfg.target_error > 0)) {
-      res.stop_reason = "duration reached";
-      break;
+        R, cfg.threads, [&](int i) { replicas[i].run_transient(report); }, poll);
+    double averaging = stage.averaging;
+    for (;;) {
+      parallel_for(
+          R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
+      ++res.rounds;
+      if (!(cfg.target_error > 0)) {
+        res.stop_reason = "duration reached";
+        break;
+      }
+      res.target = target_estimate(replicas, cfg.observable);
+      if (res.target.converged && res.target.error <= cfg.target_error) {
+        res.stop_reason = "target error reached";
+        break;
+      }
+      const double next = std::min(2 * averaging, cfg.max_duration);
+      if (!(next > averaging * (1 + 1e-12))) {
+        res.stop_reason = res.target.converged
+                              ? "max-duration reached before the target error"
+                              : "max-duration reached before the error estimate converged";
+        break;
+      }
+      averaging = next;
+      stage = {res.rounds, averaging};
     }
-    res.target = target_estimate(replicas, cfg.observable);
-    if (res.target.converged && res.target.error <= cfg.target_error) {
-      res.stop_reason = "target error reached";
-      break;
-    }
-    const double next = std::min(2 * averaging, cfg.max_duration);
-    if (!(next > averaging * (1 + 1e-12))) {
-      res.stop_reason = res.target.converged
-                            ? "max-duration reached before the target error"
-                            : "max-duration reached before the error estimate converged";
-      break;
-    }
-    averaging = next;
-    stage = {res.rounds, averaging};
+  } catch (const Interrupted&) {
+    // Every replica's thread has ended between two events: save them where they stand.
+    checkpoints.write_now(replicas, stage);
+    throw;
   }
   for (const auto& r : replicas) res.records.push_back(make_record(r));
   res.averaged_time = replicas.front().recorder.profile.averaged_time();

@@ -79,6 +79,8 @@ struct EnsembleResult {
 // Progress: (fraction done, collisions so far, seconds) from the calling thread every second.
 using EnsembleProgress = std::function<void(double, double, double)>;
 
+// A stop request (runs/interruption.h) ends it early: the checkpoint, when one is configured,
+// is written with every replica where it stands, and Interrupted is thrown.
 EnsembleResult run_ensemble(const EnsembleConfig& config, const EnsembleProgress& progress = {});
 
 }  // namespace knudsen::runs

@@ -9,6 +9,7 @@
 
 #include "engine/chain.h"
 #include "observers/recorder.h"
+#include "runs/interruption.h"
 
 namespace knudsen::runs {
 
@@ -44,6 +45,8 @@ class Replica {
   // Called by the thread running the replica after each slice.
   using Progress = std::function<void(const Replica&)>;
 
+  // Both throw Interrupted (runs/interruption.h) between two events once a stop is requested,
+  // leaving a state that save() can store and a resumed run continues.
   void run_transient(const Progress& progress = {});
   // Averages until `averaging` time units after the transient (the end of a batch).
   void advance_to(double averaging, const Progress& progress = {});
@@ -76,7 +79,7 @@ class Replica {
   void run_to(double t, Observer& obs) {
     while (configurations.size() < snapshot_at_.size() &&
            snapshot_at_[configurations.size()] <= t) {
-      chain.run_until(snapshot_at_[configurations.size()], obs);
+      run_until_stopped(snapshot_at_[configurations.size()], obs);
       Configuration c{chain.time(), {}, {}};
       for (int i = 0; i < chain.size(); ++i) {
         c.x.push_back(chain.centre(i));
@@ -84,7 +87,16 @@ class Replica {
       }
       configurations.push_back(std::move(c));
     }
-    chain.run_until(t, obs);
+    run_until_stopped(t, obs);
+  }
+  // Runs the chain to total time t, throwing Interrupted between two events once a stop is
+  // requested. Where a run pauses between events does not change its trajectory.
+  template <class Observer>
+  void run_until_stopped(double t, Observer& obs) {
+    constexpr std::uint64_t kEventsBetweenLooks = 1 << 16;  // a few milliseconds of work
+    do {
+      throw_if_stop_requested();
+    } while (chain.run_events(kEventsBetweenLooks, t, obs) == kEventsBetweenLooks);
   }
   double transient_;
   std::vector<double> snapshot_at_;

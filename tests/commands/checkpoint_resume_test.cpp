@@ -23,9 +23,9 @@ using namespace knudsen::test;
 
 namespace {
 
-// Starts the binary with `args`; kills it with SIGKILL after `delay` seconds unless it ended.
-// Returns true when it ran to its end (exit status 0).
-bool run_or_kill(const std::vector<std::string>& args, double delay) {
+// Starts the binary with `args`; sends it `signal` after `delay` seconds unless it ended, and
+// returns its wait status.
+int run_signalled(const std::vector<std::string>& args, double delay, int signal) {
   const pid_t pid = ::fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
@@ -41,12 +41,18 @@ bool run_or_kill(const std::vector<std::string>& args, double delay) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(delay);
   int status = 0;
   while (std::chrono::steady_clock::now() < end) {
-    if (::waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return status;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ::kill(pid, SIGKILL);
+  ::kill(pid, signal);
   ::waitpid(pid, &status, 0);
+  return status;
+}
+
+// Kills the binary with SIGKILL after `delay` seconds unless it ended; true when it ran to its
+// end (exit status 0).
+bool run_or_kill(const std::vector<std::string>& args, double delay) {
+  const int status = run_signalled(args, delay, SIGKILL);
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
@@ -109,4 +115,59 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
     for (const auto& f : {ckpt, out})
       if (entry.path().filename().string().rfind(f + ".tmp.", 0) == 0)
         std::filesystem::remove(entry.path());
+}
+
+TEST_CASE(
+    "A run sent SIGTERM saves its state and exits with status 75; resumed, it gives the "
+    "uninterrupted run's bits",
+    "[cli][checkpoint][kill]") {
+  const std::string tag = std::to_string(::getpid());
+  const std::string ref = "term_ref_" + tag + ".json", out = "term_out_" + tag + ".json";
+  const std::string ckpt = "term_" + tag + ".ckpt";
+  // Two replicas on two threads, about half a second of work, in coarse bins (a small
+  // checkpoint); the periodic checkpoint is far off, so only the signal can write one.
+  const std::vector<std::string> base = {
+      "md",         "--N",   "187",        "--e",     "0.9999",    "--transient", "2000",
+      "--duration", "1e4",   "--replicas", "2",       "--threads", "2",           "--seed",
+      "7",          "--bin", "10",         "--quiet", "--out"};
+  std::vector<std::string> plain = base;
+  plain.push_back(ref);
+  const auto start = std::chrono::steady_clock::now();
+  REQUIRE(WEXITSTATUS(run_signalled(plain, 600, SIGKILL)) == 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {out, "--checkpoint", ckpt, "--checkpoint-every", "600"});
+
+  SECTION("SIGTERM during the averaging") {
+    const double delay = 0.4 * seconds;
+    const int status = run_signalled(args, delay, SIGTERM);
+    CAPTURE(seconds, delay, status);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 75);
+  }
+  SECTION("SIGINT (Ctrl-C) saves it too, and the run ends as interrupted") {
+    const double delay = 0.4 * seconds;
+    const int status = run_signalled(args, delay, SIGINT);
+    CAPTURE(seconds, delay, status);
+    REQUIRE(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == SIGINT);
+  }
+  CHECK(file_exists(ckpt));
+  CHECK_FALSE(file_exists(out));
+  std::vector<std::string> resumed = args;
+  resumed.insert(resumed.end(), {"--resume", ckpt});
+  REQUIRE(WEXITSTATUS(run_signalled(resumed, 600, SIGKILL)) == 0);
+  CHECK(results(out) == results(ref));
+  for (const auto& f : {ref, out, ckpt}) std::remove(f.c_str());
+}
+
+TEST_CASE("Without a checkpoint, SIGTERM ends a run at once, as it always did", "[cli]") {
+  const std::string out = scratch("term_plain.json");
+  const int status = run_signalled(
+      {"md", "--N", "567", "--duration", "1e6", "--quiet", "--out", out}, 0.3, SIGTERM);
+  CAPTURE(status);
+  REQUIRE(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK_FALSE(file_exists(out));
 }
