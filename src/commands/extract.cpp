@@ -54,7 +54,7 @@ int run_extract_command(int argc, char** argv) {
   require(p.has("key") != p.has("columns"), "key/columns", "exactly one of --key and --columns",
           "both or neither");
   if (p.has("key")) {
-    const nlohmann::json v = pipeline::value_at(j, p.text("key"), in);
+    const nlohmann::json v = value_at(j, p.text("key"), in);
     std::printf("%s\n", v.is_string() ? v.get<std::string>().c_str() : dump_json(v).c_str());
     return 0;
   }
@@ -62,15 +62,14 @@ int run_extract_command(int argc, char** argv) {
   std::vector<std::string> names;
   std::vector<nlohmann::json> cols;
   std::stringstream list(p.text("columns"));
-  const nlohmann::json rows =
-      p.has("rows") ? pipeline::value_at(j, p.text("rows"), in) : nlohmann::json();
+  const nlohmann::json rows = p.has("rows") ? value_at(j, p.text("rows"), in) : nlohmann::json();
   for (std::string key; std::getline(list, key, ',');) {
     if (p.has("rows")) {
       nlohmann::json c = nlohmann::json::array();
-      for (const auto& r : rows) c.push_back(pipeline::value_at(r, "/" + key, in));
+      for (const auto& r : rows) c.push_back(value_at(r, "/" + key, in));
       cols.push_back(c);
     } else {
-      cols.push_back(pipeline::value_at(j, key, in));
+      cols.push_back(value_at(j, key, in));
     }
     if (!cols.back().is_array() || (!cols.empty() && cols.back().size() != cols.front().size()))
       throw UsageError(in + ": " + key + " is not an array as long as the first column");

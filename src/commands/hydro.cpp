@@ -4,52 +4,19 @@
 #include <ctime>
 #include <optional>
 
-#include "commands/continuum_scene.h"
+#include "commands/scene_specs.h"
 #include "common/command.h"
 #include "common/output.h"
-#include "common/scene_keys.h"
 #include "models/exact_solution.h"
 #include "models/fit_c.h"
 #include "models/profile_sampling.h"
 #include "models/shooting_solver.h"
+#include "runs/md_result.h"
 
 namespace knudsen::commands {
 namespace {
 
 using models::ProfilePoint;
-
-std::vector<ParamSpec> hydro_specs() {
-  auto specs = continuum_scene_specs();
-  specs.push_back({"C",
-                   ParamKind::Real,
-                   nullptr,
-                   "dissipation constant C = C2/C1 of Eq. (10) (or --fit)",
-                   {},
-                   true});
-  specs.push_back({"fit",
-                   ParamKind::Text,
-                   nullptr,
-                   "fit C to the density profile of this `knudsen md` JSON",
-                   {},
-                   true});
-  specs.push_back({"fit-weights",
-                   ParamKind::Choice,
-                   "errors",
-                   "weights of the --fit: errors (1/n_err^2) or uniform (see src/models/fit_c.h)",
-                   {"errors", "uniform"}});
-  specs.push_back({"model",
-                   ParamKind::Choice,
-                   "vdw",
-                   "closure: vdw (the paper) or ideal (Du-Li-Kadanoff)",
-                   {"vdw", "ideal"}});
-  specs.push_back({"method",
-                   ParamKind::Choice,
-                   "exact",
-                   "closed-form solution or the paper's shooting",
-                   {"exact", "shooting"}});
-  specs.push_back({"rtol", ParamKind::Real, 1e-10, "integrator tolerance of the shooting method"});
-  return specs;
-}
 
 nlohmann::json profile_json(const std::vector<ProfilePoint>& pts,
                             std::vector<std::vector<double>>& cols) {
@@ -64,11 +31,11 @@ nlohmann::json profile_json(const std::vector<ProfilePoint>& pts,
 }
 
 int run_hydro(int argc, char** argv) {
-  const Params params = Params::parse("hydro", with_foreign_scene_keys(hydro_specs()), argc, argv);
-  check_continuum_scene(params);
+  const Params params = Params::parse("hydro", scene_specs("hydro"), argc, argv);
+  const engine::System sys = check_continuum_scene(params);
   const models::Model model = models::parse_model(params.text("model"));
-  const double L = params.real("L") / params.real("d");
-  const long long N = params.integer("N");
+  const double L = sys.L_over_d();
+  const long long N = sys.N;
   if (model == models::Model::Vdw)
     require(static_cast<double>(N) < L, "N",
             "< L/d = " + to_text(L) + " for the vdw model (room to move)", std::to_string(N));
@@ -78,11 +45,11 @@ int run_hydro(int argc, char** argv) {
   if (params.has("C")) require(params.real("C") >= 0, "C", ">= 0", to_text(params.real("C")));
   const double rtol = params.real("rtol");
   require(rtol >= 1e-14 && rtol <= 1e-2, "rtol", "in [1e-14, 1e-2]", to_text(rtol));
-  std::optional<models::MdProfile> md;
+  std::optional<runs::MdResult> md;
   if (params.has("fit")) {
     try {
-      md = models::read_md_profile(params.text("fit"));
-    } catch (const std::invalid_argument& e) {
+      md = runs::read_md_result(params.text("fit"));
+    } catch (const UsageError& e) {
       throw UsageError(
           std::string("parameter fit must be a `knudsen md` JSON with a density profile: ") +
           e.what());
@@ -95,13 +62,23 @@ int run_hydro(int argc, char** argv) {
   pb.model = model;
   pb.N = N;
   pb.L = L;
-  pb.epsilon = models::epsilon_of(params.real("e"));
+  pb.epsilon = models::epsilon_of(sys.e);
   nlohmann::json meta = provenance("hydro", params, argc, argv);
   if (md) {
-    const models::FitResult fit =
-        models::fit_C(pb, *md,
-                      params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform
-                                                              : models::FitWeights::Errors);
+    // The fit is made in the MD run's own scene, in the paper's units.
+    models::HydroProblem scene = pb;
+    scene.N = md->sys.N;
+    scene.L = md->sys.L_over_d();
+    scene.epsilon = models::epsilon_of(md->sys.e);
+    models::FitResult fit;
+    try {
+      fit = models::fit_C(scene, {md->x, md->n, md->n_err},
+                          params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform
+                                                                  : models::FitWeights::Errors);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("parameter fit must be a `knudsen md` JSON with a density profile: " +
+                       md->path + ": " + e.what());
+    }
     pb.C = fit.C;
     meta["fit"] = models::to_json(fit);
   } else {

@@ -6,141 +6,25 @@
 #include <cstdio>
 #include <limits>
 
+#include "commands/scene_specs.h"
 #include "common/command.h"
 #include "common/error.h"
 #include "common/number_list.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "common/scene_keys.h"
 #include "runs/ensemble.h"
 #include "runs/interruption.h"
 #include "runs/md_output.h"
+#include "runs/run_control.h"
 
 namespace knudsen {
 namespace {
 
-const std::vector<ParamSpec>& md_specs() {
-  using K = ParamKind;
-  static const std::vector<ParamSpec> specs = with_foreign_scene_keys({
-      {"N", K::Integer, 187, "number of rods"},
-      {"L", K::Real, 1000.0, "tube length"},
-      {"d", K::Real, 1.0, "rod diameter (0: point particles)"},
-      {"e", K::Real, 0.9999, "coefficient of restitution, 0 < e <= 1"},
-      {"T0", K::Real, 1.0, "temperature of the hot wall"},
-      {"init", K::Choice, "cluster", "initial condition", {"cluster", "homogeneous"}},
-      {"transient", K::Real, 0.0, "simulated and discarded before averaging, in t0 = L sqrt(m/T0)"},
-      {"duration", K::Real, nullptr, "averaging time, in t0"},
-      {"seed", K::Integer, 1, "random seed (same seed and binary: same bits)"},
-      {"bin",
-       K::Real,
-       nullptr,
-       "bin width of the profiles [default d, or L/1000 when d = 0]",
-       {},
-       true},
-      {"trace-every",
-       K::Real,
-       nullptr,
-       "interval of the x_CM trace, in t0 [default duration/4096]",
-       {},
-       true},
-      {"out", K::Text, nullptr, "output JSON file", {}, false, false},
-      {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
-      {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},
-      {"duration-scale",
-       K::Real,
-       1.0,
-       "multiplies the duration (the pipeline's fidelity levels)",
-       {},
-       false,
-       false},
-      {"replicas", K::Integer, 1,
-       "independent replicas, seeds derived from --seed, merged exactly"},
-      {"first-replica",
-       K::Integer,
-       0,
-       "index of the first replica (for shards merged later)",
-       {},
-       false,
-       false},
-      {"threads",
-       K::Integer,
-       1,
-       "threads running the replicas (the result does not depend on it)",
-       {},
-       false,
-       false},
-      {"target-error",
-       K::Real,
-       nullptr,
-       "run until the observable's standard error is at most this (duration doubles each round)",
-       {},
-       true},
-      {"observable",
-       K::Choice,
-       "dilute-n",
-       "what --target-error aims at",
-       {"dilute-n", "plateau-T", "profile-n"}},
-      {"max-duration",
-       K::Real,
-       nullptr,
-       "with --target-error: the longest averaging time, in t0",
-       {},
-       true},
-      {"snapshot-every",
-       K::Real,
-       nullptr,
-       "sample snapshots at this interval (t0) instead of exact time averages (the paper's "
-       "protocol, for comparison)",
-       {},
-       true},
-      {"snapshot-at",
-       K::Text,
-       nullptr,
-       "write the configuration (every rod's centre and velocity) at these comma-separated times "
-       "in t0 from the initial condition, e.g. 0,1000, into the JSON's \"snapshots\"",
-       {},
-       true},
-      // Reliability (issue 6): the TC model against inelastic collapse, checkpoints.
-      {"tc", K::Real, 0.0,
-       "TC model (Luding & McNamara): a collision within this time (t0) of either rod's previous "
-       "one is elastic; 0: off"},
-      {"checkpoint",
-       K::Text,
-       nullptr,
-       "write the run's whole state to this file now and then (atomically)",
-       {},
-       true,
-       false},
-      {"checkpoint-every",
-       K::Real,
-       60.0,
-       "with --checkpoint: seconds of wall time between checkpoints (0: every slice)",
-       {},
-       false,
-       false},
-      {"resume",
-       K::Text,
-       nullptr,
-       "continue the run from this checkpoint (same binary, same parameters)",
-       {},
-       true,
-       false},
-  });
-  return specs;
-}
-
 int run_md_command(int argc, char** argv) {
-  Params p = Params::parse("md", md_specs(), argc, argv);
+  Params p = Params::parse("md", commands::scene_specs("md"), argc, argv);
   runs::EnsembleConfig e;
   runs::MdConfig& c = e.md;
-  require(p.integer("N") >= 1 && p.integer("N") <= 100000000, "N", "an integer in [1, 1e8]",
-          std::to_string(p.integer("N")));
-  c.system.N = static_cast<int>(p.integer("N"));
-  c.system.L = p.real("L");
-  c.system.d = p.real("d");
-  c.system.e = p.real("e");
-  c.system.T0 = p.real("T0");
-  c.system.validate();
+  c.system = commands::system_of(p);
   const double scale = p.real("duration-scale");
   require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", to_text(scale));
   p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
@@ -207,7 +91,7 @@ int run_md_command(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(p.integer("seed"));
   c.bin = bin;
   c.trace_every = trace * t0;
-  // Reliability (issue 6): the TC model and checkpoints.
+  // The TC model and checkpoints.
   const double tc = p.real("tc");
   require(std::isfinite(tc) && tc >= 0, "tc", ">= 0 (in t0; 0: the TC model off)", to_text(tc));
   c.tc = tc * t0;
@@ -219,14 +103,8 @@ int run_md_command(int argc, char** argv) {
   }
   e.checkpoint.every = every;
   if (p.has("resume")) e.checkpoint.resume = p.text("resume");
-  {
-    // The parameters the trajectory depends on: not the files, the progress or the threads.
-    nlohmann::json key = p.to_json();
-    for (const char* k :
-         {"out", "csv", "quiet", "threads", "checkpoint", "checkpoint-every", "resume", "scene"})
-      key.erase(k);
-    e.checkpoint.params = key.dump();
-  }
+  // A checkpoint belongs to the parameters the trajectories depend on, not to the run control.
+  e.checkpoint.params = runs::trajectory_params(p.to_json()).dump();
 
   const std::string out = p.text("out");
   check_writable(out, "--out");

@@ -1,27 +1,24 @@
 // knudsen merge: combines shards of one md run (same parameters, disjoint replicas) into the
 // result one run of all their replicas gives.
 #include <algorithm>
-#include <fstream>
-#include <set>
 
 #include "common/command.h"
 #include "common/error.h"
-#include "common/json_file.h"
 #include "common/output.h"
 #include "engine/system.h"
 #include "runs/md_output.h"
+#include "runs/md_result.h"
+#include "runs/run_control.h"
 
 namespace knudsen {
 namespace {
 
-// Parameters that may differ between shards of one run.
-const std::set<std::string> kShardKeys = {"first-replica", "replicas", "threads", "out",
-                                          "csv",           "quiet",    "scene"};
-
-nlohmann::json physics_params(const nlohmann::json& params) {
-  nlohmann::json p = params;
-  for (const auto& k : kShardKeys) p.erase(k);
-  return p;
+// The parameters that may differ between shards, for the message.
+std::string join_names() {
+  std::string s;
+  for (const auto* list : {&runs::shard_params(), &runs::run_control_params()})
+    for (const auto& k : *list) s += (s.empty() ? "" : ", ") + k;
+  return s;
 }
 
 int run_merge(int argc, char** argv) {
@@ -46,22 +43,24 @@ int run_merge(int argc, char** argv) {
   if (out.empty()) throw UsageError("parameter out is required: give --out FILE.json");
 
   std::vector<runs::ReplicaRecord> records;
-  nlohmann::json first;
+  nlohmann::json meta;  // the first input's
+  engine::System sys;
   for (const auto& path : inputs) {
-    const nlohmann::json j = read_json_file(path, "input");
-    if (!j.contains("meta") || !j["meta"].contains("params") || !j.contains("replicas"))
-      throw UsageError("input " + path +
-                       " is not a knudsen md result (no meta.params or replicas)");
-    if (first.is_null()) {
-      first = j;
-    } else if (physics_params(j["meta"]["params"]) != physics_params(first["meta"]["params"])) {
+    const runs::MdResult m = runs::read_md_result(path, runs::MdContent::Records);
+    if (meta.is_null()) {
+      meta = m.meta;
+      sys = m.sys;
+    } else if (runs::shared_by_shards(m.meta.at("params")) !=
+               runs::shared_by_shards(meta.at("params"))) {
       throw UsageError("input " + path + " was run with other parameters than " + inputs.front() +
-                       " (only first-replica, replicas, threads and file names may differ)");
-    } else if (j["meta"]["version"] != first["meta"]["version"]) {
-      throw UsageError("input " + path + " comes from version " + j["meta"]["version"].dump() +
-                       ", not " + first["meta"]["version"].dump());
+                       " (only " + join_names() + " may differ)");
+    } else if (m.meta.value("version", nlohmann::json()) !=
+               meta.value("version", nlohmann::json())) {
+      throw UsageError("input " + path + " comes from version " +
+                       m.meta.value("version", nlohmann::json()).dump() + ", not " +
+                       meta.value("version", nlohmann::json()).dump());
     }
-    for (const auto& r : j["replicas"]) records.push_back(runs::record_from_json(r, path));
+    records.insert(records.end(), m.records.begin(), m.records.end());
   }
   std::sort(records.begin(), records.end(),
             [](const auto& a, const auto& b) { return a.index < b.index; });
@@ -72,10 +71,9 @@ int run_merge(int argc, char** argv) {
   check_writable(out, "--out");
   if (!csv.empty()) check_writable(csv, "--csv");
 
-  const auto& params = first["meta"]["params"];
-  const engine::System sys = runs::system_from_params(params, inputs.front());
+  const auto& params = meta.at("params");
   nlohmann::json j;
-  j["meta"] = first["meta"];
+  j["meta"] = meta;
   for (const char* k : {"wall_seconds", "collisions_per_second", "argv", "stop"})
     j["meta"].erase(k);
   j["meta"]["command"] = "merge";

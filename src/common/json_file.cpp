@@ -16,4 +16,13 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what, 
   }
 }
 
+nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
+                        const std::string& path) {
+  try {
+    return j.at(nlohmann::json::json_pointer(pointer));
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(path + ": has no value at " + pointer);
+  }
+}
+
 }  // namespace knudsen

@@ -12,4 +12,9 @@ namespace knudsen {
 nlohmann::json read_json_file(const std::string& path, const std::string& what,
                               bool comments = false);
 
+// The JSON value at a pointer such as "/meta/C"; UsageError naming `path` (the file it was read
+// from) if it is absent.
+nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
+                        const std::string& path);
+
 }  // namespace knudsen

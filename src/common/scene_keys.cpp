@@ -1,57 +1,32 @@
 #include "common/scene_keys.h"
 
 #include <algorithm>
+#include <map>
 #include <string>
 
 namespace knudsen {
 
-std::vector<ParamSpec> with_foreign_scene_keys(std::vector<ParamSpec> own) {
-  struct Key {
-    const char* name;
-    ParamKind kind;
-    const char* reader;
-  };
-  static const Key keys[] = {
-      {"N", ParamKind::Integer, "md, hydro, hybrid"},
-      {"L", ParamKind::Real, "md, hydro, hybrid"},
-      {"d", ParamKind::Real, "md, hydro, hybrid"},
-      {"e", ParamKind::Real, "md, hydro, hybrid"},
-      {"T0", ParamKind::Real, "md, hydro, hybrid"},
-      {"init", ParamKind::Text, "md"},
-      {"transient", ParamKind::Real, "md"},
-      {"duration", ParamKind::Real, "md"},
-      {"seed", ParamKind::Integer, "md"},
-      {"bin", ParamKind::Real, "md"},
-      {"trace-every", ParamKind::Real, "md"},
-      {"C", ParamKind::Real, "hydro"},
-      {"fit", ParamKind::Text, "hydro"},
-      {"model", ParamKind::Text, "hydro"},
-      {"method", ParamKind::Text, "hydro"},
-      {"rtol", ParamKind::Real, "hydro"},
-      {"points", ParamKind::Integer, "hydro, hybrid"},
-      {"plateau", ParamKind::Text, "hybrid"},
-      {"replicas", ParamKind::Integer, "md"},
-      {"target-error", ParamKind::Real, "md"},
-      {"observable", ParamKind::Text, "md"},
-      {"max-duration", ParamKind::Real, "md"},
-      {"snapshot-every", ParamKind::Real, "md"},
-      {"snapshot-at", ParamKind::Text, "md"},
-      {"fit-weights", ParamKind::Text, "hydro"},
-      {"tc", ParamKind::Real, "md"},
-  };
-  for (const Key& k : keys) {
-    const bool declared =
-        std::any_of(own.begin(), own.end(), [&](const ParamSpec& s) { return s.name == k.name; });
-    if (!declared)
-      own.push_back({k.name,
-                     k.kind,
-                     nullptr,
-                     std::string("read by knudsen ") + k.reader + " only",
-                     {},
-                     true,
-                     true,
-                     true});
-  }
+std::vector<ParamSpec> with_foreign_scene_keys(std::vector<ParamSpec> own,
+                                               const std::vector<CommandSpecs>& others) {
+  const std::size_t first_foreign = own.size();
+  std::map<std::string, std::string> readers;
+  for (const auto& other : others)
+    for (const ParamSpec& s : other.specs) {
+      if (!s.scene_key || s.foreign) continue;
+      const auto same = [&](const ParamSpec& o) { return o.name == s.name; };
+      if (std::any_of(own.begin(), own.begin() + first_foreign, same)) continue;
+      std::string& r = readers[s.name];
+      if (r.empty()) {
+        ParamSpec f = s;
+        f.default_value = nullptr;
+        f.optional = true;
+        f.foreign = true;
+        own.push_back(f);
+      }
+      r += (r.empty() ? "" : ", ") + other.command;
+    }
+  for (std::size_t i = first_foreign; i < own.size(); ++i)
+    own[i].help = "read by knudsen " + readers[own[i].name] + " only";
   return own;
 }
 

@@ -5,55 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
-#include "common/error.h"
-#include "common/json_file.h"
 #include "common/output.h"
 #include "models/exact_solution.h"
 
 namespace knudsen::models {
-
-MdProfile read_md_profile(const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = read_json_file(path, "md result");
-  } catch (const UsageError& e) {
-    throw std::invalid_argument(e.what());
-  }
-  if (!j.is_object() || !j.contains("profile") || !j["profile"].is_object())
-    throw std::invalid_argument(path + " has no \"profile\" object");
-  MdProfile md;
-  md.path = path;
-  const auto& prof = j["profile"];
-  auto column = [&](const char* key) {
-    if (!prof.contains(key) || !prof[key].is_array())
-      throw std::invalid_argument(path + ": profile has no array \"" + key + "\"");
-    std::vector<double> v;
-    for (const auto& e : prof[key]) {
-      if (!e.is_number())
-        throw std::invalid_argument(path + ": profile." + key + " holds a non-number");
-      v.push_back(e.get<double>());
-    }
-    return v;
-  };
-  md.x = column("x");
-  md.n = column("n");
-  md.n_err = column("n_err");
-  if (md.x.size() < 2 || md.n.size() != md.x.size() || md.n_err.size() != md.x.size())
-    throw std::invalid_argument(path + ": profile x, n, n_err must have one equal length >= 2");
-  if (!std::is_sorted(md.x.begin(), md.x.end()))
-    throw std::invalid_argument(path + ": profile.x must be increasing");
-  if (j.contains("meta") && j["meta"].contains("params") && j["meta"]["params"].is_object()) {
-    const auto& p = j["meta"]["params"];
-    if (p.contains("N") && p["N"].is_number_integer()) md.N = p["N"].get<long long>();
-    if (p.contains("L") && p["L"].is_number()) md.L = p["L"].get<double>();
-    if (p.contains("d") && p["d"].is_number()) md.d = p["d"].get<double>();
-    if (p.contains("e") && p["e"].is_number()) md.e = p["e"].get<double>();
-  }
-  return md;
-}
 
 std::vector<double> bin_edges(const std::vector<double>& c, double L) {
   std::vector<double> e(c.size() + 1);
@@ -75,13 +32,13 @@ std::vector<double> bin_averaged_density(const HydroProblem& pb, const std::vect
   return out;
 }
 
-FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weights) {
-  HydroProblem pb = base;
-  if (md.N) pb.N = *md.N;
-  if (md.L) pb.L = *md.L / md.d.value_or(1.0);
-  if (md.e) pb.epsilon = epsilon_of(*md.e);
+FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights weights) {
+  if (md.x.size() < 2 || md.n.size() != md.x.size() || md.n_err.size() != md.x.size())
+    throw std::invalid_argument("profile x, n, n_err must have one equal length >= 2");
+  if (!std::is_sorted(md.x.begin(), md.x.end()))
+    throw std::invalid_argument("profile x must be increasing");
   if (pb.model == Model::Vdw && static_cast<double>(pb.N) >= pb.L)
-    throw std::invalid_argument(md.path + ": its N must be < L/d for the vdw model");
+    throw std::invalid_argument("its N must be < L/d for the vdw model");
 
   // All bins are averaged over their edges; only those with a usable error bar enter χ².
   const auto edges = bin_edges(md.x, pb.L);
@@ -96,7 +53,7 @@ FitResult fit_C(const HydroProblem& base, const MdProfile& md, FitWeights weight
     if (!uniform) sigma[i] = md.n_err[i];
   }
   fit.bins_skipped = static_cast<long long>(md.x.size() - used.size());
-  if (used.size() < 2) throw std::invalid_argument(md.path + ": fewer than 2 bins have n_err > 0");
+  if (used.size() < 2) throw std::invalid_argument("fewer than 2 bins have n_err > 0");
   auto model_of = [&](double C) {
     HydroProblem q = pb;
     q.C = C;

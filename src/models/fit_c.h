@@ -9,7 +9,6 @@
 // C_err_scaled multiplies C_err by sqrt(reduced χ²) (the Birge ratio), the usual error of a fit
 // whose residuals exceed its weights.
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,15 +16,11 @@
 
 namespace knudsen::models {
 
-struct MdProfile {
-  std::string path;
-  std::vector<double> x, n, n_err;  // bin centres in d, densities in 1/d
-  std::optional<long long> N;       // the run's parameters from meta.params, when present
-  std::optional<double> L, d, e;
+// The MD density profile a fit reads, in the paper's units: bin centres x̃ (increasing), ñ and
+// its standard errors (runs/md_result.h reads them from an md result).
+struct DensityProfile {
+  std::vector<double> x, n, n_err;
 };
-
-// Reads the "profile" of a `knudsen md` JSON; throws std::invalid_argument saying what is wrong.
-MdProfile read_md_profile(const std::string& path);
 
 enum class FitWeights { Errors, Uniform };
 
@@ -35,11 +30,12 @@ struct FitResult {
   FitWeights weights = FitWeights::Errors;
   double chi2 = 0, chi2_reduced = 0, rms_residual = 0;
   long long bins_used = 0, bins_skipped = 0, dof = 0;
-  HydroProblem problem;  // the scene the fit was made in (the MD run's own N, L/d, e)
+  HydroProblem problem;  // the scene the fit was made in, C the fitted one
 };
 
-// `base` gives the model and the scene parameters that the MD file does not state.
-FitResult fit_C(const HydroProblem& base, const MdProfile& md,
+// `pb` is the MD run's scene (N, L/d, e) and the model; its C is ignored. Throws
+// std::invalid_argument saying what is wrong with the profile.
+FitResult fit_C(const HydroProblem& pb, const DensityProfile& md,
                 FitWeights weights = FitWeights::Errors);
 
 // Bin averages of the closed-form ñ over [edges[i], edges[i+1]].

@@ -76,7 +76,7 @@ double quadrature_error(const ModelData& m) {
 using Runner = std::function<std::vector<CheckResult>(const nlohmann::json&, const DataLocation&)>;
 
 std::vector<CheckResult> md_mass_check(const nlohmann::json& c, const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
+  const MdResult m = load_md(w.path(field(c, "md")));
   // Every batch holds exactly N rods, so the sum has no statistical error, only round-off.
   return {within("mass integral of n over x", m.path, md_mass(m).value, m.sys.N, 1e-9 * m.sys.N)};
 }
@@ -89,11 +89,11 @@ std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLoc
 
 // The md data an entry names and the mean density of its dilute window.
 struct DiluteDensity {
-  MdData m;
+  MdResult m;
   Estimate n;
 };
 DiluteDensity dilute_density(const nlohmann::json& c, const DataLocation& w) {
-  MdData m = load_md(w.path(field(c, "md")));
+  MdResult m = load_md(w.path(field(c, "md")));
   const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
   return {std::move(m), n};
 }
@@ -128,19 +128,19 @@ std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& 
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
+  const MdResult m = load_md(w.path(field(c, "md")));
   const Estimate T = window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
   return {within("dilute temperature T against footnote 27", m.path, T.value,
                  footnote27_temperature(m.sys), kSigmas * T.err + footnote27_ambiguity(m.sys))};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
+  const MdResult m = load_md(w.path(field(c, "md")));
   std::vector<CheckResult> out;
   const Window win = dilute_window(m.sys);
   double dil = 0, dil_err = 0;
   for (std::size_t i = 0; i < m.x.size(); ++i)
-    if (m.x[i] >= win.lo && m.x[i] <= win.hi) {
+    if (win.contains(m.x[i])) {
       dil = std::max(dil, std::abs(m.E[i]));
       dil_err = std::max(dil_err, m.E_err[i]);
     }
@@ -165,7 +165,7 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
 }
 
 std::vector<CheckResult> x_cm_check(const nlohmann::json& c, const DataLocation& w) {
-  const MdData m = load_md(w.path(field(c, "md")));
+  const MdResult m = load_md(w.path(field(c, "md")));
   if (m.trace_x_cm.empty()) throw UsageError(m.path + ": no x_CM trace");
   return {at_most("largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m),
                   x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};

@@ -23,16 +23,12 @@ double footnote27_ambiguity(const System& s) {
   return std::abs(a - (1.0 + a * a) / 2.0);
 }
 
-Window dilute_window(const System& s) {
-  return {2.0, 0.1 * s.x1_packed()};
-}
-
 Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
                      const std::vector<double>& err, Window w) {
   double sum = 0, worst = 0;
   int k = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (x[i] < w.lo || x[i] > w.hi || !std::isfinite(v[i])) continue;
+    if (!w.contains(x[i]) || !std::isfinite(v[i])) continue;
     sum += v[i];
     worst =
         std::max(worst, std::isfinite(err[i]) ? err[i] : std::numeric_limits<double>::infinity());
@@ -43,7 +39,7 @@ Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
   return {sum / k, worst};
 }
 
-Estimate md_mass(const MdData& m) {
+Estimate md_mass(const MdResult& m) {
   Estimate r;
   for (std::size_t i = 0; i < m.n.size(); ++i) {
     r.value += m.n[i] * m.bin;
@@ -71,7 +67,7 @@ double model_mass(const ModelData& m) {
   return trapezoid_to(m.x, m.n, m.x.back());
 }
 
-Estimate md_spread(const MdData& m) {
+Estimate md_spread(const MdResult& m) {
   const double x1 = m.sys.x1_packed(), nk = commuter_density(m.sys);
   Estimate r;
   for (std::size_t i = 0; i < m.x.size(); ++i) {
@@ -105,9 +101,9 @@ double argmax_position(const std::vector<double>& x, const std::vector<double>& 
   return x.empty() ? std::numeric_limits<double>::quiet_NaN() : x[best];
 }
 
-double max_x_cm(const MdData& m) {
+double max_x_cm(const MdResult& m) {
   double r = -std::numeric_limits<double>::infinity();
-  for (double v : m.trace_x_cm) r = std::max(r, v / m.sys.d);
+  for (double v : m.trace_x_cm) r = std::max(r, v);
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pipeline/run_data.h"
+#include "runs/observables.h"
 
 namespace knudsen::pipeline {
 
@@ -22,12 +23,11 @@ double commuter_centre_density(const System& s);
 double footnote27_temperature(const System& s);
 double footnote27_ambiguity(const System& s);
 
-// The window of bins next to the hot wall used for "the dilute region": centres in
-// [2, 0.1 x̃1], away from the half-bin at the wall and from the cluster's deepest expansions.
-struct Window {
-  double lo = 0, hi = 0;
-};
-Window dilute_window(const System& s);
+// The dilute region, in units of d (its one definition: runs/observables.h).
+using runs::Window;
+inline Window dilute_window(const System& s) {
+  return runs::dilute_window_in_d(s);
+}
 
 // Mean over the window's bins; the error is the largest bin error, since every bin there sees the
 // same single rod and the bin errors are fully correlated.
@@ -36,7 +36,7 @@ Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
 
 // ∫ñ dx̃: a sum over MD bins, the trapezoid rule over a model's samples. The MD error adds the
 // bin errors linearly (the bins are correlated, so this bounds the true error).
-Estimate md_mass(const MdData& m);
+Estimate md_mass(const MdResult& m);
 double model_mass(const ModelData& m);
 
 // The spread of the cluster towards the hot wall: the number of rods, beyond the commuter's
@@ -44,7 +44,7 @@ double model_mass(const ModelData& m);
 //   S = ∫_0^{x̃1} (ñ - ñ_K) dx̃,   ñ_K = commuter_density.
 // A close-packed immobile cluster has S = 0; S is the width (in d) of a close-packed slab
 // holding the same rods, the transition-width measure of the report.
-Estimate md_spread(const MdData& m);
+Estimate md_spread(const MdResult& m);
 double model_spread(const ModelData& m);
 
 // First bin centre, scanning from the hot wall, where ñ reaches `level`; nullopt if never.
@@ -54,8 +54,8 @@ std::optional<double> first_reaching(const std::vector<double>& x, const std::ve
 // Position of the largest E_exch.
 double argmax_position(const std::vector<double>& x, const std::vector<double>& v);
 
-// The largest x_CM of the trace and its bound L - d(N - 1)/2, both in d.
-double max_x_cm(const MdData& m);
+// The largest x̃_CM of the trace and its bound L/d - (N - 1)/2.
+double max_x_cm(const MdResult& m);
 double x_cm_bound(const System& s);
 
 // Linear interpolation of (x, v) at xq (clamped to the ends); x increasing.

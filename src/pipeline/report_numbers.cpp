@@ -17,7 +17,7 @@ double meta_number(const nlohmann::json& meta, const char* key) {
   return meta.contains(key) && meta.at(key).is_number() ? meta.at(key).get<double>() : NAN;
 }
 
-void md_numbers(LatexNumbers& out, const std::string& stem, const MdData& m) {
+void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   const System& s = m.sys;
   out.set(stem, "N", std::to_string(s.N));
   out.number(stem, "e", s.e, 6);
@@ -72,7 +72,7 @@ struct MdCost {
 };
 constexpr double kPaperT0 = 5e7;
 
-MdCost md_cost(const MdData& m) {
+MdCost md_cost(const MdResult& m) {
   MdCost c;
   c.averaged_t0 = meta_number(m.meta, "averaged_time_t0");
   c.per_replica_t0 = meta_number(m.meta, "averaged_time_per_replica_t0");
@@ -103,7 +103,7 @@ std::string plateau_text(const nlohmann::json& meta, const char* q) {
 
 // One row of the cost table: scene & N & e & averaged t0 & collisions & CPU s & rel. err. n &
 // rel. err. T & plateau n & plateau T & CPU hours for 5e7 t0.
-std::string cost_row(const std::string& stem, const MdData& m) {
+std::string cost_row(const std::string& stem, const MdResult& m) {
   const MdCost c = md_cost(m);
   const Window w = dilute_window(m.sys);
   const Estimate n = window_mean(m.x, m.n, m.n_err, w);
@@ -118,7 +118,7 @@ std::string cost_row(const std::string& stem, const MdData& m) {
 
 // One row of the dilute-density table: scene & measured & 1/(L/d-(N-1)) & sigmas & 1/(L/d-N) &
 // sigmas.
-std::string dilute_row(const std::string& stem, const MdData& m) {
+std::string dilute_row(const std::string& stem, const MdResult& m) {
   const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
   const double K = commuter_density(m.sys), Cc = commuter_centre_density(m.sys);
   return "\\texttt{" + latex_text(stem) + "} & $" + latex_pm(n.value, n.err) + "$ & $" +
@@ -302,7 +302,7 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
     if (c.value("kind", "") == "x-cm-bound" && c.contains("md"))
       trace_stems.insert(c.at("md").get<std::string>());
   for (const auto& stem : stems_of(plan, "md")) {
-    const MdData m = load_md(where.path(stem));
+    const MdResult m = load_md(where.path(stem));
     md_numbers(r.numbers, stem, m);
     md_wall += meta_number(m.meta, "wall_seconds");
     md_cpu += meta_number(m.meta, "cpu_seconds");
@@ -350,10 +350,10 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
 
   for (const auto& scene : width_scenes) {
     std::vector<double> spreads;
-    MdData first = load_md(where.path(scene));
+    MdResult first = load_md(where.path(scene));
     spreads.push_back(md_spread(first).value);
     for (int k : replicas) {
-      const MdData m = load_md(where.path(scene + "-r" + std::to_string(k)));
+      const MdResult m = load_md(where.path(scene + "-r" + std::to_string(k)));
       spreads.push_back(md_spread(m).value);
       md_wall += meta_number(m.meta, "wall_seconds");
       md_cpu += meta_number(m.meta, "cpu_seconds");

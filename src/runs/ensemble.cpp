@@ -10,6 +10,7 @@
 
 #include "observers/profile_statistics.h"
 #include "runs/interruption.h"
+#include "runs/observables.h"
 
 namespace knudsen::runs {
 
@@ -100,28 +101,30 @@ Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<do
   return c;
 }
 
-const std::vector<std::string>& target_observables() {
-  static const std::vector<std::string> names = {"dilute-n", "plateau-T", "profile-n"};
-  return names;
-}
-
 namespace {
 
-// The bins of the dilute region: those lying wholly in [0, (L - (N - 1) d) / 4].
-int dilute_bins(const Replica& r) {
-  const auto& s = r.chain.system();
-  const double edge = 0.25 * (s.L - (s.N - 1) * s.d);
+// The bins [first, last) of the dilute region: those whose centres lie in its window, or the
+// bin nearest the hot wall when the window holds none.
+struct BinRange {
+  int first = 0, last = 1;
+};
+BinRange dilute_bins(const Replica& r) {
+  const Window w = dilute_window(r.chain.system());
   const auto& p = r.recorder.profile;
-  int k = 0;
-  while (k < p.bins() && p.bin_lo(k) + p.bin_size(k) <= edge) ++k;
-  return std::max(k, 1);
+  BinRange range{p.bins(), 0};
+  for (int k = 0; k < p.bins(); ++k)
+    if (w.contains(p.bin_lo(k) + 0.5 * p.bin_size(k))) {
+      range.first = std::min(range.first, k);
+      range.last = k + 1;
+    }
+  return range.last > range.first ? range : BinRange{};
 }
 
-std::vector<observers::BinSums> region_series(const Replica& r, int bins) {
+std::vector<observers::BinSums> region_series(const Replica& r, BinRange bins) {
   const auto& p = r.recorder.profile;
   std::vector<observers::BinSums> series(p.batch_count());
   for (int b = 0; b < p.batch_count(); ++b)
-    for (int k = 0; k < bins; ++k) {
+    for (int k = bins.first; k < bins.last; ++k) {
       const auto& x = p.batch(b, k);
       series[b].time += x.time;
       series[b].vel += x.vel;
@@ -154,11 +157,11 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
   double total_weight = 0, variance = 0, value = 0;
   std::vector<double> values, errors, weights;
   for (const auto& r : replicas) {
-    const int bins = dilute_bins(r);
+    const BinRange bins = dilute_bins(r);
     const auto series = region_series(r, bins);
     const auto& p = r.recorder.profile;
     double width = 0;
-    for (int k = 0; k < bins; ++k) width += p.bin_size(k);
+    for (int k = bins.first; k < bins.last; ++k) width += p.bin_size(k);
     if (observable == "dilute-n") {
       std::vector<double> n(series.size());
       for (std::size_t b = 0; b < series.size(); ++b)

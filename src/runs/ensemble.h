@@ -47,16 +47,12 @@ struct Combined {
 Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<double>& x,
                  const std::vector<double>& width);
 
-// Observables a run can aim its accuracy at (--observable). The dilute region is the first
-// quarter of the free length L - (N - 1) d next to the hot wall, where one rod commutes.
-//   dilute-n   relative standard error of the mean density in the dilute region
-//   plateau-T  standard error of the temperature in the dilute region (in units of T0)
-//   profile-n  the largest standard error of n(x) over the bins, relative to the largest n(x)
+// The estimate of an observable a run aims its accuracy at (--observable; the list and the
+// dilute region are in runs/observables.h).
 struct TargetEstimate {
   double value = 0, error = 0;  // the observable and its error as the target compares it
   bool converged = false;       // every replica's estimate reached its blocking plateau
 };
-const std::vector<std::string>& target_observables();
 TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::string& observable);
 
 struct EnsembleConfig {

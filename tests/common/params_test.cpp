@@ -8,6 +8,7 @@
 
 #include "approx.h"
 #include "cli.h"
+#include "commands/scene_specs.h"
 #include "common/error.h"
 #include "common/scene_keys.h"
 
@@ -27,13 +28,15 @@ Params parse(std::vector<std::string> args) {
   return parse_with(specs, std::move(args));
 }
 
-// A command that reads N and e, with the other commands' scene keys added as md's are.
+// A command that reads N and e, with the scene commands' scene keys added as md's are.
 const std::vector<ParamSpec>& md_like() {
-  static const std::vector<ParamSpec> specs = with_foreign_scene_keys({
-      {"N", ParamKind::Integer, 187, "number of rods"},
-      {"e", ParamKind::Real, nullptr, "coefficient of restitution"},
-      {"out", ParamKind::Text, nullptr, "output file", {}, true, false},
-  });
+  static const std::vector<ParamSpec> specs = with_foreign_scene_keys(
+      {
+          {"N", ParamKind::Integer, 187, "number of rods"},
+          {"e", ParamKind::Real, nullptr, "coefficient of restitution"},
+          {"out", ParamKind::Text, nullptr, "output file", {}, true, false},
+      },
+      commands::scene_commands());
   return specs;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/scene_specs.h"
 #include "common/error.h"
 #include "common/params.h"
 #include "common/scene_keys.h"
@@ -20,16 +21,18 @@ namespace {
 
 const std::vector<knudsen::ParamSpec>& specs() {
   using K = knudsen::ParamKind;
-  static const std::vector<knudsen::ParamSpec> s = knudsen::with_foreign_scene_keys({
-      {"N", K::Integer, 187, "number of rods"},
-      {"e", K::Real, 0.9999, "coefficient of restitution"},
-      {"duration", K::Real, nullptr, "averaging time"},
-      {"init", K::Choice, "cluster", "initial condition", {"cluster", "homogeneous"}},
-      {"label", K::Text, "x", "a string"},
-      {"bin", K::Real, nullptr, "bin width", {}, true},
-      {"out", K::Text, nullptr, "output file", {}, false, false},
-      {"quiet", K::Switch, nullptr, "no progress", {}, false, false},
-  });
+  static const std::vector<knudsen::ParamSpec> s = knudsen::with_foreign_scene_keys(
+      {
+          {"N", K::Integer, 187, "number of rods"},
+          {"e", K::Real, 0.9999, "coefficient of restitution"},
+          {"duration", K::Real, nullptr, "averaging time"},
+          {"init", K::Choice, "cluster", "initial condition", {"cluster", "homogeneous"}},
+          {"label", K::Text, "x", "a string"},
+          {"bin", K::Real, nullptr, "bin width", {}, true},
+          {"out", K::Text, nullptr, "output file", {}, false, false},
+          {"quiet", K::Switch, nullptr, "no progress", {}, false, false},
+      },
+      knudsen::commands::scene_commands());
   return s;
 }
 

@@ -12,8 +12,8 @@ namespace pl = knudsen::pipeline;
 namespace {
 
 // The hybrid model's profile as MD bins: the commuter spread over [0, x1), a packed cluster after.
-pl::MdData packed_md(int N, double L) {
-  pl::MdData m;
+pl::MdResult packed_md(int N, double L) {
+  pl::MdResult m;
   m.sys = {N, L, 1.0, 0.9999, 1.0};
   m.bin = 1;
   const double x1 = m.sys.x1_packed();
@@ -28,7 +28,7 @@ pl::MdData packed_md(int N, double L) {
 }  // namespace
 
 TEST_CASE("A packed cluster with one commuter has the right mass and no spread", "[pipeline]") {
-  const pl::MdData m = packed_md(187, 1000);
+  const pl::MdResult m = packed_md(187, 1000);
   SECTION("the binned density integrates to N") {
     CHECK(pl::md_mass(m).value == approx(187, 1e-12));
   }

@@ -1,0 +1,109 @@
+// One dimensionless system run in two unit systems must give the same numbers everywhere the
+// paper's units are used: the fit of C, the checks and the report's numbers. The second system
+// halves d and L and quarters T0: lengths and velocities halve, energies quarter, and times stay
+// the same, so the engine (whose clock is re-based at fixed times) follows the same trajectory
+// and every dimensionless number must agree to round-off.
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "approx.h"
+#include "cli.h"
+#include "pipeline/checks.h"
+#include "pipeline/report_numbers.h"
+
+using namespace knudsen::test;
+namespace pl = knudsen::pipeline;
+
+namespace {
+
+struct Units {
+  std::string dir, system;  // scratch directory, and the flags of the system
+};
+const Units kUnitD{scratch("units_d1"), "--N 187 --L 1000 --d 1 --T0 1"};
+const Units kHalfD{scratch("units_d05"), "--N 187 --L 500 --d 0.5 --T0 0.25"};
+
+// The md run of the example, in one unit system, as DIR/run.json.
+std::string md_run(const Units& u) {
+  std::system(("mkdir -p " + u.dir).c_str());
+  const std::string out = u.dir + "/run.json";
+  const CliRun r =
+      run_cli("md " + u.system +
+              " --e 0.9999 --duration 3000 --transient 500 --seed 5 --quiet --out " + out);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return out;
+}
+
+nlohmann::json fit(const Units& u, const std::string& md, const std::string& weights) {
+  const std::string out = u.dir + "/hydro.json";
+  const CliRun r = run_cli("hydro " + u.system + " --e 0.9999 --fit " + md + " --fit-weights " +
+                           weights + " --points 50 --out " + out);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return read_json(out)["meta"]["fit"];
+}
+
+// The report's numbers without those that measure the machine (wall and CPU times, rates).
+std::string physics_numbers(const std::string& text) {
+  std::istringstream in(text);
+  std::string kept;
+  for (std::string line; std::getline(in, line);) {
+    bool timing = false;
+    for (const char* k : {"@wall", "@rate", "@cpu", "@paperhours", "@pert0", "@scenecpu", "@mdwall",
+                          "@mdcpu", "kn@cost@table"})
+      timing = timing || line.find(k) != std::string::npos;
+    if (!timing) kept += line + "\n";
+  }
+  return kept;
+}
+
+}  // namespace
+
+TEST_CASE("One dimensionless system gives the same fit, checks and numbers in two unit systems",
+          "[cli][units]") {
+  const std::string a = md_run(kUnitD), b = md_run(kHalfD);
+
+  SECTION("hydro --fit finds the same C, with either weights") {
+    for (const char* w : {"errors", "uniform"}) {
+      const auto fa = fit(kUnitD, a, w), fb = fit(kHalfD, b, w);
+      INFO(w << ": C = " << fa["C"] << " at d = 1, " << fb["C"] << " at d = 0.5");
+      CHECK(fb["C"].get<double>() == approx(fa["C"].get<double>()));
+      CHECK(fb["chi2_reduced"].get<double>() == approx(fa["chi2_reduced"].get<double>()));
+      CHECK(fb["L_over_d"].get<double>() == fa["L_over_d"].get<double>());
+    }
+  }
+
+  const nlohmann::json plan = {
+      {"checks",
+       {{{"figure", "f"}, {"kind", "mass"}, {"md", "run"}},
+        {{"figure", "f"}, {"kind", "dilute-density"}, {"md", "run"}},
+        {{"figure", "f"}, {"kind", "dilute-centre-density"}, {"md", "run"}},
+        {{"figure", "f"}, {"kind", "dilute-temperature"}, {"md", "run"}},
+        {{"figure", "f"}, {"kind", "exchange"}, {"md", "run"}},
+        {{"figure", "f"}, {"kind", "x-cm-bound"}, {"md", "run"}}}}};
+
+  SECTION("the checks measure the same values against the same expectations") {
+    const auto ca = pl::run_plan(plan, {kUnitD.dir, ""}), cb = pl::run_plan(plan, {kHalfD.dir, ""});
+    REQUIRE(ca.size() == cb.size());
+    REQUIRE(ca.size() >= 8);
+    for (std::size_t i = 0; i < ca.size(); ++i) {
+      INFO(pl::describe(ca[i]) << "\n" << pl::describe(cb[i]));
+      CHECK(cb[i].quantity == ca[i].quantity);
+      CHECK(cb[i].value == approx(ca[i].value));
+      CHECK(cb[i].expected == approx(ca[i].expected));
+      CHECK(cb[i].tolerance == approx(ca[i].tolerance));
+      CHECK(cb[i].passed == ca[i].passed);
+    }
+  }
+
+  SECTION("the report's numbers are the same, timings aside") {
+    const auto na = pl::collect_report_numbers(plan, {kUnitD.dir, ""}, {}, {});
+    const auto nb = pl::collect_report_numbers(plan, {kHalfD.dir, ""}, {}, {});
+    const std::string ta = physics_numbers(na.numbers.text()),
+                      tb = physics_numbers(nb.numbers.text());
+    CHECK(ta.find("kn@run@ndil") != std::string::npos);
+    CHECK(ta == tb);
+  }
+  std::system(("rm -rf " + kUnitD.dir + " " + kHalfD.dir).c_str());
+}
