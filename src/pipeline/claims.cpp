@@ -34,13 +34,13 @@ std::vector<std::string> stems_at(const nlohmann::json& claims, const char* key)
   return out;
 }
 
-bool all_bins_converged(const MdData& m) {
+bool all_bins_converged(const MdResult& m) {
   const auto* e = m.meta.contains("errors") ? &m.meta.at("errors") : nullptr;
   return e && e->contains("all_converged") && e->at("all_converged").get<bool>();
 }
 
 // The run's own summary of an observable if it wrote one, else `fallback` from the profile.
-Observed observed(const MdData& m, const char* name, const Estimate& fallback) {
+Observed observed(const MdResult& m, const char* name, const Estimate& fallback) {
   if (m.meta.contains("observables") && m.meta.at("observables").contains(name)) {
     const auto& o = m.meta.at("observables").at(name);
     Observed r;
@@ -52,13 +52,13 @@ Observed observed(const MdData& m, const char* name, const Estimate& fallback) {
   return {fallback.value, fallback.err, all_bins_converged(m)};
 }
 
-Observed dilute_n(const MdData& m) {
+Observed dilute_n(const MdResult& m) {
   return observed(m, "dilute_n", window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)));
 }
-Observed plateau_T(const MdData& m) {
+Observed plateau_T(const MdResult& m) {
   return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
 }
-Observed spread_S(const MdData& m) {
+Observed spread_S(const MdResult& m) {
   return observed(m, "spread_S", md_spread(m));
 }
 
@@ -89,7 +89,7 @@ Claim interval_claim(std::string statement, std::string measured, std::string al
 // The dilute density of one rod over the free length, Eq. (17), allowed half the one-diameter
 // difference from one rod over the range of its centre, 1/(L/d - N), which a continuum
 // description does not resolve.
-Claim dilute_density_claim(const MdData& m, const std::string& stem) {
+Claim dilute_density_claim(const MdResult& m, const std::string& stem) {
   const double p = commuter_density(m.sys), half = 0.5 * (commuter_centre_density(m.sys) - p);
   return interval_claim("dilute density $1/(L/d-(N-1))$, Eq.~(17)",
                         "$\\tilde n$, $2\\le\\tilde x\\le0.1\\,\\tilde x_1$, " + scene(stem),
@@ -100,7 +100,7 @@ Claim dilute_density_claim(const MdData& m, const std::string& stem) {
 
 // Footnote 27: the plateau T̃ ≈ 1 - (N - 1)(1 - e), the leading order of [1 - (1 - e)/2]^{2(N-1)};
 // allowed: both forms and their leading-order ambiguity.
-Claim plateau_claim(const MdData& m, const std::string& stem) {
+Claim plateau_claim(const MdResult& m, const std::string& stem) {
   const double lin = 1 - (m.sys.N - 1) * (1 - m.sys.e), fn = footnote27_temperature(m.sys);
   const double amb = footnote27_ambiguity(m.sys);
   const double lo = std::min(lin, fn) - amb, hi = std::max(lin, fn) + amb;
@@ -112,7 +112,7 @@ Claim plateau_claim(const MdData& m, const std::string& stem) {
 }
 
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
-Claim five_percent_claim(const MdData& m, const std::string& stem) {
+Claim five_percent_claim(const MdResult& m, const std::string& stem) {
   const Observed T = plateau_T(m);
   return interval_claim("about 5\\,\\% energy loss at $N=567$ (footnote 27)",
                         "$1-\\tilde T$ in the dilute window, " + scene(stem),
@@ -121,7 +121,7 @@ Claim five_percent_claim(const MdData& m, const std::string& stem) {
 }
 
 // The largest x_CM of the traces against the close-packed bound: a strict bound, exact.
-Claim x_cm_bound_claim(const std::vector<MdData>& traces, const std::vector<std::string>& stems) {
+Claim x_cm_bound_claim(const std::vector<MdResult>& traces, const std::vector<std::string>& stems) {
   double worst = -kInf;
   std::string where;
   for (std::size_t i = 0; i < traces.size(); ++i) {
@@ -136,7 +136,7 @@ Claim x_cm_bound_claim(const std::vector<MdData>& traces, const std::vector<std:
 }
 
 // The mean distance of x_CM below its bound, with its blocking error over the trace.
-Observed distance_below_bound(const MdData& m) {
+Observed distance_below_bound(const MdResult& m) {
   std::vector<double> gap;
   for (double x : m.trace_x_cm) gap.push_back(x_cm_bound(m.sys) - x);
   const auto b = observers::blocking_error(gap);
@@ -144,7 +144,7 @@ Observed distance_below_bound(const MdData& m) {
 }
 
 // Fig. 3(b): at e = 0.9999 x_CM stays closer to the bound than at e = 0.99.
-Claim x_cm_closer_claim(const MdData& rough, const MdData& smooth, const std::string& a,
+Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std::string& a,
                         const std::string& b) {
   const Observed da = distance_below_bound(rough), db = distance_below_bound(smooth);
   return interval_claim(
@@ -173,7 +173,7 @@ std::vector<Claim> width_claims(std::vector<WidthRow> w) {
 }
 
 // Fig. 6: no energy exchange in the gas, relative to the peak.
-Claim exchange_zero_claim(const MdData& m, const std::string& stem) {
+Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   const Window w = dilute_window(m.sys);
   double largest = 0, err = 0;
   for (std::size_t i = 0; i < m.x.size(); ++i)
@@ -192,8 +192,9 @@ Claim exchange_zero_claim(const MdData& m, const std::string& stem) {
 }
 
 // Fig. 6: E_exch peaks at the cluster's edge: within a tenth of the cluster's length of x̃1.
-Claim exchange_peak_claim(const std::vector<MdData>& runs, const std::vector<std::string>& stems) {
-  const MdData& m = runs.front();
+Claim exchange_peak_claim(const std::vector<MdResult>& runs,
+                          const std::vector<std::string>& stems) {
+  const MdResult& m = runs.front();
   Observed o;
   std::string where = scene(stems.front());
   if (m.meta.contains("observables") && m.meta.at("observables").contains("exch_peak_x")) {
@@ -218,7 +219,7 @@ Claim exchange_peak_claim(const std::vector<MdData>& runs, const std::vector<std
 // MD: the mean T̃ over the last tenth of the gas, [0.8, 0.9] x̃½ (x̃½: where the MD density
 // reaches one half), minus that in the dilute window next to the hot wall. Model: T̃ halfway to
 // x̃½, against the straight line from T̃(0) = 1 to 0 at x̃½.
-std::vector<Claim> temperature_shape_claims(const MdData& md, const ModelData& h,
+std::vector<Claim> temperature_shape_claims(const MdResult& md, const ModelData& h,
                                             const std::string& md_stem, const std::string& h_stem) {
   const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
   const Window near = dilute_window(md.sys);
@@ -242,7 +243,7 @@ std::vector<Claim> temperature_shape_claims(const MdData& md, const ModelData& h
 // Fig. 7: the hybrid model's density jumps to the packed value at x̃1 = L/d - (N - 1). The MD's
 // reaches one half at x̃½, with the error of the crossing from the bin error and the local slope
 // (δx = σ_n / |dñ/dx̃|); allowed within 1 % of the tube, what the paper's figure can show.
-Claim hybrid_density_claim(const MdData& m, const std::string& stem) {
+Claim hybrid_density_claim(const MdResult& m, const std::string& stem) {
   Observed o{NAN, NAN, all_bins_converged(m)};
   for (std::size_t i = 1; i + 1 < m.x.size(); ++i)
     if (m.n[i] >= 0.5) {
@@ -326,14 +327,14 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   for (const auto& s : plateau) out.push_back(plateau_claim(load_md(where.path(s)), s));
   out.push_back(five_percent_claim(load_md(where.path(stem_at(cl, "loss"))), stem_at(cl, "loss")));
   const auto traces = stems_at(cl, "traces");
-  std::vector<MdData> tr;
+  std::vector<MdResult> tr;
   for (const auto& s : traces) tr.push_back(load_md(where.path(s)));
   out.push_back(x_cm_bound_claim(tr, traces));
   if (tr.size() < 2) throw UsageError("check plan: \"claims\".\"traces\" needs two scenes");
   out.push_back(x_cm_closer_claim(tr[0], tr[1], traces[0], traces[1]));
   for (auto& c : width_claims(widths)) out.push_back(std::move(c));
   const auto ex = stems_at(cl, "exchange");
-  std::vector<MdData> exr;
+  std::vector<MdResult> exr;
   for (const auto& s : ex) exr.push_back(load_md(where.path(s)));
   out.push_back(exchange_zero_claim(exr.front(), ex.front()));
   out.push_back(exchange_peak_claim(exr, ex));

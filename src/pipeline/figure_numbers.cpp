@@ -21,7 +21,7 @@ std::string named_stem(const nlohmann::json& plan, const char* section, const ch
   return plan.at(section).at(key).get<std::string>();
 }
 
-void scene_caption_numbers(LatexNumbers& out, const std::string& stem, const MdData& m) {
+void scene_caption_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "L", m.sys.L_over_d(), 4);
   out.number(stem, "durrep", m.meta.value("averaged_time_per_replica_t0", NAN), 3);
   const auto& p = m.meta.at("params");
@@ -40,7 +40,7 @@ struct CFit {
 CFit c_fit(const std::string& stem, const DataLocation& where) {
   const ModelData h = load_model(where.path(stem));
   const auto& f = value_at(h.meta, "/fit", h.path);
-  const MdData md = load_md(value_at(h.meta, "/params/fit", h.path).get<std::string>());
+  const MdResult md = load_md(value_at(h.meta, "/params/fit", h.path).get<std::string>());
   CFit c;
   c.stem = stem;
   c.N = h.sys.N;
@@ -87,7 +87,7 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
   // Fig. 1(a, b).
   const std::string cs = named_stem(plan, "figures", "configurations");
   const nlohmann::json cj = read_json_file(where.path(cs), "md result");
-  const MdData cm = load_md(where.path(cs));
+  const MdResult cm = load_md(where.path(cs));
   scene_caption_numbers(out, cs, cm);
   out.set(cs, "N", std::to_string(cm.sys.N));
   out.number(cs, "e", cm.sys.e, 6);
