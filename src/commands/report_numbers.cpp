@@ -1,8 +1,6 @@
 // knudsen report-numbers: every number of paper/report.tex as LaTeX macros, from the data.
 #include "pipeline/report_numbers.h"
 
-#include <sstream>
-
 #include "common/command.h"
 #include "common/error.h"
 #include "common/json_file.h"
@@ -14,13 +12,6 @@
 
 namespace knudsen {
 namespace {
-
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> w;
-  std::istringstream in(s);
-  for (std::string x; in >> x;) w.push_back(x);
-  return w;
-}
 
 int run_report_numbers(int argc, char** argv) {
   using K = ParamKind;
@@ -42,35 +33,13 @@ int run_report_numbers(int argc, char** argv) {
                       {"quick", "default", "paper"},
                       false,
                       false},
-                     {"width-scenes",
-                      K::Text,
-                      "",
-                      "MD scenes of the transition-width measurement (space separated)",
-                      {},
-                      false,
-                      false},
-                     {"replicas",
-                      K::Text,
-                      "",
-                      "replica numbers K of the files STEM-rK (space separated)",
-                      {},
-                      false,
-                      false},
                      {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
                      {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
                     argc, argv);
   check_writable(p.text("out"), "--out");
-  std::vector<int> reps;
-  for (const auto& w : words(p.text("replicas"))) {
-    try {
-      reps.push_back(std::stoi(w));
-    } catch (const std::exception&) {
-      throw UsageError("parameter replicas must be integers (got '" + w + "')");
-    }
-  }
   const nlohmann::json plan = read_json_file(p.text("plan"), "plan");
   const pipeline::DataLocation where{p.text("data"), p.text("suffix")};
-  auto r = pipeline::collect_report_numbers(plan, where, words(p.text("width-scenes")), reps);
+  auto r = pipeline::collect_report_numbers(plan, where);
   pipeline::figure_numbers(r.numbers, plan, where);
   pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
   r.numbers.set("build", "fidelity", p.text("fidelity"));

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "common/error.h"
 #include "common/json_file.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
@@ -207,6 +208,53 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return k < 2 ? NAN : (k * sxy - sx * sy) / (k * sxx - sx * sx);
 }
 
+// The macro keys of the MD work-precision series, spelled out: per protocol (exact averages
+// "ex", snapshots "sn") and per quantity (n, T over the profile; ndil, Tdil in the dilute region)
+// the error of the shortest and the longest run and the log-log slope against CPU time.
+struct SeriesKeys {
+  const char *first, *last, *slope;
+};
+constexpr SeriesKeys kSeriesKeys[2][4] = {{{"exnfirst", "exnlast", "exnslope"},
+                                           {"exTfirst", "exTlast", "exTslope"},
+                                           {"exndilfirst", "exndillast", "exndilslope"},
+                                           {"exTdilfirst", "exTdillast", "exTdilslope"}},
+                                          {{"snnfirst", "snnlast", "snnslope"},
+                                           {"snTfirst", "snTlast", "snTslope"},
+                                           {"snndilfirst", "snndillast", "snndilslope"},
+                                           {"snTdilfirst", "snTdillast", "snTdilslope"}}};
+struct RunKeys {
+  const char *durfirst, *durlast, *cpufirst, *cpulast;
+};
+constexpr RunKeys kRunKeys[2] = {{"exdurfirst", "exdurlast", "excpufirst", "excpulast"},
+                                 {"sndurfirst", "sndurlast", "sncpufirst", "sncpulast"}};
+// Per quantity: the snapshots' error over the exact averages' (shortest, longest run), and the
+// CPU time the snapshots need to reach the shortest exact run's error, and its ratio to that.
+struct CompareKeys {
+  const char *ratiofirst, *ratiolast, *matchcpu, *matchratio;
+};
+constexpr CompareKeys kCompareKeys[4] = {
+    {"rationfirst", "rationlast", "matchncpu", "matchnratio"},
+    {"ratioTfirst", "ratioTlast", "matchTcpu", "matchTratio"},
+    {"rationdilfirst", "rationdillast", "matchndilcpu", "matchndilratio"},
+    {"ratioTdilfirst", "ratioTdillast", "matchTdilcpu", "matchTdilratio"}};
+
+struct Series {
+  std::vector<double> dur, cpu, err[4];
+};
+
+// The CPU time along `sn` (log-log interpolation) at which its error of quantity q falls to
+// `target`; NaN if it never does.
+double cpu_to_reach(const Series& sn, int q, double target) {
+  for (std::size_t i = 0; i < sn.dur.size(); ++i) {
+    if (sn.err[q][i] > target) continue;
+    if (i == 0) return sn.cpu[0];
+    const double f =
+        std::log(sn.err[q][i - 1] / target) / std::log(sn.err[q][i - 1] / sn.err[q][i]);
+    return std::exp(std::log(sn.cpu[i - 1]) + f * std::log(sn.cpu[i] / sn.cpu[i - 1]));
+  }
+  return NAN;
+}
+
 void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   const std::string st = "mdwp";
   const auto& meta = j.at("meta");
@@ -219,167 +267,179 @@ void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   out.set(st, "dilutebins", std::to_string(meta.value("dilute_bins", 0)));
   out.number(st, "transient", meta_number(meta, "transient_t0"), 3);
   const char* qs[] = {"error_n", "error_T", "error_n_dilute", "error_T_dilute"};
-  const char* qk[] = {"n", "T", "ndil", "Tdil"};
-  struct Series {
-    std::vector<double> dur, cpu, err[4];
-  } ser[2];  // 0: exact averages, 1: snapshots
+  Series ser[2];  // 0: exact averages, 1: snapshots
   for (const auto& r : j.at("series")) {
     Series& s = ser[r.value("snapshot_every_t0", 0.0) > 0 ? 1 : 0];
     s.dur.push_back(meta_number(r, "duration_t0"));
     s.cpu.push_back(meta_number(r, "cpu_seconds"));
     for (int q = 0; q < 4; ++q) s.err[q].push_back(meta_number(r, qs[q]));
   }
-  const char* pk[] = {"ex", "sn"};
   for (int p = 0; p < 2; ++p) {
     const Series& s = ser[p];
     if (s.dur.empty()) continue;
     const std::size_t a = 0, b = s.dur.size() - 1;
-    out.number(st, std::string(pk[p]) + "durfirst", s.dur[a], 2);
-    out.number(st, std::string(pk[p]) + "durlast", s.dur[b], 2);
-    out.number(st, std::string(pk[p]) + "cpufirst", s.cpu[a], 2);
-    out.number(st, std::string(pk[p]) + "cpulast", s.cpu[b], 2);
+    out.number(st, kRunKeys[p].durfirst, s.dur[a], 2);
+    out.number(st, kRunKeys[p].durlast, s.dur[b], 2);
+    out.number(st, kRunKeys[p].cpufirst, s.cpu[a], 2);
+    out.number(st, kRunKeys[p].cpulast, s.cpu[b], 2);
     for (int q = 0; q < 4; ++q) {
-      out.number(st, std::string(pk[p]) + qk[q] + "first", s.err[q][a], 2);
-      out.number(st, std::string(pk[p]) + qk[q] + "last", s.err[q][b], 2);
-      out.number(st, std::string(pk[p]) + qk[q] + "slope", loglog_slope(s.cpu, s.err[q]), 2);
-      // The same duration, the paper's protocol against ours: error ratio (first and last).
+      out.number(st, kSeriesKeys[p][q].first, s.err[q][a], 2);
+      out.number(st, kSeriesKeys[p][q].last, s.err[q][b], 2);
+      out.number(st, kSeriesKeys[p][q].slope, loglog_slope(s.cpu, s.err[q]), 2);
     }
   }
+  // The same durations, the paper's protocol against ours.
   if (ser[0].dur.size() == ser[1].dur.size() && !ser[0].dur.empty()) {
     const std::size_t b = ser[0].dur.size() - 1;
     for (int q = 0; q < 4; ++q) {
-      out.number(st, std::string("ratio") + qk[q] + "first", ser[1].err[q][0] / ser[0].err[q][0],
-                 2);
-      out.number(st, std::string("ratio") + qk[q] + "last", ser[1].err[q][b] / ser[0].err[q][b], 2);
+      out.number(st, kCompareKeys[q].ratiofirst, ser[1].err[q][0] / ser[0].err[q][0], 2);
+      out.number(st, kCompareKeys[q].ratiolast, ser[1].err[q][b] / ser[0].err[q][b], 2);
+      const double cpu = cpu_to_reach(ser[1], q, ser[0].err[q][0]);
+      out.number(st, kCompareKeys[q].matchcpu, cpu, 2);
+      out.number(st, kCompareKeys[q].matchratio, cpu / ser[0].cpu[0], 2);
     }
     out.number(st, "cpuratiolast", ser[1].cpu[b] / ser[0].cpu[b], 2);
-    // The CPU time the paper's protocol needs to reach the error our shortest run has (log-log
-    // interpolation along its series; n/a if it never does), and its ratio to that run's.
-    for (int q = 0; q < 4; ++q) {
-      const double target = ser[0].err[q][0];
-      double cpu = NAN;
-      const Series& sn = ser[1];
-      for (std::size_t i = 0; i < sn.dur.size(); ++i) {
-        if (sn.err[q][i] > target) continue;
-        if (i == 0) {
-          cpu = sn.cpu[0];
-        } else {
-          const double f =
-              std::log(sn.err[q][i - 1] / target) / std::log(sn.err[q][i - 1] / sn.err[q][i]);
-          cpu = std::exp(std::log(sn.cpu[i - 1]) + f * std::log(sn.cpu[i] / sn.cpu[i - 1]));
-        }
-        break;
-      }
-      out.number(st, std::string("match") + qk[q] + "cpu", cpu, 2);
-      out.number(st, std::string("match") + qk[q] + "ratio", cpu / ser[0].cpu[0], 2);
-    }
   }
 }
 
-std::vector<std::string> stems_of(const nlohmann::json& plan, const char* field) {
-  std::set<std::string> s;
+// The data files the report reads: the MD scenes of the checks, and what paper/checks.json's
+// "report" and "benchmarks" name.
+struct ModelRun {
+  std::string stem, md;  // md: the scene whose dilute density its ñ(0) is set against, or ""
+};
+struct WidthScene {
+  std::vector<std::string> md;  // the scene, then its replicas
+  std::string hydro;
+};
+struct Manifest {
+  std::vector<std::string> md;
+  std::set<std::string> traces;  // the x_CM trace scenes: a fixed window at every fidelity
+  std::vector<ModelRun> models;
+  std::vector<WidthScene> widths;
+  std::string hydro_bench, md_bench;
+};
+
+std::string text_at(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j.at(key).is_string())
+    throw UsageError("check plan: " + where + " needs a string \"" + key + "\"");
+  return j.at(key).get<std::string>();
+}
+
+Manifest read_manifest(const nlohmann::json& plan) {
+  Manifest m;
+  std::set<std::string> md;
   for (const auto& c : plan.at("checks")) {
-    if (c.contains(field) && c.at(field).is_string()) s.insert(c.at(field).get<std::string>());
-    if (c.contains(field) && c.at(field).is_array())
-      for (const auto& v : c.at(field)) s.insert(v.get<std::string>());
+    if (!c.contains("md")) continue;
+    const std::string stem = text_at(c, "md", "a check naming md data");
+    md.insert(stem);
+    if (c.value("kind", "") == "x-cm-bound") m.traces.insert(stem);
   }
-  return {s.begin(), s.end()};
+  m.md.assign(md.begin(), md.end());
+  const auto report = plan.value("report", nlohmann::json::object());
+  const auto models = report.value("models", nlohmann::json::object());
+  for (const auto& [stem, scene] : models.items())
+    m.models.push_back({stem, scene.is_string() ? scene.get<std::string>() : ""});
+  const auto widths = report.value("widths", nlohmann::json::array());
+  for (const auto& w : widths) {
+    WidthScene ws{{}, text_at(w, "hydro", "report.widths")};
+    if (!w.contains("md") || !w.at("md").is_array() || w.at("md").empty())
+      throw UsageError("check plan: report.widths needs \"md\": the scene and its replicas");
+    for (const auto& s : w.at("md")) ws.md.push_back(s.get<std::string>());
+    m.widths.push_back(ws);
+  }
+  const auto bench = plan.value("benchmarks", nlohmann::json::object());
+  m.hydro_bench = bench.value("hydro", "");
+  m.md_bench = bench.value("md", "");
+  return m;
 }
 
-}  // namespace
+using MdRuns = std::map<std::string, MdResult>;
 
-ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where,
-                                     const std::vector<std::string>& width_scenes,
-                                     const std::vector<int>& replicas) {
-  ReportNumbers r;
-  double md_wall = 0, md_cpu = 0, scene_cpu = 0, paper_cpu = 0;
-  std::string cost_table, dilute_table;
-  std::map<std::string, Estimate> dilute_n;
-  int scenes = 0, fitsC = 0, fitsK = 0;
-  // The x_CM trace scenes (read by the x-cm-bound checks) average a fixed window at every fidelity.
-  std::set<std::string> trace_stems;
-  for (const auto& c : plan.at("checks"))
-    if (c.value("kind", "") == "x-cm-bound" && c.contains("md"))
-      trace_stems.insert(c.at("md").get<std::string>());
-  for (const auto& stem : stems_of(plan, "md")) {
-    const MdResult m = load_md(where.path(stem));
-    md_numbers(r.numbers, stem, m);
-    md_wall += meta_number(m.meta, "wall_seconds");
-    md_cpu += meta_number(m.meta, "cpu_seconds");
+// The cost table and the CPU time of the MD scenes, measured and for the paper's length.
+void cost_numbers(LatexNumbers& out, const MdRuns& runs, const std::set<std::string>& traces) {
+  std::string table;
+  double scene_cpu = 0, paper_cpu = 0;
+  for (const auto& [stem, m] : runs) {
+    table += cost_row(stem, m);
     scene_cpu += meta_number(m.meta, "cpu_seconds");
-    cost_table += cost_row(stem, m);
-    dilute_table += dilute_row(stem, m);
-    const Estimate dn = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
-    dilute_n[stem] = dn;
-    ++scenes;
-    fitsC += std::abs(dn.value - commuter_centre_density(m.sys)) <= 3 * dn.err;
-    fitsK += std::abs(dn.value - commuter_density(m.sys)) <= 3 * dn.err;
     const MdCost c = md_cost(m);
-    if (!trace_stems.count(stem)) paper_cpu += c.paper_cpu;  // the traces show a fixed window
-    r.numbers.number(stem, "paperhours", c.paper_cpu / 3600, 2);
-    r.numbers.number(stem, "pert0", c.per_t0, 3);
+    if (!traces.count(stem)) paper_cpu += c.paper_cpu;
+    out.number(stem, "paperhours", c.paper_cpu / 3600, 2);
+    out.number(stem, "pert0", c.per_t0, 3);
   }
-  r.numbers.set("cost", "table", cost_table);
-  r.numbers.set("dilute", "table", dilute_table);
-  r.numbers.set("dilute", "scenes", std::to_string(scenes));
-  r.numbers.set("dilute", "fitsC", std::to_string(fitsC));
-  r.numbers.set("dilute", "fitsK", std::to_string(fitsK));
-  r.numbers.number("cost", "scenecpu", scene_cpu, 3);
-  r.numbers.number("cost", "paperhours", paper_cpu / 3600, 2);
-  r.numbers.number("cost", "paperT", kPaperT0, 2);
-  std::vector<std::string> models = stems_of(plan, "model");
-  for (const char* f : {"other", "models"})
-    for (const auto& s : stems_of(plan, f)) models.push_back(s);
-  for (const auto& s : plan.value("report_models", nlohmann::json::array()))
-    models.push_back(s.get<std::string>());
-  for (const auto& stem : models) {
-    const ModelData mo = load_model(where.path(stem));
-    model_numbers(r.numbers, stem, mo);
-    // The model's ñ(0) against the MD dilute density of the scene it was fitted to or run for.
-    const auto dash = stem.find("-hydro");
-    const std::string scene =
-        dash == std::string::npos ? stem.substr(0, stem.find("-ideal")) : stem.substr(0, dash);
-    const auto it = dilute_n.find(scene);
-    const double n0 = meta_number(mo.meta, "n0");
-    if (it != dilute_n.end() && std::isfinite(n0)) {
-      r.numbers.number(stem, "nzeroratio", n0 / it->second.value, 3);
-      r.numbers.number(stem, "nzerosig", (n0 - it->second.value) / it->second.err, 2);
-      r.numbers.set(stem, "nzerowhere", n0 > it->second.value ? "above" : "below");
-    }
-  }
+  out.set("cost", "table", table);
+  out.number("cost", "scenecpu", scene_cpu, 3);
+  out.number("cost", "paperhours", paper_cpu / 3600, 2);
+  out.number("cost", "paperT", kPaperT0, 2);
+}
 
-  for (const auto& scene : width_scenes) {
+// The dilute-density table and how many scenes each Knudsen-gas formula fits within 3σ.
+void dilute_numbers(LatexNumbers& out, const MdRuns& runs) {
+  std::string table;
+  int fitsC = 0, fitsK = 0;
+  for (const auto& [stem, m] : runs) {
+    table += dilute_row(stem, m);
+    const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+    fitsC += std::abs(n.value - commuter_centre_density(m.sys)) <= 3 * n.err;
+    fitsK += std::abs(n.value - commuter_density(m.sys)) <= 3 * n.err;
+  }
+  out.set("dilute", "table", table);
+  out.set("dilute", "scenes", std::to_string(runs.size()));
+  out.set("dilute", "fitsC", std::to_string(fitsC));
+  out.set("dilute", "fitsK", std::to_string(fitsK));
+}
+
+// Each model run's numbers, and its ñ(0) against the MD dilute density of its scene.
+void model_section(LatexNumbers& out, const std::vector<ModelRun>& models, const MdRuns& runs,
+                   const DataLocation& where) {
+  for (const auto& mr : models) {
+    const ModelData mo = load_model(where.path(mr.stem));
+    model_numbers(out, mr.stem, mo);
+    const auto it = runs.find(mr.md);
+    const double n0 = meta_number(mo.meta, "n0");
+    if (it == runs.end() || !std::isfinite(n0)) continue;
+    const Estimate n =
+        window_mean(it->second.x, it->second.n, it->second.n_err, dilute_window(it->second.sys));
+    out.number(mr.stem, "nzeroratio", n0 / n.value, 3);
+    out.number(mr.stem, "nzerosig", (n0 - n.value) / n.err, 2);
+    out.set(mr.stem, "nzerowhere", n0 > n.value ? "above" : "below");
+  }
+}
+
+// The MD transition width of each width scene from its independent runs, beside the hydro one.
+std::vector<WidthRow> width_numbers(LatexNumbers& out, const std::vector<WidthScene>& widths,
+                                    const DataLocation& where, MdRuns& all) {
+  std::vector<WidthRow> rows;
+  for (const auto& w : widths) {
     std::vector<double> spreads;
-    MdResult first = load_md(where.path(scene));
-    spreads.push_back(md_spread(first).value);
-    for (int k : replicas) {
-      const MdResult m = load_md(where.path(scene + "-r" + std::to_string(k)));
-      spreads.push_back(md_spread(m).value);
-      md_wall += meta_number(m.meta, "wall_seconds");
-      md_cpu += meta_number(m.meta, "cpu_seconds");
+    for (const auto& stem : w.md) {
+      if (!all.count(stem)) all.emplace(stem, load_md(where.path(stem)));
+      spreads.push_back(md_spread(all.at(stem)).value);
     }
     const Estimate S = replica_mean(spreads);
-    const ModelData h = load_model(where.path(scene + "-hydro"));
-    r.widths.push_back(
-        {first.sys.e, S.value, S.err, model_spread(h), static_cast<int>(spreads.size())});
-    r.numbers.pm(scene, "width", S.value, S.err);
-    r.numbers.set(scene, "widthreps", std::to_string(spreads.size()));
-    r.numbers.number(scene, "widthhydro", model_spread(h), 3);
+    const double hydro = model_spread(load_model(where.path(w.hydro)));
+    const std::string& scene = w.md.front();
+    rows.push_back({all.at(scene).sys.e, S.value, S.err, hydro, static_cast<int>(spreads.size())});
+    out.pm(scene, "width", S.value, S.err);
+    out.set(scene, "widthreps", std::to_string(spreads.size()));
+    out.number(scene, "widthhydro", hydro, 3);
   }
-  r.numbers.number("all", "mdwall", md_wall, 3);
-  r.numbers.number("all", "mdcpu", md_cpu, 3);
+  return rows;
+}
 
-  // The benchmarks the report discusses: "benchmarks": {"hydro": STEM, "md": STEM}.
-  if (plan.contains("benchmarks")) {
-    const auto& b = plan.at("benchmarks");
-    if (b.contains("hydro"))
-      hydro_bench_numbers(r.numbers, read_json_file(where.path(b.at("hydro").get<std::string>()),
-                                                    "benchmark result"));
-    if (b.contains("md"))
-      md_bench_numbers(
-          r.numbers, read_json_file(where.path(b.at("md").get<std::string>()), "benchmark result"));
+// The wall and CPU time of every MD run the report reads.
+void md_time_numbers(LatexNumbers& out, const MdRuns& all) {
+  double wall = 0, cpu = 0;
+  for (const auto& [stem, m] : all) {
+    wall += meta_number(m.meta, "wall_seconds");
+    cpu += meta_number(m.meta, "cpu_seconds");
   }
+  out.number("all", "mdwall", wall, 3);
+  out.number("all", "mdcpu", cpu, 3);
+}
 
+// The outcome of every check, as the report's table.
+void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
   const auto checks = run_plan(plan, where);
   int passed = 0;
   std::string table;
@@ -390,9 +450,33 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
              latex_number(c.tolerance, 2) + "$ & " + (c.passed ? "pass" : "\\textbf{FAIL}") +
              "\\\\\n";
   }
-  r.numbers.set("checks", "passed", std::to_string(passed));
-  r.numbers.set("checks", "failed", std::to_string(checks.size() - passed));
-  r.numbers.set("checks", "table", table);
+  out.set("checks", "passed", std::to_string(passed));
+  out.set("checks", "failed", std::to_string(checks.size() - passed));
+  out.set("checks", "table", table);
+}
+
+}  // namespace
+
+ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where) {
+  const Manifest files = read_manifest(plan);
+  ReportNumbers r;
+  MdRuns scenes;
+  for (const auto& stem : files.md) {
+    scenes.emplace(stem, load_md(where.path(stem)));
+    md_numbers(r.numbers, stem, scenes.at(stem));
+  }
+  cost_numbers(r.numbers, scenes, files.traces);
+  dilute_numbers(r.numbers, scenes);
+  model_section(r.numbers, files.models, scenes, where);
+  MdRuns all = scenes;
+  r.widths = width_numbers(r.numbers, files.widths, where, all);
+  md_time_numbers(r.numbers, all);
+  if (!files.hydro_bench.empty())
+    hydro_bench_numbers(r.numbers,
+                        read_json_file(where.path(files.hydro_bench), "benchmark result"));
+  if (!files.md_bench.empty())
+    md_bench_numbers(r.numbers, read_json_file(where.path(files.md_bench), "benchmark result"));
+  check_numbers(r.numbers, plan, where);
   return r;
 }
 

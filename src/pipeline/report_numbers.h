@@ -23,11 +23,9 @@ struct ReportNumbers {
   std::vector<WidthRow> widths;
 };
 
-// width_scenes: MD stems whose replicas STEM-rK (K in replicas, plus STEM itself) give the MD
-// spread; STEM-hydro gives the model's.
-ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where,
-                                     const std::vector<std::string>& width_scenes,
-                                     const std::vector<int>& replicas);
+// Every data file is named by the plan (paper/checks.json): the MD scenes of its checks, and its
+// "report" (model runs, transition-width runs) and "benchmarks" sections.
+ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where);
 
 // The table behind the transition-width figure: e, S_md, S_md_err, S_hydro, replicas.
 std::string width_table(const std::vector<WidthRow>& rows);

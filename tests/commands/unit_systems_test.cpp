@@ -98,8 +98,8 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
   }
 
   SECTION("the report's numbers are the same, timings aside") {
-    const auto na = pl::collect_report_numbers(plan, {kUnitD.dir, ""}, {}, {});
-    const auto nb = pl::collect_report_numbers(plan, {kHalfD.dir, ""}, {}, {});
+    const auto na = pl::collect_report_numbers(plan, {kUnitD.dir, ""});
+    const auto nb = pl::collect_report_numbers(plan, {kHalfD.dir, ""});
     const std::string ta = physics_numbers(na.numbers.text()),
                       tb = physics_numbers(nb.numbers.text());
     CHECK(ta.find("kn@run@ndil") != std::string::npos);
