@@ -137,15 +137,9 @@ std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   std::vector<CheckResult> out;
-  const Window win = dilute_window(m.sys);
-  double dil = 0, dil_err = 0;
-  for (std::size_t i = 0; i < m.x.size(); ++i)
-    if (win.contains(m.x[i])) {
-      dil = std::max(dil, std::abs(m.E[i]));
-      dil_err = std::max(dil_err, m.E_err[i]);
-    }
+  const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
   out.push_back(
-      at_most("largest |E_exch| in the dilute region", m.path, dil, 0.0, kSigmas * dil_err));
+      at_most("largest |E_exch| in the dilute region", m.path, dil.value, 0.0, kSigmas * dil.err));
 
   // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
   // a quarter of the cluster's length inside it.

@@ -174,13 +174,8 @@ std::vector<Claim> width_claims(std::vector<WidthRow> w) {
 
 // Fig. 6: no energy exchange in the gas, relative to the peak.
 Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
-  const Window w = dilute_window(m.sys);
-  double largest = 0, err = 0;
-  for (std::size_t i = 0; i < m.x.size(); ++i)
-    if (m.x[i] >= w.lo && m.x[i] <= w.hi) {
-      largest = std::max(largest, std::abs(m.E[i]));
-      err = std::max(err, m.E_err[i]);
-    }
+  const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
+  const double largest = dil.value, err = dil.err;
   const double peak = *std::max_element(m.E.begin(), m.E.end());
   // No collision at all in the window is exact for this run; otherwise the blocking errors
   // must have converged.

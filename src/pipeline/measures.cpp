@@ -39,6 +39,17 @@ Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
   return {sum / k, worst};
 }
 
+Estimate window_largest_magnitude(const std::vector<double>& x, const std::vector<double>& v,
+                                  const std::vector<double>& err, Window w) {
+  Estimate r;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (w.contains(x[i])) {
+      r.value = std::max(r.value, std::abs(v[i]));
+      r.err = std::max(r.err, err[i]);
+    }
+  return r;
+}
+
 Estimate md_mass(const MdResult& m) {
   Estimate r;
   for (std::size_t i = 0; i < m.n.size(); ++i) {

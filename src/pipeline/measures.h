@@ -34,6 +34,10 @@ inline Window dilute_window(const System& s) {
 Estimate window_mean(const std::vector<double>& x, const std::vector<double>& v,
                      const std::vector<double>& err, Window w);
 
+// The largest |v| over the window's bins, with the largest bin error there.
+Estimate window_largest_magnitude(const std::vector<double>& x, const std::vector<double>& v,
+                                  const std::vector<double>& err, Window w);
+
 // ∫ñ dx̃: a sum over MD bins, the trapezoid rule over a model's samples. The MD error adds the
 // bin errors linearly (the bins are correlated, so this bounds the true error).
 Estimate md_mass(const MdResult& m);
