@@ -58,6 +58,7 @@ Observed dilute_n(const MdResult& m) {
 Observed plateau_T(const MdResult& m) {
   return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
 }
+
 std::string scene(const std::string& stem) {
   return "\\texttt{" + latex_text(stem) + "}";
 }
