@@ -23,6 +23,13 @@ struct BinSums {
   double vel = 0;       // integral of v dt
   double vel2 = 0;      // integral of v^2 dt
   double exchange = 0;  // kinetic energy gained by right partners in collisions here
+  BinSums& operator+=(const BinSums& o) {
+    time += o.time;
+    vel += o.vel;
+    vel2 += o.vel2;
+    exchange += o.exchange;
+    return *this;
+  }
 };
 
 class ExactProfile {

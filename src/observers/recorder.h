@@ -1,6 +1,7 @@
 #pragma once
-// The observer of a production run: binned profiles in batches, and the centre of mass of rods
-// 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval.
+// The observer of a production run: binned profiles in batches, the centre of mass of rods
+// 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval, and the cluster's
+// expansions (observers/expansions.h).
 //
 // The profiles are exact time averages over every free flight, or, with a snapshot interval
 // (the paper's protocol, kept for comparison), the rods' positions and velocities sampled at
@@ -8,10 +9,12 @@
 // energy counts every collision.
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "common/state_io.h"
 #include "observers/exact_profile.h"
+#include "observers/expansions.h"
 
 namespace knudsen::observers {
 
@@ -19,8 +22,9 @@ class Recorder {
  public:
   // Times are total simulated times; the first batch and trace sample start at `start`.
   Recorder(double length, double bin_width, double batch_length, double trace_every, double start,
-           double snapshot_every = 0)
+           double snapshot_every = 0, ExpansionRecorder expansion_recorder = {})
       : profile(length, bin_width, batch_length),
+        expansions(std::move(expansion_recorder)),
         start_(start),
         trace_every_(trace_every),
         snapshot_every_(snapshot_every),
@@ -30,13 +34,15 @@ class Recorder {
   }
 
   ExactProfile profile;
+  ExpansionRecorder expansions;
   std::vector<double> trace_t, trace_x_cm;
 
   double next_stop() const { return next_stop_; }
   // The total time at which batch b (counted from 1) of the current batch length ends.
   double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
-  void segment(int, double x_a, double x_b, double dt, double v) {
+  void segment(int i, double x_a, double x_b, double dt, double v) {
     if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
+    if (i < 2) expansions.segment(i, x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
 
@@ -44,6 +50,7 @@ class Recorder {
   // recorder constructed with the same arguments.
   void save(StateWriter& out) const {
     profile.save(out);
+    expansions.save(out);
     out.f64s(trace_t);
     out.f64s(trace_x_cm);
     out.f64(next_trace_);
@@ -55,6 +62,7 @@ class Recorder {
   }
   void load(StateReader& in) {
     profile.load(in);
+    expansions.load(in);
     trace_t = in.f64s(StateReader::npos);
     trace_x_cm = in.f64s(trace_t.size());
     next_trace_ = in.f64();

@@ -1,5 +1,6 @@
 #include "runs/ensemble.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -43,6 +44,14 @@ ReplicaRecord make_record(const Replica& r) {
   rec.T_converged = st.T_converged;
   rec.E_converged = st.E_converged;
   rec.configurations = r.configurations;
+  rec.series = observable_series(p, r.chain.system());
+  const auto& x = r.recorder.expansions;
+  rec.depth_time = x.depth_time;
+  rec.launches = x.launches;
+  rec.arrivals = x.arrivals;
+  rec.arrival_sum = x.arrival_sum;
+  rec.arrival_max = x.arrival_max;
+  rec.expansions = x.expansions;
   if (r.index == 0) {
     rec.trace_t = r.recorder.trace_t;
     rec.trace_x_cm = r.recorder.trace_x_cm;
@@ -50,11 +59,41 @@ ReplicaRecord make_record(const Replica& r) {
   return rec;
 }
 
+namespace {
+
+// The weighted replica scatter of each column of `values` (replicas x bins), with `weights` of
+// the same shape (each column summing to one over the replicas that count); NaN where fewer
+// than two replicas carry weight.
+Eigen::ArrayXd replica_error(const Eigen::ArrayXXd& values, const Eigen::ArrayXXd& weights,
+                             const Eigen::ArrayXd& centre) {
+  const Eigen::ArrayXXd dev = values.rowwise() - centre.transpose();
+  const Eigen::ArrayXd ss = (weights * dev * dev).colwise().sum().transpose();
+  const Eigen::ArrayXd w2 = weights.square().colwise().sum().transpose();
+  Eigen::ArrayXd err(values.cols());
+  for (Eigen::Index k = 0; k < values.cols(); ++k)
+    err[k] = w2[k] < 1 - 1e-12 ? std::sqrt(w2[k] * ss[k] / (1 - w2[k]))
+                               : std::numeric_limits<double>::quiet_NaN();
+  return err;
+}
+
+void fill(Combined::Column& c, const std::vector<double>& value, const std::vector<double>& blk,
+          const Eigen::ArrayXd& rep) {
+  c.value = value;
+  c.err_blocking = blk;
+  c.err_replicas.assign(rep.data(), rep.data() + rep.size());
+  c.err.resize(value.size());
+  for (std::size_t k = 0; k < value.size(); ++k)
+    c.err[k] = std::isfinite(rep[k]) ? std::max(blk[k], rep[k]) : blk[k];
+}
+
+}  // namespace
+
 Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<double>& x,
                  const std::vector<double>& width) {
   Combined c;
   c.x = x;
   const std::size_t K = x.size();
+  const Eigen::Index R = static_cast<Eigen::Index>(records.size());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& r : records) {
     c.averaged_time += r.averaged_time;
@@ -64,63 +103,72 @@ Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<do
     c.bins_visited += r.bins_visited;
   }
   const double T = c.averaged_time;
+  // Per replica and bin: n, E_exch, u, T and the weights of each.
+  Eigen::ArrayXXd vn(R, K), vE(R, K), vu(R, K), vT(R, K), wt(R, K), wo(R, K);
+  std::vector<double> n, n_blk, E, E_blk, u, u_blk, Tv, T_blk;
   for (std::size_t k = 0; k < K; ++k) {
     observers::BinSums s;
-    double vn = 0, vE = 0;
-    for (const auto& r : records) {
+    double bn = 0, bE = 0;
+    for (Eigen::Index i = 0; i < R; ++i) {
+      const auto& r = records[i];
       const auto& t = r.totals[k];
-      s.time += t.time;
-      s.vel += t.vel;
-      s.vel2 += t.vel2;
-      s.exchange += t.exchange;
+      s += t;
       const double w = r.averaged_time / T;
-      vn += w * w * r.n_err[k] * r.n_err[k];
-      vE += w * w * r.E_err[k] * r.E_err[k];
+      bn += w * w * r.n_err[k] * r.n_err[k];
+      bE += w * w * r.E_err[k] * r.E_err[k];
+      wt(i, k) = w;
+      vn(i, k) = t.time / (r.averaged_time * width[k]);
+      vE(i, k) = t.exchange / (r.averaged_time * width[k]);
     }
-    c.n.push_back(s.time / (T * width[k]));
-    c.n_err.push_back(std::sqrt(vn));
-    c.E.push_back(s.exchange / (T * width[k]));
-    c.E_err.push_back(std::sqrt(vE));
-    if (!(s.time > 0)) {
-      for (auto* v : {&c.u, &c.u_err, &c.T, &c.T_err}) v->push_back(nan);
-      continue;
+    n.push_back(s.time / (T * width[k]));
+    n_blk.push_back(std::sqrt(bn));
+    E.push_back(s.exchange / (T * width[k]));
+    E_blk.push_back(std::sqrt(bE));
+    double bu = 0, bT = 0;
+    const double um = s.time > 0 ? s.vel / s.time : nan;
+    for (Eigen::Index i = 0; i < R; ++i) {
+      const auto& r = records[i];
+      const auto& t = r.totals[k];
+      const bool seen = t.time > 0 && s.time > 0;
+      const double w = seen ? t.time / s.time : 0.0;
+      wo(i, k) = w;
+      vu(i, k) = seen ? t.vel / t.time : 0.0;
+      vT(i, k) = seen ? t.vel2 / t.time - vu(i, k) * vu(i, k) : 0.0;
+      if (seen) {
+        bu += w * w * r.u_err[k] * r.u_err[k];
+        bT += w * w * r.T_err[k] * r.T_err[k];
+      }
     }
-    const double u = s.vel / s.time;
-    double vu = 0, vT = 0;
-    for (const auto& r : records) {
-      if (!(r.totals[k].time > 0)) continue;
-      const double w = r.totals[k].time / s.time;
-      vu += w * w * r.u_err[k] * r.u_err[k];
-      vT += w * w * r.T_err[k] * r.T_err[k];
-    }
-    c.u.push_back(u);
-    c.u_err.push_back(std::sqrt(vu));
-    c.T.push_back(s.vel2 / s.time - u * u);
-    c.T_err.push_back(std::sqrt(vT));
+    u.push_back(um);
+    Tv.push_back(s.time > 0 ? s.vel2 / s.time - um * um : nan);
+    u_blk.push_back(s.time > 0 ? std::sqrt(bu) : nan);
+    T_blk.push_back(s.time > 0 ? std::sqrt(bT) : nan);
   }
+  auto as_array = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::ArrayXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  fill(c.n, n, n_blk, replica_error(vn, wt, as_array(n)));
+  fill(c.E, E, E_blk, replica_error(vE, wt, as_array(E)));
+  // Unvisited bins have NaN centres; their weights are zero, so only their own error is NaN.
+  Eigen::ArrayXd uc = as_array(u), Tc = as_array(Tv);
+  uc = uc.isFinite().select(uc, 0.0);
+  Tc = Tc.isFinite().select(Tc, 0.0);
+  Eigen::ArrayXd ru = replica_error(vu, wo, uc), rT = replica_error(vT, wo, Tc);
+  for (std::size_t k = 0; k < K; ++k)
+    if (!std::isfinite(u[k])) ru[k] = rT[k] = nan;
+  fill(c.u, u, u_blk, ru);
+  fill(c.T, Tv, T_blk, rT);
   return c;
 }
 
 namespace {
 
-// The bins [first, last) of the dilute region: those whose centres lie in its window, or the
-// bin nearest the hot wall when the window holds none.
-struct BinRange {
-  int first = 0, last = 1;
-};
-BinRange dilute_bins(const Replica& r) {
-  const Window w = dilute_window(r.chain.system());
+WindowBins dilute_bins(const Replica& r) {
   const auto& p = r.recorder.profile;
-  BinRange range{p.bins(), 0};
-  for (int k = 0; k < p.bins(); ++k)
-    if (w.contains(p.bin_lo(k) + 0.5 * p.bin_size(k))) {
-      range.first = std::min(range.first, k);
-      range.last = k + 1;
-    }
-  return range.last > range.first ? range : BinRange{};
+  return window_bins(r.chain.system(), p.bin_width(), p.bins());
 }
 
-std::vector<observers::BinSums> region_series(const Replica& r, BinRange bins) {
+std::vector<observers::BinSums> region_series(const Replica& r, WindowBins bins) {
   const auto& p = r.recorder.profile;
   std::vector<observers::BinSums> series(p.batch_count());
   for (int b = 0; b < p.batch_count(); ++b)
@@ -149,15 +197,15 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
       x.push_back(p.bin_lo(k) + 0.5 * w.back());
     }
     const Combined c = combine(recs, x, w);
-    est.value = *std::max_element(c.n.begin(), c.n.end());
-    est.error = *std::max_element(c.n_err.begin(), c.n_err.end()) / est.value;
+    est.value = *std::max_element(c.n.value.begin(), c.n.value.end());
+    est.error = *std::max_element(c.n.err.begin(), c.n.err.end()) / est.value;
     for (const auto& r : recs) est.converged = est.converged && r.n_converged == r.bins_visited;
     return est;
   }
   double total_weight = 0, variance = 0, value = 0;
   std::vector<double> values, errors, weights;
   for (const auto& r : replicas) {
-    const BinRange bins = dilute_bins(r);
+    const WindowBins bins = dilute_bins(r);
     const auto series = region_series(r, bins);
     const auto& p = r.recorder.profile;
     double width = 0;

@@ -4,18 +4,22 @@
 // What a replica contributes is kept as a ReplicaRecord: its plain bin sums (time integrals of
 // 1, v, v^2 and the exchanged energy) and its own blocking error of each profile. Merging adds
 // the sums in replica order, so the means of R replicas are the same bits whether they ran in
-// one process on any number of threads or as shards merged afterwards. The errors of the merged
-// means combine the replicas' errors as independent estimates: for n and E_exch, which are
+// one process on any number of threads or as shards merged afterwards. The blocking errors of the
+// merged means combine the replicas' errors as independent estimates: for n and E_exch, which are
 // time-weighted means of the replicas', var = sum_i (w_i)^2 var_i with w_i = T_i / T; for u and
 // T, ratios of sums, the weights are the replicas' shares of the time-integrated occupation of
-// the bin.
+// the bin. The replica errors use the same weights on the scatter of the replicas' values:
+// var = sum_i w_i^2 * sum_i w_i (X_i - X)^2 / (1 - sum_i w_i^2), which is s^2 / R for equal
+// weights.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "observers/exact_profile.h"
+#include "observers/expansions.h"
 #include "runs/checkpoint.h"
 #include "runs/replica.h"
+#include "runs/summaries.h"
 
 namespace knudsen::runs {
 
@@ -33,12 +37,23 @@ struct ReplicaRecord {
   int bins_visited = 0, n_converged = 0, T_converged = 0, E_converged = 0;
   std::vector<double> trace_t, trace_x_cm;    // total time units; kept for replica 0 only
   std::vector<Configuration> configurations;  // --snapshot-at, total time units
+  ObservableSeries series;                    // per batch (runs/observables.h)
+  // The cluster's expansions (observers/expansions.h): histograms and the list.
+  std::vector<double> depth_time, launches, arrivals, arrival_sum, arrival_max;
+  std::vector<observers::Expansion> expansions;
 };
 
 ReplicaRecord make_record(const Replica& replica);
 
+// The merged profile. Every quantity X has X_err_blocking (the replicas' blocking errors
+// combined), X_err_replicas (the scatter of the replicas' own profiles, R - 1 degrees of
+// freedom; NaN with fewer than two replicas in the bin) and X_err, the larger of the two.
 struct Combined {
-  std::vector<double> x, n, n_err, u, u_err, T, T_err, E, E_err;
+  struct Column {
+    std::vector<double> value, err, err_blocking, err_replicas;
+  };
+  std::vector<double> x;
+  Column n, u, T, E;
   double averaged_time = 0;
   int bins_visited = 0, n_converged = 0, T_converged = 0, E_converged = 0;
 };

@@ -1,6 +1,8 @@
 #include "runs/md_output.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/error.h"
 #include "common/output.h"
@@ -14,6 +16,119 @@ nlohmann::json configurations_to_json(const std::vector<Configuration>& cs, doub
   nlohmann::json a = nlohmann::json::array();
   for (const auto& c : cs) a.push_back({{"t", c.t / time_unit}, {"x", c.x}, {"v", c.v}});
   return a;
+}
+
+std::vector<double> scaled(std::vector<double> v, double f) {
+  for (double& x : v) x *= f;
+  return v;
+}
+
+// Expansions as columns; an expansion still open at the end has duration null.
+nlohmann::json expansions_to_json(const std::vector<observers::Expansion>& xs) {
+  std::vector<double> start, duration, depth, area, speed, when;
+  for (const auto& x : xs) {
+    start.push_back(x.start);
+    duration.push_back(x.duration);
+    depth.push_back(x.depth);
+    area.push_back(x.area);
+    speed.push_back(x.trigger_speed);
+    when.push_back(x.trigger_time);
+  }
+  return {{"start", start},         {"duration", numbers_or_null(duration)},
+          {"depth", depth},         {"area", area},
+          {"trigger_speed", speed}, {"trigger_time", when}};
+}
+
+std::vector<observers::Expansion> expansions_from_json(const nlohmann::json& j,
+                                                       const std::string& source) {
+  const auto start = j.at("start").get<std::vector<double>>();
+  const auto duration = numbers_or_nan(j.at("duration"));
+  const auto depth = j.at("depth").get<std::vector<double>>();
+  const auto area = j.at("area").get<std::vector<double>>();
+  const auto speed = j.at("trigger_speed").get<std::vector<double>>();
+  const auto when = j.at("trigger_time").get<std::vector<double>>();
+  for (const auto* v : {&duration, &depth, &area, &speed, &when})
+    if (v->size() != start.size())
+      throw UsageError(source + ": the expansion columns have different lengths");
+  std::vector<observers::Expansion> xs;
+  for (std::size_t i = 0; i < start.size(); ++i)
+    xs.push_back({start[i], duration[i], depth[i], area[i], speed[i], when[i]});
+  return xs;
+}
+
+nlohmann::json summary_json(const Summary& s, double t0) {
+  nlohmann::json j = {{"value", number_or_null(s.value)},
+                      {"error", number_or_null(s.error)},
+                      {"error_blocking", number_or_null(s.error_blocking)},
+                      {"error_replicas", number_or_null(s.error_replicas)},
+                      {"converged", s.converged},
+                      {"replicas", s.replicas},
+                      {"variance_ratio", number_or_null(s.F)},
+                      {"variance_ratio_accepted", {number_or_null(s.F_lo), number_or_null(s.F_hi)}},
+                      {"needed_time_t0", number_or_null(s.needed_time / t0)},
+                      {"time_for_1pct_t0", number_or_null(s.time_for_1pct / t0)}};
+  if (!s.converged) j["not_converged_because"] = s.reason;
+  return j;
+}
+
+nlohmann::json observables_json(const std::vector<ReplicaRecord>& records,
+                                const engine::System& sys, double bin) {
+  nlohmann::json j = nlohmann::json::object();
+  const DeepExpansions deep = deep_expansions(records);
+  for (const auto& name : summary_names()) {
+    Summary s = summarise(replica_values(records, sys, bin, name));
+    if (name != "exch_peak_x") require_deep_expansions(s, deep);
+    j[name] = summary_json(s, sys.t0());
+  }
+  return j;
+}
+
+// The expansion statistics of all replicas together (each replica's own are in its record).
+nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
+                                  const engine::System& sys) {
+  using X = observers::ExpansionRecorder;
+  std::vector<double> depth_lo, speed_lo;
+  for (int k = 0; k < X::kDepthBins; ++k) depth_lo.push_back(X::depth_bin_lo(k));
+  for (int k = 0; k < X::kSpeedBins; ++k) speed_lo.push_back(X::speed_bin_lo(k));
+  std::vector<double> depth_time(X::kDepthBins), launches(X::kSpeedBins), arrivals(X::kSpeedBins),
+      arrival_sum(X::kSpeedBins), arrival_max(X::kSpeedBins);
+  std::size_t count = 0;
+  double time = 0;
+  for (const auto& r : records) {
+    if (r.depth_time.size() != depth_time.size() || r.launches.size() != launches.size()) continue;
+    for (int k = 0; k < X::kDepthBins; ++k) depth_time[k] += r.depth_time[k];
+    for (int k = 0; k < X::kSpeedBins; ++k) {
+      launches[k] += r.launches[k];
+      arrivals[k] += r.arrivals[k];
+      arrival_sum[k] += r.arrival_sum[k];
+      arrival_max[k] = std::max(arrival_max[k], r.arrival_max[k]);
+    }
+    count += r.expansions.size();
+    time += r.averaged_time;
+  }
+  const DeepExpansions deep = deep_expansions(records);
+  return {{"definition",
+           "depth D: the cluster's left edge left of x1 = L - (N - 1) d, as a fraction of x1; an "
+           "expansion starts when D exceeds the threshold and ends when D falls below half of "
+           "it; its trigger is the commuter's last launch before it"},
+          {"threshold", X::kThreshold},
+          {"x1", sys.L - (sys.N - 1) * sys.d},
+          {"averaged_time_t0", time / sys.t0()},
+          {"count", count},
+          {"depth_bin_lo", depth_lo},
+          {"depth_time_t0", scaled(depth_time, 1 / sys.t0())},
+          {"speed_bin_lo", speed_lo},
+          {"launches", launches},
+          {"arrivals", arrivals},
+          {"arrival_depth_sum", arrival_sum},
+          {"arrival_depth_max", arrival_max},
+          {"deep",
+           {{"depth", kDeepDepth},
+            {"count", deep.deep},
+            {"into_window", deep.into_window},
+            {"deepest", deep.deepest},
+            {"time_fraction", deep.time_fraction},
+            {"needed_time_t0", deep.needed_time / sys.t0()}}}};
 }
 
 }  // namespace
@@ -53,7 +168,20 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
             {"T", r.T_converged},
             {"E_exch", r.E_converged}}},
           {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}},
-          {"snapshots", configurations_to_json(r.configurations, 1.0)}};
+          {"snapshots", configurations_to_json(r.configurations, 1.0)},
+          {"series",
+           {{"window_time", r.series.window_time},
+            {"window_vel", r.series.window_vel},
+            {"window_vel2", r.series.window_vel2},
+            {"spread", r.series.spread},
+            {"exch_peak", r.series.exch_peak}}},
+          {"expansions",
+           {{"depth_time", r.depth_time},
+            {"launches", r.launches},
+            {"arrivals", r.arrivals},
+            {"arrival_depth_sum", r.arrival_sum},
+            {"arrival_depth_max", r.arrival_max},
+            {"list", expansions_to_json(r.expansions)}}}};
 }
 
 ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source) {
@@ -98,6 +226,27 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
       for (const auto& c : j.at("snapshots"))
         r.configurations.push_back({c.at("t").get<double>(), c.at("x").get<std::vector<double>>(),
                                     c.at("v").get<std::vector<double>>()});
+    // Results of builds before the batch series and expansions were recorded lack both: their
+    // observables then have replica errors only.
+    if (!j.contains("series")) return r;
+    const auto& ser = j.at("series");
+    r.series.window_time = ser.at("window_time").get<std::vector<double>>();
+    r.series.window_vel = ser.at("window_vel").get<std::vector<double>>();
+    r.series.window_vel2 = ser.at("window_vel2").get<std::vector<double>>();
+    r.series.spread = ser.at("spread").get<std::vector<double>>();
+    r.series.exch_peak = ser.at("exch_peak").get<std::vector<double>>();
+    for (const auto* v :
+         {&r.series.window_vel, &r.series.window_vel2, &r.series.spread, &r.series.exch_peak})
+      if (v->size() != r.series.window_time.size())
+        throw UsageError(source + ": replica " + std::to_string(r.index) +
+                         " has batch series of different lengths");
+    const auto& x = j.at("expansions");
+    r.depth_time = x.at("depth_time").get<std::vector<double>>();
+    r.launches = x.at("launches").get<std::vector<double>>();
+    r.arrivals = x.at("arrivals").get<std::vector<double>>();
+    r.arrival_sum = x.at("arrival_depth_sum").get<std::vector<double>>();
+    r.arrival_max = x.at("arrival_depth_max").get<std::vector<double>>();
+    r.expansions = expansions_from_json(x.at("list"), source);
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(source + ": not a knudsen md result (" + e.what() + ")");
@@ -113,15 +262,16 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
     x.push_back(geometry.bin_lo(k) + 0.5 * w.back());
   }
   const Combined c = combine(records, x, w);
-  j["profile"] = {{"x", c.x},
-                  {"n", c.n},
-                  {"n_err", c.n_err},
-                  {"T", numbers_or_null(c.T)},
-                  {"T_err", numbers_or_null(c.T_err)},
-                  {"u", numbers_or_null(c.u)},
-                  {"u_err", numbers_or_null(c.u_err)},
-                  {"E_exch", c.E},
-                  {"E_exch_err", c.E_err}};
+  j["profile"] = {{"x", c.x}};
+  auto& prof = j["profile"];
+  for (const auto& [name, col] : {std::pair{"n", &c.n}, std::pair{"T", &c.T}, std::pair{"u", &c.u},
+                                  std::pair{"E_exch", &c.E}}) {
+    const std::string k = name;
+    prof[k] = numbers_or_null(col->value);
+    prof[k + "_err"] = numbers_or_null(col->err);
+    prof[k + "_err_blocking"] = numbers_or_null(col->err_blocking);
+    prof[k + "_err_replicas"] = numbers_or_null(col->err_replicas);
+  }
   const double t0 = sys.t0();
   std::vector<double> trace_t;
   std::vector<double> trace_x;
@@ -159,6 +309,8 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["cpu_seconds"] = cpu;
   m["collisions_per_cpu_second"] = collisions / std::max(cpu, 1e-9);
   m["averaged_time_t0"] = c.averaged_time / t0;
+  m["observables"] = observables_json(records, sys, bin);
+  m["expansions"] = expansions_summary(records, sys);
   const bool all = c.n_converged == c.bins_visited && c.T_converged == c.bins_visited;
   m["errors"] = {
       {"method",
@@ -179,8 +331,20 @@ engine::System system_from_params(const nlohmann::json& p, const std::string& so
 }
 
 std::string profile_csv(const nlohmann::json& j) {
-  const std::vector<std::string> names = {"x", "n",     "n_err",  "T",         "T_err",
-                                          "u", "u_err", "E_exch", "E_exch_err"};
+  // The columns figures read by position come first; the two estimates behind each error after.
+  const std::vector<std::string> names = {"x",
+                                          "n",
+                                          "n_err",
+                                          "T",
+                                          "T_err",
+                                          "u",
+                                          "u_err",
+                                          "E_exch",
+                                          "E_exch_err",
+                                          "n_err_blocking",
+                                          "n_err_replicas",
+                                          "T_err_blocking",
+                                          "T_err_replicas"};
   std::vector<std::vector<double>> cols;
   for (const auto& n : names) cols.push_back(numbers_or_nan(j.at("profile").at(n)));
   std::vector<const std::vector<double>*> ptrs;

@@ -27,7 +27,8 @@ Replica::Replica(const MdConfig& c, int i)
       seed(replica_seed(c.seed, i)),
       chain(c.system, seed),
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
-               c.transient, c.snapshot_every),
+               c.transient, c.snapshot_every,
+               observers::ExpansionRecorder(c.system.N, c.system.L, c.system.d, c.system.T0)),
       transient_(c.transient),
       snapshot_at_(c.snapshot_at) {
   chain.set_tc(c.tc);

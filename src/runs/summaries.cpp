@@ -1,0 +1,226 @@
+#include "runs/summaries.h"
+
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "observers/blocking.h"
+#include "observers/profile_statistics.h"
+#include "runs/ensemble.h"
+#include "runs/observables.h"
+
+namespace knudsen::runs {
+
+const std::vector<std::string>& summary_names() {
+  static const std::vector<std::string> names = {"dilute_n", "plateau_T", "spread_S",
+                                                 "exch_peak_x"};
+  return names;
+}
+
+WindowBins window_bins(const engine::System& s, double bin_width, int bins) {
+  const Window w = dilute_window(s);
+  WindowBins r{bins, 0};
+  for (int k = 0; k < bins; ++k) {
+    const double lo = k * bin_width, centre = lo + 0.5 * std::min(bin_width, s.L - lo);
+    if (w.contains(centre)) {
+      r.first = std::min(r.first, k);
+      r.last = k + 1;
+    }
+  }
+  return r.last > r.first ? r : WindowBins{};
+}
+
+ObservableSeries observable_series(const observers::ExactProfile& p, const engine::System& s) {
+  ObservableSeries o;
+  const int B = p.batch_count(), K = p.bins();
+  const double tb = p.batch_length();
+  const WindowBins win = window_bins(s, p.bin_width(), K);
+  const double x1 = s.L - (s.N - 1) * s.d, n_k = 1.0 / x1;
+  const double unit = s.d > 0 ? s.d : s.L / 1000;
+  for (int b = 0; b < B; ++b) {
+    double t = 0, v = 0, v2 = 0, S = 0, best = -std::numeric_limits<double>::infinity();
+    int peak = 0;
+    for (int k = win.first; k < win.last; ++k) {
+      const auto& x = p.batch(b, k);
+      t += x.time;
+      v += x.vel;
+      v2 += x.vel2;
+    }
+    for (int k = 0; k < K; ++k) {
+      const auto& x = p.batch(b, k);
+      const double w = p.bin_size(k), lo = p.bin_lo(k), hi = std::min(lo + w, x1);
+      if (hi > lo) S += (x.time / (tb * w) - n_k) * (hi - lo);
+      const double E = x.exchange / (tb * w);
+      if (E > best) best = E, peak = k;
+    }
+    o.window_time.push_back(t);
+    o.window_vel.push_back(v);
+    o.window_vel2.push_back(v2);
+    o.spread.push_back(S);
+    o.exch_peak.push_back((p.bin_lo(peak) + 0.5 * p.bin_size(peak)) / unit);
+  }
+  return o;
+}
+
+Summary summarise(const std::vector<ReplicaValue>& reps) {
+  Summary s;
+  const int R = static_cast<int>(reps.size());
+  s.replicas = R;
+  if (R == 0) {
+    s.value = s.error = s.error_blocking = s.error_replicas =
+        std::numeric_limits<double>::quiet_NaN();
+    s.reason = "no replicas";
+    return s;
+  }
+  double W = 0;
+  for (const auto& r : reps) W += r.weight;
+  double sum_w2 = 0, var_blk = 0, nu_den = 0;
+  bool plateau = true;
+  for (const auto& r : reps) {
+    const double w = r.weight / W;
+    s.value += w * r.value;
+    sum_w2 += w * w;
+    const double v = w * w * r.error * r.error;
+    var_blk += v;
+    nu_den += r.blocks > 1 ? v * v / (r.blocks - 1) : std::numeric_limits<double>::infinity();
+    plateau = plateau && r.plateau;
+  }
+  s.error_blocking = std::sqrt(var_blk);
+  if (R < 2) {
+    s.error_replicas = std::numeric_limits<double>::quiet_NaN();
+    s.error = s.error_blocking;
+    s.reason = "one replica: no scatter to compare the blocking error with";
+    return s;
+  }
+  // Weighted scatter of the replica values: for equal weights s^2 / R, s^2 the sample variance.
+  double ss = 0;
+  for (const auto& r : reps) ss += (r.weight / W) * (r.value - s.value) * (r.value - s.value);
+  s.error_replicas = std::sqrt(sum_w2 * ss / (1 - sum_w2));
+  // The larger of the two; the replica error alone where there is no blocking estimate.
+  s.error = s.error_blocking >= s.error_replicas ? s.error_blocking : s.error_replicas;
+  const double nu = var_blk > 0 ? var_blk * var_blk / nu_den : 0;
+  if (!plateau) {
+    s.reason = "a replica's blocking estimate did not reach its plateau (or it has none)";
+  } else if (var_blk == 0 && s.error_replicas == 0) {
+    s.converged = true;  // a constant quantity: both errors exactly zero
+  } else if (var_blk == 0 || !(nu > 0)) {
+    s.reason = "the blocking error is zero while the replicas scatter";
+  } else {
+    s.F = s.error_replicas * s.error_replicas / var_blk;
+    s.F_lo = gsl_cdf_fdist_Pinv(0.005, R - 1, nu);
+    s.F_hi = gsl_cdf_fdist_Pinv(0.995, R - 1, nu);
+    // One-sided: replicas scattering less than blocking allows (F < F_lo) come from batch
+    // series that are anticorrelated, where blocking bounds the error from above and the
+    // larger, blocking, error is reported.
+    if (s.F > s.F_hi)
+      s.reason = "the replicas scatter more than blocking allows (rare slow events)";
+    else
+      s.converged = true;
+  }
+  return s;
+}
+
+std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
+                                         const engine::System& s, double bin,
+                                         const std::string& name) {
+  std::vector<ReplicaValue> out;
+  const double x1 = s.L - (s.N - 1) * s.d, unit = s.d > 0 ? s.d : s.L / 1000;
+  for (const auto& r : records) {
+    const auto& ser = r.series;
+    const int K = static_cast<int>(r.totals.size());
+    const WindowBins win = window_bins(s, bin, K);
+    double width = 0;
+    observers::BinSums window;
+    for (int k = win.first; k < win.last; ++k) {
+      width += std::min(bin, s.L - k * bin);
+      window += r.totals[k];
+    }
+    ReplicaValue v;
+    v.weight = r.averaged_time;
+    // The blocking estimate from the batch series (results without them: none, no plateau).
+    const bool has_series = !ser.window_time.empty();
+    v.error = std::numeric_limits<double>::quiet_NaN();
+    auto from = [&](const observers::BlockingResult& b) {
+      v.error = b.error;
+      v.blocks = b.blocks;
+      v.plateau = b.converged;
+    };
+    if (name == "dilute_n") {
+      v.value = window.time / (r.averaged_time * width);
+      if (has_series) {
+        std::vector<double> z(ser.window_time.size());
+        for (std::size_t b = 0; b < z.size(); ++b)
+          z[b] = ser.window_time[b] / (r.batch_length * width);
+        from(observers::blocking_error(z));
+      }
+    } else if (name == "plateau_T") {
+      const double u = window.vel / window.time;
+      v.value = (window.vel2 / window.time - u * u) / s.T0;
+      v.weight = window.time;
+      if (has_series) {
+        std::vector<observers::BinSums> sums(ser.window_time.size());
+        for (std::size_t b = 0; b < sums.size(); ++b)
+          sums[b] = {ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
+        from(observers::velocity_moments(sums).T_err);
+        v.error /= s.T0;
+      }
+    } else if (name == "spread_S" || name == "exch_peak_x") {
+      const bool S = name == "spread_S";
+      if (has_series) from(observers::blocking_error(S ? ser.spread : ser.exch_peak));
+      // The value from the replica's whole profile (for S the same as the batch mean).
+      double acc = 0, best = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < K; ++k) {
+        const double w = std::min(bin, s.L - k * bin), lo = k * bin, hi = std::min(lo + w, x1);
+        const auto& t = r.totals[k];
+        if (S && hi > lo) acc += (t.time / (r.averaged_time * w) - 1 / x1) * (hi - lo);
+        const double E = t.exchange / (r.averaged_time * w);
+        if (!S && E > best) best = E, acc = (lo + 0.5 * w) / unit;
+      }
+      v.value = acc;
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records) {
+  using X = observers::ExpansionRecorder;
+  DeepExpansions d;
+  double total = 0, deep_time = 0;
+  for (const auto& r : records) {
+    d.averaged_time += r.averaged_time;
+    for (const auto& x : r.expansions) {
+      d.deep += x.depth >= kDeepDepth;
+      d.into_window += x.depth >= 0.9;
+      d.deepest = std::max(d.deepest, x.depth);
+    }
+    for (std::size_t k = 0; k < r.depth_time.size(); ++k) {
+      total += r.depth_time[k];
+      if (X::depth_bin_lo(static_cast<int>(k)) >= kDeepDepth * (1 - 1e-12))
+        deep_time += r.depth_time[k];
+    }
+  }
+  d.time_fraction = total > 0 ? deep_time / total : 0;
+  if (d.deepest >= kReachDepth && d.deep < kDeep)
+    d.needed_time = kDeep * d.averaged_time / std::max(d.deep, 1);
+  return d;
+}
+
+void require_deep_expansions(Summary& s, const DeepExpansions& d) {
+  s.averaged_time = d.averaged_time;
+  s.needed_time = d.needed_time;
+  const double r = std::abs(s.error / s.value);
+  s.time_for_1pct = std::max(d.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));
+  if (s.converged && d.needed_time > d.averaged_time) {
+    s.converged = false;
+    s.reason = "expansions reached depth " + std::to_string(d.deepest).substr(0, 4) +
+               " of the free length but only " + std::to_string(d.deep) +
+               " passed 0.5: the rate of the deep ones, which this error depends on, is not "
+               "established (" +
+               std::to_string(kDeep) + " needed)";
+  }
+}
+
+}  // namespace knudsen::runs

@@ -1,0 +1,101 @@
+#pragma once
+// The summaries of an md run's scalar observables (meta.observables), each with two errors:
+//   dilute_n     mean density over the dilute window (runs/observables.h: bin centres in
+//                2 <= x~ <= 0.1 x~1)
+//   plateau_T    temperature there (in T0), the time-weighted <v^2> - <v>^2 of the window
+//   spread_S     S = integral over [0, x1] of (n - 1/x1) dx, rods beyond the commuter's share
+//                left of the packed boundary x1 = L - (N - 1) d
+//   exch_peak_x  where E_exch is largest (in d)
+// error_blocking: the replicas' within-run estimates (blocking of each replica's batch series),
+// combined as independent; error_replicas: the scatter of the R replica values (R - 1 degrees
+// of freedom); error: the larger.
+//
+// converged is false when any of these holds (`reason` says which):
+//   - fewer than two replicas (no second estimate to compare with);
+//   - a replica's blocking estimate did not reach its plateau;
+//   - the two variances disagree beyond sampling: with blocking taken as the reference, the
+//     ratio F = error_replicas^2 / error_blocking^2 is compared with the two-sided 99% interval
+//     of Fisher's F(R - 1, nu), nu the effective (Welch-Satterthwaite) degrees of freedom of the
+//     combined blocking variance, each replica contributing its blocks - 1;
+//   - the run is shorter than the averaging time its expansion statistics ask for the error it
+//     reports (DeepExpansions below).
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "engine/system.h"
+#include "observers/exact_profile.h"
+
+namespace knudsen::runs {
+
+// One value per batch of a replica: the window's summed bin sums, S and the E_exch peak.
+struct ObservableSeries {
+  std::vector<double> window_time, window_vel, window_vel2, spread, exch_peak;
+};
+
+// The bins whose centres lie in the dilute window (runs/observables.h), as [first, last); the
+// bin next to the hot wall when the window holds none.
+struct WindowBins {
+  int first = 0, last = 1;
+};
+WindowBins window_bins(const engine::System& s, double bin_width, int bins);
+
+ObservableSeries observable_series(const observers::ExactProfile& p, const engine::System& s);
+
+// A quantity's estimate from one replica.
+struct ReplicaValue {
+  double value = 0, error = 0;  // error: blocking
+  double weight = 0;            // averaging time (n, S, peak) or occupation (T)
+  int blocks = 0;
+  bool plateau = false;
+};
+
+struct Summary {
+  double value = 0, error = 0, error_blocking = 0, error_replicas = 0;
+  bool converged = false;
+  std::string reason;  // why not converged ("" when converged)
+  int replicas = 0;
+  double F = 0, F_lo = 0, F_hi = 0;  // the variance ratio and its accepted interval
+  // The averaging time (summed over replicas, time units) the run's expansion statistics ask
+  // for the error it reports, and for a 1% error (see Intrusions).
+  double needed_time = 0, time_for_1pct = 0, averaged_time = 0;
+};
+
+// Combines the replicas' values; the expansion requirement is applied by the caller.
+Summary summarise(const std::vector<ReplicaValue>& replicas);
+
+struct ReplicaRecord;
+
+// Deep expansions: the cluster's edge more than kDeepDepth = 0.5 of the free length left of its
+// packed place (observers/expansions.h). These are the rare slow events behind the error bars:
+// in their course the edge can reach the dilute window (D >= 0.9), and then more than the
+// commuter is there, and the window's density and temperature and S move by many times their
+// ordinary error. A run whose expansions reach kReachDepth = 0.25 (half way to deep) has a
+// depth distribution whose tail makes them possible; it can then claim an error only after
+// kDeep of them (so their frequency is known to about 1/sqrt(kDeep) = 30%):
+//   needed_time   kDeep T / max(deep, 1) when the deepest expansion reached kReachDepth, else 0
+//                 (T the averaging time summed over replicas);
+//   time_for_1pct the larger of needed_time and T (error / (1% of the value))^2, the time for a
+//                 1% error if it falls as 1/sqrt(t).
+constexpr double kDeepDepth = 0.5, kReachDepth = 0.25;
+constexpr int kDeep = 10;
+struct DeepExpansions {
+  int deep = 0;              // expansions deeper than kDeepDepth
+  int into_window = 0;       // of these, those that reached the dilute window (D >= 0.9)
+  double deepest = 0;        // the largest depth of any expansion
+  double time_fraction = 0;  // of the averaging time with D >= kDeepDepth
+  double averaged_time = 0;  // summed over replicas, time units
+  double needed_time = 0;
+};
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records);
+// Applies the requirement to a summary (needed_time, time_for_1pct, converged).
+void require_deep_expansions(Summary& s, const DeepExpansions& deep);
+// Each replica's value of the observable `name` (one of summary_names()) from its record.
+std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
+                                         const engine::System& s, double bin,
+                                         const std::string& name);
+
+// The summaries' keys in meta.observables, in order.
+const std::vector<std::string>& summary_names();
+
+}  // namespace knudsen::runs

@@ -1,0 +1,102 @@
+// The replica scatter and the converged rule on values with known answers.
+#include "runs/summaries.h"
+
+#include <cmath>
+#include <random>
+
+#include "approx.h"
+#include "runs/ensemble.h"
+
+using namespace knudsen;
+using knudsen::test::approx;
+
+TEST_CASE("The replica error of equal-weight replicas is s / sqrt(R)", "[runs]") {
+  std::vector<runs::ReplicaValue> v;
+  for (double x : {1.0, 2.0, 4.0, 5.0}) v.push_back({x, 1.0, 2.0, 1000, true});
+  const auto s = runs::summarise(v);
+  // mean 3, sample variance (4 + 1 + 1 + 4) / 3
+  CHECK(s.value == approx(3.0));
+  CHECK(s.error_replicas == approx(std::sqrt(10.0 / 3 / 4)));
+  CHECK(s.error_blocking == approx(std::sqrt(4 * 1.0 / 16)));
+  CHECK(s.error == approx(std::max(s.error_blocking, s.error_replicas)));
+}
+
+TEST_CASE("Unequal weights: a replica twice as long counts as two", "[runs]") {
+  // Replicas (value, weight) (1, 2), (3, 1), (3, 1) against (1, 1), (1, 1), (3, 1), (3, 1): the
+  // same pooled sample, so the same mean; the error formula reduces to s^2 / R for the second.
+  std::vector<runs::ReplicaValue> a = {
+      {1, 0.5, 2, 100, true}, {3, 1, 1, 100, true}, {3, 1, 1, 100, true}};
+  const auto s = runs::summarise(a);
+  CHECK(s.value == approx(2.0));
+  // sum w^2 = 6/16, sum w (x - m)^2 = 1, so var = (6/16) / (10/16) = 0.6
+  CHECK(s.error_replicas == approx(std::sqrt(0.6)));
+}
+
+TEST_CASE("Replicas that scatter as their blocking errors say are converged", "[runs]") {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 0.01);
+  int converged = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<runs::ReplicaValue> v;
+    for (int i = 0; i < 8; ++i) v.push_back({1 + g(rng), 0.01, 1.0, 64, true});
+    converged += runs::summarise(v).converged;
+  }
+  // The interval is the two-sided 99% one of F(7, nu): about 1% of honest runs are flagged.
+  CAPTURE(converged);
+  CHECK(converged >= trials * 0.95);
+}
+
+TEST_CASE("One replica, or a blocking plateau not reached, is never converged", "[runs]") {
+  const auto one = runs::summarise({{1.0, 0.1, 1.0, 64, true}});
+  CHECK_FALSE(one.converged);
+  CHECK(std::isnan(one.error_replicas));
+  CHECK(one.error == approx(0.1));
+  const auto plateau = runs::summarise({{1.0, 0.1, 1.0, 64, true}, {1.05, 0.1, 1.0, 8, false}});
+  CHECK_FALSE(plateau.converged);
+  CHECK(plateau.reason.find("plateau") != std::string::npos);
+}
+
+namespace {
+// Records of replicas whose expansions reached the given depths.
+std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& depths) {
+  runs::ReplicaRecord r;
+  r.averaged_time = 1e6;
+  for (double d : depths) r.expansions.push_back({0.0, 10.0, d, 1.0, 0.5, 0.0});
+  return {r, r};
+}
+}  // namespace
+
+TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[runs]") {
+  runs::Summary ok;
+  ok.value = 1.0;
+  ok.error = 0.01;
+  ok.converged = true;
+  SECTION("A cluster that never left a quarter of the free length asks nothing") {
+    auto s = ok;
+    runs::require_deep_expansions(s, runs::deep_expansions(with_expansions({0.12, 0.2, 0.24})));
+    CHECK(s.converged);
+    CHECK(s.needed_time == 0);
+    // A 1% error from 1% at 2e6: the same time.
+    CHECK(s.time_for_1pct == approx(2e6));
+  }
+  SECTION("Reaching 0.3 with no deep expansion asks for ten times the run") {
+    auto s = ok;
+    const auto d = runs::deep_expansions(with_expansions({0.3}));
+    CHECK(d.deep == 0);
+    runs::require_deep_expansions(s, d);
+    CHECK_FALSE(s.converged);
+    CHECK(s.needed_time == approx(10 * 2e6));
+  }
+  SECTION("Four deep ones in each of two replicas are not yet enough, five are") {
+    auto s = ok;
+    runs::require_deep_expansions(s, runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95})));
+    CHECK_FALSE(s.converged);
+    CHECK(s.needed_time == approx(10 * 2e6 / 8));
+    auto t = ok;
+    const auto d = runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95, 0.5}));
+    CHECK(d.into_window == 2);
+    runs::require_deep_expansions(t, d);
+    CHECK(t.converged);
+  }
+}
