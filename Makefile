@@ -5,14 +5,16 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: build deps-build deps-figures deps-report deps-sanitize deps-lint format format-check test unit-tests bench sanitize-build sanitize fuzz \
-        fuzz-corpus bad-input bad-input-check clean distclean help
+.PHONY: build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
+        sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm clean distclean help
 .DEFAULT_GOAL := build
 
 help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
 	@echo "make all         reproduce every figure and paper/report.pdf (FIDELITY=quick|default|paper)"
-	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, sanitize, fuzz, bad-input-check"
+	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"
+	@echo "make test-slurm  the quick MD data through a one-node SLURM started here, against the local run (root)"
 	@echo "make bench       engine speed (collisions per second) and solver work-precision"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the parsing and on damaged checkpoints, FUZZ_SECONDS (60) each"
@@ -32,6 +34,8 @@ deps-sanitize:
 	@tools/ensure-packages.sh build sanitize
 deps-lint:
 	@tools/ensure-packages.sh lint
+deps-slurm:
+	@tools/ensure-packages.sh slurm
 
 $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -110,6 +114,12 @@ distclean: clean
 # The figures, the data behind them and the report.
 -include paper/pipeline.mk
 
+# The pipeline through SCHEDULER=slurm on a one-node SLURM started for the test and stopped after
+# it (tools/slurm-test.sh): the quick MD data against the local run, and a shard stopped by
+# SIGTERM, resumed and merged.
+test-slurm: deps-slurm build
+	tools/slurm-test.sh $(KNUDSEN)
+
 # What CI runs (.ci/run). In a fresh clone on 2 cores: builds about 5 min, tests and checks about 4.
 test: FUZZ_SECONDS = 20
-test: format-check unit-tests check-quick sanitize fuzz bad-input-check
+test: format-check unit-tests check-quick test-slurm sanitize fuzz bad-input-check

@@ -3,18 +3,19 @@
 # README.md, "Reproducing the figures".
 #
 #   make all      [FIDELITY=quick|default|paper]   every figure and the report, on $(JOBS) cores
-#   make data | figures | report | check | clean
+#   make data | md-data | figures | report | check | clean
+#   make plan     [FIDELITY=...] [CORES=K]          the MD shards, their CPU and the wall time on K cores
+#   make ... SCHEDULER=slurm [SLURM_FLAGS=...]      every MD shard as a SLURM job (README, "On a cluster")
 #
 # Every data file carries its fidelity in its name (data/fig1-quick.json, data/fig1.json,
 # data/fig1-paper.json), so the levels never overwrite one another.
 
 FIDELITY ?= default
 SCENES   := paper/scenes
-# Quick: 1/20 of each scene's averaging time, for CI. Paper: the paper's 5e7 t0 per run, except
-# where PAPER_DURATION_<scene> caps it (the report states the time actually averaged).
+# Quick: 1/20 of each scene's averaging time, for CI. Paper: the paper's 5e7 t0 for every profile,
+# in all over its replicas (the shard plan below splits it).
 QUICK_SCALE    := 0.05
 PAPER_DURATION := 5e7
-PAPER_DURATION_fig5-N567 := 5e6
 # The x_CM traces and the configurations of Fig. 1(a, b) show a window of the dynamics, the same
 # at every fidelity.
 TRACE_SCENES := fig3a fig3b fig1ab
@@ -29,12 +30,59 @@ else
   $(error FIDELITY must be quick, default or paper (got '$(FIDELITY)'))
 endif
 
-# At paper fidelity the long runs write a checkpoint every 10 minutes and resume from it after
-# an interruption (a checkpoint of other parameters is refused with a message naming it).
-md_checkpoint = $(if $(filter paper,$(FIDELITY)),--checkpoint $(1).ckpt --checkpoint-every 600 $(if $(wildcard $(1).ckpt),--resume $(1).ckpt))
+# At paper fidelity, and under a scheduler, the runs write a checkpoint every 10 minutes and when
+# stopped by SIGTERM or SIGINT, and resume from it (a checkpoint of other parameters is refused
+# with a message naming it); under a scheduler tools/slurm-shard.sh adds the --resume.
+md_checkpoint = $(if $(or $(filter paper,$(FIDELITY)),$(SCHEDULER)),--checkpoint $(1).ckpt --checkpoint-every 600 $(if $(SCHEDULER),,$(if $(wildcard $(1).ckpt),--resume $(1).ckpt)))
 
-# The md flags of a scene at this fidelity.
-md_fidelity = $(if $(filter $(1),$(TRACE_SCENES)),,$(if $(filter quick,$(FIDELITY)),--duration-scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),--duration $(or $(PAPER_DURATION_$(1)),$(PAPER_DURATION)))))
+# How an MD run (data/<run>) averages at this fidelity: "scale S", every replica the scene's
+# duration times S, or "total T", T t0 over all its replicas as the shard plan splits them.
+run_scene     = $(or $(RUN_SCENE_$(1)),$(1))
+run_averaging = $(if $(filter $(call run_scene,$(1)),$(TRACE_SCENES)),scale 1,$(if $(filter quick,$(FIDELITY)),scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),total $(PAPER_DURATION),scale 1)))
+# Its md flags: the averaging time; for a run of one shard also its replicas, where the plan
+# changes them.
+md_averaging = $(if $(filter total,$(firstword $(call run_averaging,$(1)))),--duration $(PLAN_DURATION_$(1)),$(if $(filter-out 1,$(lastword $(call run_averaging,$(1)))),--duration-scale $(lastword $(call run_averaging,$(1)))))
+md_fidelity  = $(strip $(call md_averaging,$(1)) $(PLAN_FLAGS_$(1)_0))
+
+# --- shards and schedulers (README, "On a cluster") --------------------------------------------
+# The shard plan of every MD run, data/plan/<run>[-fidelity].mk (tools/shard-plan.sh): its
+# replicas, the time each averages, and their grouping into shards (replicas --first-replica ..),
+# each estimated to need at most SHARD_HOURS of CPU from the scene's calibration, two short runs
+# of it on this machine (data/calibration/). One shard writes data/<run>[-fidelity].json as ever;
+# several write data/<run>-shard<K>[-fidelity].json, which knudsen merge combines, bit for bit as
+# one run of all the replicas. A plan is made once and kept: its replicas and times are in every
+# output, and neither the cores, the nodes nor the order the shards ran in changes a bit.
+# Plans are used at FIDELITY=paper, under a scheduler and by `make plan`; otherwise the runs are
+# as they always were.
+SCHEDULER         ?=
+SHARD_HOURS       ?= 1
+SHARD_RETRIES     ?= 2
+SHARD_TIME_MARGIN ?= 1.5
+SLURM_FLAGS       ?=
+CORES             ?= $(JOBS)
+ifneq ($(filter-out slurm,$(SCHEDULER)),)
+  $(error SCHEDULER must be slurm or unset (got '$(SCHEDULER)'))
+endif
+# Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
+NOPLAN_GOALS := build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
+                format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input \
+                bad-input-check test-slurm clean distclean help
+PLANNED := $(and $(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
+plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
+# A plan is remade when these settings change.
+PLAN_SETTINGS      := data/plan/settings$(SFX).txt
+PLAN_SETTINGS_TEXT := SHARD_HOURS=$(SHARD_HOURS) QUICK_SCALE=$(QUICK_SCALE) PAPER_DURATION=$(PAPER_DURATION)
+ifneq ($(PLANNED),)
+  $(shell mkdir -p data/plan data/calibration && { echo '$(PLAN_SETTINGS_TEXT)' | cmp -s - $(PLAN_SETTINGS) \
+    || echo '$(PLAN_SETTINGS_TEXT)' > $(PLAN_SETTINGS); })
+endif
+
+ifeq ($(SCHEDULER),slurm)
+  # An MD run as a SLURM job: $(1) its name, $(2) its shard in the plan, $(3) its checkpoint stem.
+  md_launch = tools/slurm-shard.sh --name knudsen-$(1) --cpu $(PLAN_CPU_$(2)) --checkpoint $(3).ckpt \
+              --retries $(SHARD_RETRIES) --margin $(SHARD_TIME_MARGIN) --flags '$(SLURM_FLAGS)' --
+  MD_QUIET := --quiet
+endif
 
 # C is fitted once, on the N = 187, e = 0.9999 profile, and reused by every other hydro run.
 C_SCENE := fig5-N187
@@ -46,6 +94,9 @@ WIDTH_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187
 REPLICAS     := 2 3 4
 
 MD_SCENES    := fig1 fig1ab fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+# Every MD run, data/<run>: the scenes, and the width replicas <scene>-r<K> (seed K).
+MD_RUNS      := $(MD_SCENES) $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(s)-r$(r)))
+$(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(eval RUN_SCENE_$(s)-r$(r) := $(s))$(eval RUN_FLAGS_$(s)-r$(r) := --seed $(r))))
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision \
                 md-work-precision
@@ -94,7 +145,7 @@ FIG_DATA_md-work-precision := $(call d,md-work-precision).dat
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 
-.PHONY: all data figures report check clean check-quick pipeline-all
+.PHONY: all data md-data figures report check clean check-quick pipeline-all plan
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -104,6 +155,7 @@ all: deps-report build
 pipeline-all: report figures
 
 data: $(ALL_DATA)
+md-data: $(MD_DATA) $(REPLICA_DATA)
 figures: $(FIG_PDF) $(FIG_PNG)
 report: $(REPORT)
 
@@ -122,16 +174,56 @@ $(shell mkdir -p data paper/generated)
 # --- data ---------------------------------------------------------------------------------
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
-data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json | $(KNUDSEN)
-	$(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+# (A run that the shard plan splits into several shards has its own rules, below.)
+data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDSEN)
+	$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
 	rm -f data/$*$(SFX).ckpt
 
 define replica_rule
-data/%-r$(1)$$(SFX).json: $$(SCENES)/%.json | $$(KNUDSEN)
-	$$(KNUDSEN) md --scene $$< --seed $(1) $$(call md_fidelity,$$*) $$(call md_checkpoint,$$(@:.json=)) --out $$@
+data/%-r$(1)$$(SFX).json: $$(SCENES)/%.json $$(call plan_of,%-r$(1)) | $$(KNUDSEN)
+	$$(call md_launch,$$*-r$(1),$$*-r$(1)_0,$$(@:.json=)) $$(KNUDSEN) md --scene $$< --seed $(1) $$(call md_fidelity,$$*-r$(1)) $$(call md_checkpoint,$$(@:.json=)) $$(MD_QUIET) --out $$@
 	rm -f $$(@:.json=.ckpt)
 endef
 $(foreach r,$(REPLICAS),$(eval $(call replica_rule,$(r))))
+
+# The calibration of each scene, the plan of each run, and the rules of the runs split in shards.
+define calibration_rule
+data/calibration/$(1).json data/calibration/$(1)-transient.json &: $(SCENES)/$(1).json | $(KNUDSEN)
+	tools/shard-plan.sh calibrate $(KNUDSEN) $$< data/calibration/$(1)-transient.json data/calibration/$(1).json
+endef
+
+define plan_rule
+data/plan/$(1)$(SFX).mk: $(SCENES)/$(call run_scene,$(1)).json data/calibration/$(call run_scene,$(1)).json \
+    tools/shard-plan.sh $(PLAN_SETTINGS) | $(KNUDSEN)
+	tools/shard-plan.sh plan $(KNUDSEN) $(1) $$< data/calibration/$(call run_scene,$(1))-transient.json \
+	  data/calibration/$(call run_scene,$(1)).json $(call run_averaging,$(1)) $(SHARD_HOURS) $$@
+endef
+
+# $(1) the run; the runs of MD_SCENES also write their profile as CSV.
+define sharded_rule
+SHARD_FILES_$(1) := $(foreach k,$(PLAN_SHARDS_$(1)),data/$(1)-shard$(k)$(SFX).json)
+$$(SHARD_FILES_$(1)): data/$(1)-shard%$(SFX).json: $(SCENES)/$(call run_scene,$(1)).json data/plan/$(1)$(SFX).mk | $(KNUDSEN)
+	$$(call md_launch,$(1)-shard$$*,$(1)_$$*,data/$(1)-shard$$*$(SFX)) $(KNUDSEN) md --scene $$< \
+	  $(RUN_FLAGS_$(1)) $(call md_averaging,$(1)) $$(PLAN_FLAGS_$(1)_$$*) \
+	  $$(call md_checkpoint,data/$(1)-shard$$*$(SFX)) $(MD_QUIET) --out $$@
+	rm -f data/$(1)-shard$$*$(SFX).ckpt
+data/$(1)$(SFX).json $(if $(filter $(1),$(MD_SCENES)),data/$(1)$(SFX).csv) &: $$(SHARD_FILES_$(1)) | $(KNUDSEN)
+	$(KNUDSEN) merge $$^ --out data/$(1)$(SFX).json $(if $(filter $(1),$(MD_SCENES)),--csv data/$(1)$(SFX).csv)
+endef
+
+ifneq ($(PLANNED),)
+  PLAN_FILES := $(MD_RUNS:%=data/plan/%$(SFX).mk)
+  $(foreach s,$(sort $(foreach r,$(MD_RUNS),$(call run_scene,$(r)))),$(eval $(call calibration_rule,$(s))))
+  $(foreach r,$(MD_RUNS),$(eval $(call plan_rule,$(r))))
+  include $(PLAN_FILES)
+  $(foreach r,$(MD_RUNS),$(if $(word 2,$(PLAN_SHARDS_$(r))),$(eval $(call sharded_rule,$(r)))))
+endif
+
+# The shards of every MD run at this fidelity, their estimated CPU time and the wall time on
+# CORES cores, from the plans (which calibrate the scenes first, a few seconds each).
+plan: $(PLAN_FILES)
+	@echo "plan: FIDELITY=$(FIDELITY), at most SHARD_HOURS=$(SHARD_HOURS) CPU hours a shard, the CPU estimated from each scene's calibration on this machine (data/calibration/)"
+	@tools/shard-plan.sh report $(CORES) $(PLAN_FILES)
 
 $(C_FILE) $(C_FILE:.json=.csv) &: $(SCENES)/$(C_SCENE).json $(call d,$(C_SCENE)).json | $(KNUDSEN)
 	$(KNUDSEN) hydro --scene $< --fit $(call d,$(C_SCENE)).json --out $(C_FILE) --csv $(C_FILE:.json=.csv)
@@ -232,5 +324,5 @@ $(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) | dep
 
 clean:
 	rm -f data/*.json data/*.csv data/*.dat figures/*.pdf figures/*.png figures/*.tex figures/*.aux figures/*.log
-	rm -rf paper/generated
+	rm -rf paper/generated data/plan data/calibration
 	cd paper && rm -f report*.pdf report*.aux report*.log report*.fls report*.fdb_latexmk report*.out

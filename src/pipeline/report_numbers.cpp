@@ -25,8 +25,9 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "eps", 1 - s.e * s.e, 3);
   out.number(stem, "Neps", s.N * (1 - s.e * s.e), 2);
   out.number(stem, "duration", meta_number(m.meta, "averaged_time_t0"), 3);
+  // All the replicas averaged: a result merged from shards has more than its first shard's flag.
   out.set(stem, "replicas",
-          std::to_string(value_at(m.meta, "/params/replicas", m.path).get<long long>()));
+          std::to_string(value_at(m.meta, "/replica_count", m.path).get<long long>()));
   out.number(stem, "transient", value_at(m.meta, "/params/transient", m.path).get<double>(), 3);
   out.number(stem, "wall", meta_number(m.meta, "wall_seconds"), 3);
   out.number(stem, "collisions", meta_number(m.meta, "collisions"), 3);
