@@ -10,7 +10,7 @@
 # time limit, preemption, scancel) the shard saves its state there and exits with status 75; it
 # is then submitted again, resuming from FILE, up to N times (default 2), and after that the
 # status 75 is passed on: make counts the target as not made, and the next make resumes it.
-# Interrupting make stops the job the same way (SIGTERM, state saved) and submits nothing more.
+# Interrupting make (Ctrl-C, once) stops the job the same way and submits nothing more.
 set -uo pipefail
 
 name='' cpu='' checkpoint='' retries=2 margin=1.5 flags=''
@@ -37,16 +37,28 @@ minutes=$(awk -v c="$cpu" -v m="$margin" 'BEGIN { if (!(m >= 1)) exit 1; t = c *
   || { echo "slurm-shard: SHARD_TIME_MARGIN must be a number >= 1 (got '$margin')" >&2; exit 2; }
 command -v srun >/dev/null || { echo "slurm-shard: srun not found: SCHEDULER=slurm needs the SLURM client commands" >&2; exit 2; }
 
-# Interrupting make: pass SIGTERM to srun, which passes it to the job; the shard saves its state.
+# Interrupting make: SIGTERM to the job's step through SLURM (srun itself would kill the task at
+# once), so the shard saves its state; a job still waiting is cancelled. The step is found by its
+# name, which the launcher's host and process id make unique.
+job_name="$name@$(hostname -s).$$"
 stopping=0 pid=''
-trap 'stopping=1; [[ -n $pid ]] && kill -TERM "$pid" 2>/dev/null' INT TERM HUP
+stop_job() {
+  local steps
+  steps=$(squeue -h -s --user="$(id -un)" -o "%i %j" 2>/dev/null | awk -v n="$job_name" '$2 == n { print $1 }')
+  if [[ -n $steps ]]; then
+    scancel --signal=TERM $steps 2>/dev/null
+  else
+    scancel --user="$(id -un)" --name="$job_name" 2>/dev/null
+  fi
+}
+trap 'stopping=1; [[ -n $pid ]] && stop_job' INT TERM HUP
 
 read -r -a extra <<< "$flags"
 for ((attempt = 1; ; ++attempt)); do
   resume=()
   [[ -f $checkpoint ]] && resume=(--resume "$checkpoint")
   echo "slurm: $name: one CPU, --time=$minutes min (estimated $(awk -v c="$cpu" 'BEGIN { printf "%.3g", c / 60 }') min of CPU)${resume:+, resuming from $checkpoint}" >&2
-  srun --ntasks=1 --cpus-per-task=1 --input=none --time="$minutes" --job-name="$name" "${extra[@]}" \
+  srun --ntasks=1 --cpus-per-task=1 --input=none --time="$minutes" --job-name="$job_name" "${extra[@]}" \
     "$@" "${resume[@]}" &
   pid=$!
   wait "$pid"

@@ -187,7 +187,7 @@ catching() {
 }
 job=''
 for _ in $(seq 1200); do
-  job=$(squeue -h -n knudsen-fig1-shard1 -t RUNNING -o %i)
+  job=$(squeue -h -t RUNNING -o "%i %j" | awk '$2 ~ /^knudsen-fig1-shard1@/ { print $1 }')
   [[ -n $job ]] && catching "$job" && break
   job=''
   kill -0 $make_pid 2>/dev/null || break

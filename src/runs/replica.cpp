@@ -5,7 +5,7 @@
 namespace knudsen::runs {
 
 namespace {
-constexpr int kSlices = 200;  // progress granularity; a slice ends between events
+constexpr int kSlices = 200;  // progress granularity of the transient
 
 double thread_cpu_seconds() {
   timespec ts{};
@@ -56,14 +56,18 @@ void Replica::run_transient(const Progress& progress) {
 
 void Replica::advance_to(double averaging, const Progress& progress) {
   const double cpu0 = thread_cpu_seconds();
-  const double from = chain.time();
-  // The last slice ends exactly where a batch does (batch_end counts from the transient's
-  // end), so that batch is closed.
+  // The run ends exactly where a batch does (batch_end counts from the transient's end), so that
+  // batch is closed. Its slices end at the batch ends, where the recorder stops the chain anyway:
+  // a slice end elsewhere would move the clock on between two events, and where a new epoch then
+  // begins, i.e. the rounding of the times, would depend on how the run was sliced, which differs
+  // between a run and its resumption from a checkpoint.
   const long long batches =
       static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
   const double to = recorder.batch_end(batches);
-  for (int s = 1; s <= kSlices; ++s) {
-    run_to(s == kSlices ? to : from + (to - from) * s / kSlices, recorder);
+  for (bool last = false; !last;) {
+    const double next = recorder.batch_end(recorder.profile.batch_count() + 1);
+    last = !(next < to);
+    run_to(last ? to : next, recorder);
     if (progress) progress(*this);
   }
   cpu_seconds += thread_cpu_seconds() - cpu0;

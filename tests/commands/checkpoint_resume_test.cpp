@@ -124,11 +124,12 @@ TEST_CASE(
   const std::string tag = std::to_string(::getpid());
   const std::string ref = "term_ref_" + tag + ".json", out = "term_out_" + tag + ".json";
   const std::string ckpt = "term_" + tag + ".ckpt";
-  // Two replicas on two threads, about half a second of work, in coarse bins (a small
-  // checkpoint); the periodic checkpoint is far off, so only the signal can write one.
+  // Two replicas of N = 20 (long stretches without an event, see tests/runs/interruption_test)
+  // on two threads, about a second of work, in coarse bins (a small checkpoint); the periodic
+  // checkpoint is far off, so only the signal can write one.
   const std::vector<std::string> base = {
-      "md",         "--N",   "187",        "--e",     "0.9999",    "--transient", "2000",
-      "--duration", "1e4",   "--replicas", "2",       "--threads", "2",           "--seed",
+      "md",         "--N",   "20",         "--e",     "0.99",      "--transient", "1000",
+      "--duration", "1e5",   "--replicas", "2",       "--threads", "2",           "--seed",
       "7",          "--bin", "10",         "--quiet", "--out"};
   std::vector<std::string> plain = base;
   plain.push_back(ref);

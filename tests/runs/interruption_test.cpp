@@ -13,12 +13,14 @@
 using namespace knudsen;
 
 namespace {
-// Four replicas of N = 187 on two threads: about a quarter of a second of work.
+// Four replicas of N = 20 at e = 0.99 on two threads, about a second of work. Few rods leave long
+// stretches without an event, where a clock moved on by a slice end used to change the rounding
+// of a resumed run.
 runs::EnsembleConfig run_to_stop(const std::string& checkpoint) {
   runs::EnsembleConfig e;
-  e.md.system = {187, 1000.0, 1.0, 0.9999, 1.0};
-  e.md.duration = 2000 * e.md.system.t0();
-  e.md.transient = 500 * e.md.system.t0();
+  e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
+  e.md.duration = 1e5 * e.md.system.t0();
+  e.md.transient = 1000 * e.md.system.t0();
   e.md.seed = 11;
   e.md.bin = 10.0;  // coarse bins: a small checkpoint
   e.md.trace_every = e.md.duration / 256;
