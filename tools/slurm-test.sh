@@ -150,7 +150,8 @@ same() {
 }
 
 # 1. The quick MD data through SLURM against the local run.
-make --no-print-directory -C "$here" FIDELITY=quick md-data >/dev/null || fail "the local quick MD data failed"
+make --no-print-directory -C "$here" FIDELITY=quick md-data >"$work/local-quick.log" 2>&1 \
+  || fail "the local quick MD data failed (log: $work/local-quick.log)"
 tree slurm
 t0=$(date +%s)
 pipeline slurm -j4 FIDELITY=quick SCHEDULER=slurm SHARD_HOURS=0.0001 md-data >"$work/quick.log" 2>&1 \
