@@ -11,6 +11,10 @@ endif()
 # x86-64. -O3 over -O2: 27% more collisions per second in the engine benchmark.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+option(KNUDSEN_NATIVE "Compile for this machine's processor (-march=native; make NATIVE=1)" OFF)
+if(KNUDSEN_NATIVE)
+  add_compile_options(-march=native)
+endif()
 # GCC 12 at -O3 warns falsely about std::string appends in libstdc++ (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)

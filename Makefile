@@ -1,5 +1,12 @@
 # knudsen: the top-level driver. `make all` reproduces every figure and the report;
 # `make test` runs the unit tests and the figure-data checks. See README.md.
+# NATIVE=1: an opt-in build for this machine's processor (-march=native) in its own tree; a
+# different binary, so bit-identity with the portable build is not promised.
+NATIVE  ?= 0
+ifeq ($(NATIVE),1)
+BUILD   ?= build-native
+CMAKE_FLAGS += -DKNUDSEN_NATIVE=ON
+endif
 BUILD   ?= build
 JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
@@ -15,7 +22,8 @@ help:
 	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, test-slurm, sanitize, fuzz, bad-input-check"
 	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"
 	@echo "make test-slurm  the quick MD data through a one-node SLURM started here, against the local run (root)"
-	@echo "make bench       engine speed (collisions per second) and solver work-precision"
+	@echo "make bench       engine speed (collisions/s, ns per collision beside the floor of an event) and solver work-precision"
+	@echo "make NATIVE=1    build for this processor (-march=native) in build-native/ (opt-in)"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the parsing and on damaged checkpoints, FUZZ_SECONDS (60) each"
 	@echo "make fuzz-corpus merge the inputs the last make fuzz found into tests/fuzz/corpus/NAME/"
@@ -109,7 +117,7 @@ format: deps-lint
 	clang-format -i $(SOURCES)
 
 distclean: clean
-	rm -rf $(BUILD) $(SAN)
+	rm -rf $(BUILD) $(SAN) build-native
 
 # The figures, the data behind them and the report.
 -include paper/pipeline.mk

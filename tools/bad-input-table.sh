@@ -67,6 +67,7 @@ cases=(
   "a snapshot time that is not a number|md --duration 1 --out o.json --snapshot-at 0,soon"
   "a snapshot time after the run|md --duration 1 --transient 2 --out o.json --snapshot-at 0,5"
   "a negative snapshot time|md --duration 1 --out o.json --snapshot-at -1"
+  "an unknown part in observe|md --duration 1 --out o.json --observe profile,density"
   "an output directory that does not exist|md --duration 1 --out /nonexistent/dir/o.json"
   "collision: rods that do not approach|collision --e 0.9 --v1 -0.4 --v2 1 --out o.json"
   "collision: e outside (0, 1]|collision --e 1.2 --v1 1 --v2 -0.4 --out o.json"

@@ -91,6 +91,26 @@ int run_md_command(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(p.integer("seed"));
   c.bin = bin;
   c.trace_every = trace * t0;
+  c.observe = 0;
+  {
+    const std::string allowed = "a comma-separated list of profile, exchange, trace";
+    const std::string list = p.text("observe");
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t comma = list.find(',', from);
+      const std::string item = list.substr(from, comma == std::string::npos ? comma : comma - from);
+      if (item == "profile")
+        c.observe |= observers::kProfile;
+      else if (item == "exchange")
+        c.observe |= observers::kExchange;
+      else if (item == "trace")
+        c.observe |= observers::kTrace;
+      else
+        require(false, "observe", allowed, "\"" + list + "\"");
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+  }
   // The TC model and checkpoints.
   const double tc = p.real("tc");
   require(std::isfinite(tc) && tc >= 0, "tc", ">= 0 (in t0; 0: the TC model off)", to_text(tc));

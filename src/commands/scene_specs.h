@@ -53,6 +53,10 @@ inline std::vector<ParamSpec> md_specs() {
        "interval of the x_CM trace, in t0 [default duration/4096]",
        {},
        true},
+      {"observe", K::Text, "profile,exchange,trace",
+       "what the run measures, comma-separated: profile (n, T, u), exchange (E_exch), trace "
+       "(x_CM); what is left out costs nothing and is written as zeros (profile, exchange) or an "
+       "empty trace"},
       {"out", K::Text, nullptr, "output JSON file", {}, false, false},
       {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
       {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},

@@ -18,6 +18,10 @@
 
 namespace knudsen::observers {
 
+// What a run observes (md's "observe"): the profile sums (n, T, u), the exchanged energy E_exch
+// and the x_CM trace, as bits.
+enum Observe : unsigned { kProfile = 1, kExchange = 2, kTrace = 4, kObserveAll = 7 };
+
 class Recorder {
  public:
   // Times are total simulated times; the first batch and trace sample start at `start`.
@@ -41,7 +45,13 @@ class Recorder {
   // The total time at which batch b (counted from 1) of the current batch length ends.
   double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
   void segment(int i, double x_a, double x_b, double dt, double v) {
-    if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
+    segment_into<true>(i, x_a, x_b, dt, v);
+  }
+  // A free flight into the profile (with kProfile) and into the expansions (always).
+  template <bool kProfileOn>
+  void segment_into(int i, double x_a, double x_b, double dt, double v) {
+    if constexpr (kProfileOn)
+      if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
     if (i < 2) expansions.segment(i, x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
@@ -72,6 +82,25 @@ class Recorder {
     next_batch_ = in.f64();
     next_stop_ = in.f64();
   }
+
+  // The recorder as the engine sees it with only the parts in kMask observed: the event loop is
+  // compiled for each combination, so a part that is off costs nothing. (The trace is a
+  // schedule of stops and is switched off by its interval.)
+  template <unsigned kMask>
+  struct Observing {
+    Recorder& rec;
+    double next_stop() const { return rec.next_stop(); }
+    template <class Chain>
+    void stop(const Chain& chain) {
+      rec.stop(chain);
+    }
+    void segment(int i, double x_a, double x_b, double dt, double v) {
+      rec.segment_into<(kMask & kProfile) != 0>(i, x_a, x_b, dt, v);
+    }
+    void exchange(double x, double dE) {
+      if constexpr ((kMask & kExchange) != 0) rec.exchange(x, dE);
+    }
+  };
 
   template <class Chain>
   void stop(const Chain& chain) {

@@ -26,11 +26,12 @@ Replica::Replica(const MdConfig& c, int i)
     : index(i),
       seed(replica_seed(c.seed, i)),
       chain(c.system, seed),
-      recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches, c.trace_every,
-               c.transient, c.snapshot_every,
+      recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches,
+               (c.observe & observers::kTrace) ? c.trace_every : 0, c.transient, c.snapshot_every,
                observers::ExpansionRecorder(c.system.N, c.system.L, c.system.d, c.system.T0)),
       transient_(c.transient),
-      snapshot_at_(c.snapshot_at) {
+      snapshot_at_(c.snapshot_at),
+      observe_(c.observe) {
   chain.set_tc(c.tc);
   if (c.init == "homogeneous") {
     chain.init_homogeneous();
@@ -64,10 +65,29 @@ void Replica::advance_to(double averaging, const Progress& progress) {
   const long long batches =
       static_cast<long long>(averaging / recorder.profile.batch_length() + 0.5);
   const double to = recorder.batch_end(batches);
+  using observers::kExchange, observers::kProfile;
+  using R = observers::Recorder;
+  R::Observing<kProfile | kExchange> both{recorder};
+  R::Observing<kProfile> profile{recorder};
+  R::Observing<kExchange> exchange{recorder};
+  R::Observing<0> neither{recorder};
   for (bool last = false; !last;) {
     const double next = recorder.batch_end(recorder.profile.batch_count() + 1);
     last = !(next < to);
-    run_to(last ? to : next, recorder);
+    const double t = last ? to : next;
+    switch (observe_ & (kProfile | kExchange)) {
+      case kProfile | kExchange:
+        run_to(t, both);
+        break;
+      case kProfile:
+        run_to(t, profile);
+        break;
+      case kExchange:
+        run_to(t, exchange);
+        break;
+      default:
+        run_to(t, neither);
+    }
     if (progress) progress(*this);
   }
   cpu_seconds += thread_cpu_seconds() - cpu0;

@@ -20,8 +20,9 @@ struct MdConfig {
   double duration = 0;           // averaging time of the first (or only) round, time units
   std::uint64_t seed = 1;
   double bin = 1;
-  double trace_every = 0;     // time units; 0: no trace
-  double tc = 0;              // TC model time (0: off), time units
+  double trace_every = 0;                     // time units; 0: no trace
+  unsigned observe = observers::kObserveAll;  // observers::Observe bits
+  double tc = 0;                              // TC model time (0: off), time units
   double snapshot_every = 0;  // time units; 0: exact time averages, else the paper's snapshots
   // Total simulated times (from the initial condition, time units), ascending, at which each
   // replica records its configuration; they may fall in the transient or the averaging.
@@ -100,6 +101,7 @@ class Replica {
   }
   double transient_;
   std::vector<double> snapshot_at_;
+  unsigned observe_;
 };
 
 // A single replica run for its whole duration (the md command with one replica).

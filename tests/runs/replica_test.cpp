@@ -182,3 +182,41 @@ TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error b
   CHECK(snap_run.chain.counters().collisions == exact_run.chain.counters().collisions);
   CHECK(err_snap > err_exact);
 }
+
+TEST_CASE(
+    "What a run leaves out of \"observe\" is zero, and the rest is the same bits as a full run",
+    "[runs]") {
+  runs::MdConfig c = config(40, 200.0, 1.0, 0.999, 300, 11);
+  c.transient = 20 * c.system.t0();
+  const runs::Replica with_trace = runs::run_md(c);
+  // The trace's samples flush every rod's flight into the profile, which splits flights there:
+  // with the trace off the profile is the same up to round-off, not the same bits.
+  c.observe = observers::kProfile | observers::kExchange;
+  const runs::Replica without_trace = runs::run_md(c);
+  for (unsigned observe : {0u, 1u, 2u, 3u, 4u, 5u, 6u}) {
+    c.observe = observe;
+    const runs::Replica part = runs::run_md(c);
+    const runs::Replica& all = (observe & observers::kTrace) ? with_trace : without_trace;
+    CAPTURE(observe);
+    // The dynamics does not depend on what is watched.
+    REQUIRE(part.chain.time() == all.chain.time());
+    REQUIRE(part.chain.counters().collisions == all.chain.counters().collisions);
+    const auto& p = part.recorder.profile;
+    REQUIRE(p.batch_count() == all.recorder.profile.batch_count());
+    for (int b = 0; b < p.batch_count(); ++b)
+      for (int k = 0; k < p.bins(); ++k) {
+        const observers::BinSums &x = p.batch(b, k), &y = all.recorder.profile.batch(b, k);
+        const bool profile = observe & observers::kProfile;
+        const bool exchange = observe & observers::kExchange;
+        CHECK(x.time == (profile ? y.time : 0.0));
+        CHECK(x.vel2 == (profile ? y.vel2 : 0.0));
+        CHECK(x.exchange == (exchange ? y.exchange : 0.0));
+      }
+    if (observe & observers::kTrace) {
+      CHECK(part.recorder.trace_x_cm == with_trace.recorder.trace_x_cm);
+    } else {
+      CHECK(part.recorder.trace_x_cm.empty());
+    }
+  }
+  CHECK(!with_trace.recorder.trace_x_cm.empty());
+}
