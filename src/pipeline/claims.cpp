@@ -42,21 +42,16 @@ bool all_bins_converged(const MdResult& m) {
 // The run's own summary of an observable if it wrote one, else `fallback` from the profile.
 Observed observed(const MdResult& m, const char* name, const Estimate& fallback) {
   if (m.meta.contains("observables") && m.meta.at("observables").contains(name)) {
+    // A value or error written as null (not finite) reads as NaN and settles nothing.
     const auto& o = m.meta.at("observables").at(name);
-    Observed r;
-    r.value = o.value("value", NAN);
-    r.error = o.value("error", NAN);
-    r.converged = o.value("converged", false);
-    return r;
+    auto number = [&](const char* key) {
+      return o.contains(key) && o.at(key).is_number() ? o.at(key).get<double>() : NAN;
+    };
+    return {
+        number("value"), number("error"),
+        o.contains("converged") && o.at("converged").is_boolean() && o.at("converged").get<bool>()};
   }
   return {fallback.value, fallback.err, all_bins_converged(m)};
-}
-
-Observed dilute_n(const MdResult& m) {
-  return observed(m, "dilute_n", window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)));
-}
-Observed plateau_T(const MdResult& m) {
-  return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
 }
 
 std::string scene(const std::string& stem) {
@@ -92,7 +87,7 @@ Claim dilute_density_claim(const MdResult& m, const std::string& stem) {
                         "$\\tilde n$, $2\\le\\tilde x\\le0.1\\,\\tilde x_1$, " + scene(stem),
                         "$" + latex_number(p, 5) + "\\pm" + latex_number(half, 2) +
                             "$ (half the one-rod difference to $1/(L/d-N)$)",
-                        dilute_n(m), p - half, p + half, 5);
+                        observed_dilute_n(m), p - half, p + half, 5);
 }
 
 // Footnote 27: the plateau T̃ ≈ 1 - (N - 1)(1 - e), the leading order of [1 - (1 - e)/2]^{2(N-1)};
@@ -105,12 +100,12 @@ Claim plateau_claim(const MdResult& m, const std::string& stem) {
       "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
       "$\\tilde T$ in the dilute window, " + scene(stem) + ", " + system_text(m.sys),
       "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)",
-      plateau_T(m), lo, hi, 5);
+      observed_plateau_T(m), lo, hi, 5);
 }
 
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
 Claim five_percent_claim(const MdResult& m, const std::string& stem) {
-  const Observed T = plateau_T(m);
+  const Observed T = observed_plateau_T(m);
   return interval_claim("about 5\\,\\% energy loss at $N=567$ (footnote 27)",
                         "$1-\\tilde T$ in the dilute window, " + scene(stem),
                         "$[0.045, 0.055]$ (``about 5\\,\\%'')", {1 - T.value, T.error, T.converged},
@@ -285,6 +280,14 @@ std::string cell(double v, int digits) {
 }
 
 }  // namespace
+
+Observed observed_dilute_n(const MdResult& m) {
+  return observed(m, "dilute_n", window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)));
+}
+
+Observed observed_plateau_T(const MdResult& m) {
+  return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
+}
 
 const char* verdict_name(Verdict v) {
   switch (v) {

@@ -19,6 +19,7 @@
 #include "pipeline/checks.h"
 #include "pipeline/latex_numbers.h"
 #include "pipeline/report_numbers.h"
+#include "pipeline/run_data.h"
 
 namespace knudsen::pipeline {
 
@@ -46,6 +47,8 @@ struct Observed {
   double value = 0, error = 0;
   bool converged = false;
 };
+Observed observed_dilute_n(const MdResult& m);   // "dilute_n", else the dilute window's mean
+Observed observed_plateau_T(const MdResult& m);  // "plateau_T", else the dilute window's mean
 
 // The claims the plan's "claims" section names data for (paper/checks.json), measured. The MD
 // transition widths are those of the report (the replicas of the width scenes).

@@ -49,3 +49,19 @@ TEST_CASE("A measurement whose error is not converged or not finite settles noth
   CHECK(verdict(claim(0.5, NAN, 0.0, 1.0)) == Verdict::NotSettled);
   CHECK(std::string(verdict_name(Verdict::NotSettled)) == "not settled");
 }
+
+TEST_CASE("A run's own summary of an observable sets the claim's error and convergence",
+          "[pipeline][claims]") {
+  // The summaries md writes: {"value", "error", "converged"}; null where not finite.
+  knudsen::runs::MdResult m;
+  m.sys = {187, 1000.0, 1.0, 0.9999, 1.0};
+  m.meta["observables"]["dilute_n"] = {{"value", 0.00123}, {"error", 1e-8}, {"converged", true}};
+  m.meta["observables"]["plateau_T"] = {{"value", 0.98}, {"error", nullptr}, {"converged", true}};
+  const Observed n = observed_dilute_n(m), T = observed_plateau_T(m);
+  CHECK(n.value == 0.00123);
+  CHECK(n.error == 1e-8);
+  CHECK(n.converged);
+  CHECK(std::isnan(T.error));
+  m.meta["observables"]["dilute_n"]["converged"] = false;
+  CHECK_FALSE(observed_dilute_n(m).converged);
+}
