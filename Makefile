@@ -12,7 +12,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
+.PHONY: bench-reference build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
         sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm clean distclean help
 .DEFAULT_GOAL := build
 
@@ -56,6 +56,11 @@ unit-tests: build
 
 bench: build
 	@for b in $(BUILD)/knudsen-bench-*; do echo "== $$b"; $$b || exit 1; done
+
+# Default-fidelity summaries against long reference runs of other seeds (README, Benchmarks).
+REF ?= /work/ref
+bench-reference: build $(foreach s,fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567,data/$(s).json)
+	KNUDSEN=$(KNUDSEN) bench/against-reference.sh --ref $(REF)
 
 # The sanitizers and the fuzzer share one clang tree, build-sanitize/: AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer at -O1, every report fatal.

@@ -98,7 +98,7 @@ MD_SCENES    := fig1 fig1ab fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-
 MD_RUNS      := $(MD_SCENES) $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(s)-r$(r)))
 $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(eval RUN_SCENE_$(s)-r$(r) := $(s))$(eval RUN_FLAGS_$(s)-r$(r) := --seed $(r))))
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width work-precision \
+FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width rare-events work-precision \
                 md-work-precision
 
 # The MD work-precision benchmark (N = 20, e = 0.99): the reference length and the averaging
@@ -139,6 +139,8 @@ FIG_DATA_fig7 := $(call d,fig5-N567).csv $(call d,fig5-N567-hybrid).csv $(call d
 FIG_DATA_exact-vs-shooting := $(call d,fig5-N187-hydro).csv $(call d,fig5-N187-shooting).csv
 FIG_DATA_ideal-gas := $(call d,fig5-N187).csv $(call d,fig5-N187-hydro).csv $(call d,fig5-N187-ideal).csv
 FIG_DATA_transition-width := $(WIDTHS)
+RARE_SCENES := fig1 fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+FIG_DATA_rare-events := $(foreach s,$(RARE_SCENES),$(call d,$(s)-launches).dat $(call d,$(s)-depths).dat)
 FIG_DATA_work-precision := $(call d,work-precision).dat $(call d,work-precision-exact).dat
 FIG_DATA_md-work-precision := $(call d,md-work-precision).dat
 
@@ -273,6 +275,14 @@ $(call d,fig2).json $(call d,fig2).csv &: $(SCENES)/fig2.json | $(KNUDSEN)
 
 data/%-trace$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --columns /trace/t,/trace/x_cm --out $@
+
+# The expansion statistics of a run (README, "Expansions"): launches per speed bin, and the time
+# the cluster's edge spent in each depth bin.
+data/%-launches$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /meta/expansions/speed_bin_lo,/meta/expansions/launches --out $@
+
+data/%-depths$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /meta/expansions/depth_bin_lo,/meta/expansions/depth_time_t0 --out $@
 
 $(call d,work-precision).json: | $(KNUDSEN)
 	$(BUILD)/knudsen-bench-hydro_work_precision --out $@

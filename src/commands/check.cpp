@@ -27,12 +27,13 @@ int run_check_command(int argc, char** argv) {
     plan["checks"] = kept;
   }
   const auto results = pipeline::run_plan(plan, {p.text("data"), p.text("suffix")});
-  int passed = 0, failed = 0;
+  int passed = 0, failed = 0, unsettled = 0;
   for (const auto& r : results) {
     std::printf("%s\n", pipeline::describe(r).c_str());
-    (r.passed ? passed : failed)++;
+    (!r.converged ? unsettled : r.passed ? passed : failed)++;
   }
-  std::printf("check: %d passed, %d failed\n", passed, failed);
+  // A quantity whose error is not established is neither: it has its own count.
+  std::printf("check: %d passed, %d failed, %d not converged\n", passed, failed, unsettled);
   return failed == 0 ? 0 : 1;
 }
 

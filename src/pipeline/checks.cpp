@@ -34,26 +34,45 @@ CheckResult within(const std::string& quantity, const std::string& file, double 
                 expected,
                 tol,
                 std::abs(value - expected) <= tol,
-                "|value - expected| <= tolerance"};
+                "|value - expected| <= tolerance",
+                true,
+                ""};
   if (!std::isfinite(value)) r.passed = false;
   return r;
 }
 
 CheckResult exceeds(const std::string& quantity, const std::string& file, double value,
                     double tol) {
-  return {"", quantity, file, value, 0.0, tol, value > tol, "value > expected + tolerance"};
+  return {"",   quantity, file, value, 0.0, tol, value > tol, "value > expected + tolerance",
+          true, ""};
 }
 
 CheckResult at_most(const std::string& quantity, const std::string& file, double value,
                     double bound, double tol) {
-  return {
-      "", quantity, file, value, bound, tol, value <= bound + tol, "value <= expected + tolerance"};
+  return {"",
+          quantity,
+          file,
+          value,
+          bound,
+          tol,
+          value <= bound + tol,
+          "value <= expected + tolerance",
+          true,
+          ""};
 }
 
 CheckResult at_least(const std::string& quantity, const std::string& file, double value,
                      double bound, double tol) {
-  return {
-      "", quantity, file, value, bound, tol, value >= bound - tol, "value >= expected - tolerance"};
+  return {"",
+          quantity,
+          file,
+          value,
+          bound,
+          tol,
+          value >= bound - tol,
+          "value >= expected - tolerance",
+          true,
+          ""};
 }
 
 // The trapezoid rule's error, bounded by the difference between the rule on every sample and on
@@ -94,8 +113,15 @@ struct DiluteDensity {
 };
 DiluteDensity dilute_density(const nlohmann::json& c, const DataLocation& w) {
   MdResult m = load_md(w.path(field(c, "md")));
-  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  const Estimate n = md_summary(m, "dilute_n");
   return {std::move(m), n};
+}
+
+// A check on a quantity whose error is not established says so instead of passing or failing.
+CheckResult judged(CheckResult r, const Estimate& e) {
+  r.converged = e.converged;
+  r.why = e.why;
+  return r;
 }
 
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
@@ -103,8 +129,9 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
   // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
   // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
   const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
-  return {within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
-                 commuter_density(m.sys), kSigmas * n.err + resolution)};
+  return {judged(within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
+                        commuter_density(m.sys), kSigmas * n.err + resolution),
+                 n)};
 }
 
 // The sharper statement the data support (see the report): one rod whose centre ranges over
@@ -114,8 +141,9 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
   const auto [m, n] = dilute_density(c, w);
-  return {within("dilute density n against 1/(L/d - N)", m.path, n.value,
-                 commuter_centre_density(m.sys), kSigmas * n.err)};
+  return {judged(within("dilute density n against 1/(L/d - N)", m.path, n.value,
+                        commuter_centre_density(m.sys), kSigmas * n.err),
+                 n)};
 }
 
 // For a cluster that expands now and then, only a bound: an expansion shortens the commuter's
@@ -123,15 +151,18 @@ std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
 std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
                                                           const DataLocation& w) {
   const auto [m, n] = dilute_density(c, w);
-  return {at_least("dilute density n at least 1/(L/d - N)", m.path, n.value,
-                   commuter_centre_density(m.sys), kSigmas * n.err)};
+  return {judged(at_least("dilute density n at least 1/(L/d - N)", m.path, n.value,
+                          commuter_centre_density(m.sys), kSigmas * n.err),
+                 n)};
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
-  const Estimate T = window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
-  return {within("dilute temperature T against footnote 27", m.path, T.value,
-                 footnote27_temperature(m.sys), kSigmas * T.err + footnote27_ambiguity(m.sys))};
+  const Estimate T = md_summary(m, "plateau_T");
+  return {
+      judged(within("dilute temperature T against footnote 27", m.path, T.value,
+                    footnote27_temperature(m.sys), kSigmas * T.err + footnote27_ambiguity(m.sys)),
+             T)};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
@@ -281,9 +312,12 @@ std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation
 
 std::string describe(const CheckResult& r) {
   char b[1024];
-  std::snprintf(b, sizeof b, "%s %s: %s = %.10g, expected %.10g, tolerance %.3g (%s) [%s]",
-                r.passed ? "PASS" : "FAIL", r.figure.c_str(), r.quantity.c_str(), r.value,
-                r.expected, r.tolerance, r.relation.c_str(), r.file.c_str());
+  std::snprintf(b, sizeof b, "%s %s: %s = %.10g, expected %.10g, tolerance %.3g (%s) [%s]%s%s",
+                !r.converged ? "NOT CONVERGED"
+                : r.passed   ? "PASS"
+                             : "FAIL",
+                r.figure.c_str(), r.quantity.c_str(), r.value, r.expected, r.tolerance,
+                r.relation.c_str(), r.file.c_str(), r.converged ? "" : ": ", r.why.c_str());
   return b;
 }
 

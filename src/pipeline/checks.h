@@ -18,6 +18,10 @@ struct CheckResult {
   bool passed = false;
   std::string
       relation;  // how value, expected and tolerance relate, e.g. "|value - expected| <= tol"
+  // false when the quantity's error is not established (its run's summary is not converged):
+  // the check is then neither passed nor failed, and `why` says why
+  bool converged = true;
+  std::string why;
 };
 
 struct DataLocation {
@@ -34,7 +38,8 @@ std::vector<CheckResult> run_check(const nlohmann::json& entry, const DataLocati
 // Every entry; a data file that cannot be read fails its checks instead of stopping the rest.
 std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation& where);
 
-// "PASS fig5 dilute density ñ (data/x.json): 0.00123 vs 0.00123, |value - expected| <= 2e-06".
+// "PASS fig5 dilute density ñ (data/x.json): 0.00123 vs 0.00123, |value - expected| <= 2e-06";
+// "NOT CONVERGED ..." with the reason for a quantity whose error is not established.
 std::string describe(const CheckResult& r);
 
 }  // namespace knudsen::pipeline

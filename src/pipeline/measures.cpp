@@ -143,4 +143,26 @@ Estimate replica_mean(const std::vector<double>& values) {
   return {mean, std::sqrt(ss / (k - 1) / k)};
 }
 
+Estimate md_summary(const runs::MdResult& m, const std::string& name) {
+  const auto* o = m.meta.contains("observables") && m.meta.at("observables").contains(name)
+                      ? &m.meta.at("observables").at(name)
+                      : nullptr;
+  if (!o) {
+    Estimate e = name == "dilute_n" ? window_mean(m.x, m.n, m.n_err, dilute_window(m.sys))
+                                    : window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
+    e.converged = false;
+    e.why = "the result has no summaries (an older build)";
+    return e;
+  }
+  auto number = [&](const char* k) {
+    return o->contains(k) && o->at(k).is_number() ? o->at(k).get<double>() : NAN;
+  };
+  Estimate e;
+  e.value = number("value");
+  e.err = number("error");
+  e.converged = o->value("converged", false);
+  e.why = o->value("not_converged_because", std::string());
+  return e;
+}
+
 }  // namespace knudsen::pipeline

@@ -2,6 +2,7 @@
 // The physical quantities the checks and the report read off a profile. All lengths in d,
 // densities in 1/d, temperatures in T0.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pipeline/run_data.h"
@@ -11,7 +12,17 @@ namespace knudsen::pipeline {
 
 struct Estimate {
   double value = 0, err = 0;
+  // false when the run's own summary says the error is not established (runs/summaries.h);
+  // `why` then says why
+  bool converged = true;
+  std::string why;
 };
+
+// The run's summary of a window observable ("dilute_n", in 1/d, or "plateau_T", in T0) from
+// meta.observables: the value, its error (the larger of blocking and replica scatter) and
+// whether it converged. A result without summaries gives the profile's window mean, its
+// convergence unknown (converged false).
+Estimate md_summary(const runs::MdResult& m, const std::string& name);
 
 // The Knudsen-gas predictions for the region next to the hot wall: one rod spread over the free
 // length, ñ = 1/(L/d - (N - 1)) (Eq. (17)), and footnote 27's temperature

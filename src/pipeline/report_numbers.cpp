@@ -37,8 +37,10 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "xone", s.x1_packed(), 4);
   const Window w = dilute_window(s);
   out.number(stem, "winhi", w.hi, 3);
-  const Estimate n = window_mean(m.x, m.n, m.n_err, w);
+  // The run's summaries: X_err, the larger of blocking and replica scatter, and converged.
+  const Estimate n = md_summary(m, "dilute_n");
   out.pm(stem, "ndil", n.value, n.err);
+  out.set(stem, "ndilconv", n.converged ? "converged" : "not converged");
   out.number(stem, "ndilK", commuter_density(s), 6);
   out.number(stem, "ndilC", commuter_centre_density(s), 6);
   out.number(stem, "ndilCsig", (n.value - commuter_centre_density(s)) / n.err, 2);
@@ -49,7 +51,8 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   const bool fitsK = std::abs(n.value - commuter_density(s)) <= 3 * n.err;
   out.set(stem, "ndilCfits", fitsC ? "within" : "outside");
   out.set(stem, "ndilKfits", fitsK ? "within" : "outside");
-  const Estimate T = window_mean(m.x, m.T, m.T_err, w);
+  const Estimate T = md_summary(m, "plateau_T");
+  out.set(stem, "Tdilconv", T.converged ? "converged" : "not converged");
   out.pm(stem, "Tdil", T.value, T.err);
   out.number(stem, "Tdilrel", T.err / T.value, 2);
   out.number(stem, "Tfn", footnote27_temperature(s), 4);
@@ -121,11 +124,12 @@ std::string cost_row(const std::string& stem, const MdResult& m) {
 // One row of the dilute-density table: scene & measured & 1/(L/d-(N-1)) & sigmas & 1/(L/d-N) &
 // sigmas.
 std::string dilute_row(const std::string& stem, const MdResult& m) {
-  const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+  const Estimate n = md_summary(m, "dilute_n");
   const double K = commuter_density(m.sys), Cc = commuter_centre_density(m.sys);
-  return "\\texttt{" + latex_text(stem) + "} & $" + latex_pm(n.value, n.err) + "$ & $" +
-         latex_number(K, 5) + "$ & $" + latex_number((n.value - K) / n.err, 2) + "$ & $" +
-         latex_number(Cc, 5) + "$ & $" + latex_number((n.value - Cc) / n.err, 2) + "$\\\\\n";
+  return "\\texttt{" + latex_text(stem) + "} & $" + latex_pm(n.value, n.err) + "$ & " +
+         (n.converged ? "yes" : "\\textbf{no}") + " & $" + latex_number(K, 5) + "$ & $" +
+         latex_number((n.value - K) / n.err, 2) + "$ & $" + latex_number(Cc, 5) + "$ & $" +
+         latex_number((n.value - Cc) / n.err, 2) + "$\\\\\n";
 }
 
 void model_numbers(LatexNumbers& out, const std::string& stem, const ModelData& m) {
@@ -374,16 +378,42 @@ void cost_numbers(LatexNumbers& out, const MdRuns& runs, const std::set<std::str
   out.number("cost", "paperT", kPaperT0, 2);
 }
 
+// The rare-event table: per MD scene its expansions (beyond 0.1 of x1), the deep ones (beyond
+// 0.5) and those into the dilute window, the deepest, and the averaging time (in all, t0) a 1%
+// error on dilute_n and on spread_S needs, beside this build's time.
+void rare_numbers(LatexNumbers& out, const MdRuns& runs) {
+  std::string table;
+  auto at = [](const nlohmann::json& j, const char* p) {
+    const auto ptr = nlohmann::json::json_pointer(p);
+    return j.contains(ptr) && j.at(ptr).is_number() ? j.at(ptr).get<double>() : NAN;
+  };
+  for (const auto& [stem, m] : runs) {
+    if (!m.meta.contains("expansions")) continue;
+    const auto& x = m.meta.at("expansions");
+    auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
+    table += "\\texttt{" + latex_text(stem) + "} & " + num(at(x, "/count"), 3) + " & " +
+             num(at(x, "/deep/count"), 3) + " & " + num(at(x, "/deep/into_window"), 3) + " & " +
+             num(at(x, "/deep/deepest")) + " & " + num(at(m.meta, "/averaged_time_t0")) + " & " +
+             num(at(m.meta, "/observables/dilute_n/time_for_1pct_t0")) + " & " +
+             num(at(m.meta, "/observables/spread_S/time_for_1pct_t0")) + "\\\\\n";
+  }
+  out.set("rare", "table", table);
+}
+
 // The dilute-density table and how many scenes each Knudsen-gas formula fits within 3σ.
 void dilute_numbers(LatexNumbers& out, const MdRuns& runs) {
   std::string table;
-  int fitsC = 0, fitsK = 0;
+  int fitsC = 0, fitsK = 0, converged = 0;
   for (const auto& [stem, m] : runs) {
     table += dilute_row(stem, m);
-    const Estimate n = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+    // Only a converged value counts for either formula.
+    const Estimate n = md_summary(m, "dilute_n");
+    if (!n.converged) continue;
+    ++converged;
     fitsC += std::abs(n.value - commuter_centre_density(m.sys)) <= 3 * n.err;
     fitsK += std::abs(n.value - commuter_density(m.sys)) <= 3 * n.err;
   }
+  out.set("dilute", "converged", std::to_string(converged));
   out.set("dilute", "table", table);
   out.set("dilute", "scenes", std::to_string(runs.size()));
   out.set("dilute", "fitsC", std::to_string(fitsC));
@@ -442,17 +472,21 @@ void md_time_numbers(LatexNumbers& out, const MdRuns& all) {
 // The outcome of every check, as the report's table.
 void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
   const auto checks = run_plan(plan, where);
-  int passed = 0;
+  int passed = 0, failed = 0, unsettled = 0;
   std::string table;
   for (const auto& c : checks) {
-    passed += c.passed;
+    (!c.converged ? unsettled : c.passed ? passed : failed)++;
     table += latex_text(c.figure) + " & " + latex_text(c.quantity) + " & $" +
              latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
-             latex_number(c.tolerance, 2) + "$ & " + (c.passed ? "pass" : "\\textbf{FAIL}") +
+             latex_number(c.tolerance, 2) + "$ & " +
+             (!c.converged ? "not converged"
+              : c.passed   ? "pass"
+                           : "\\textbf{FAIL}") +
              "\\\\\n";
   }
   out.set("checks", "passed", std::to_string(passed));
-  out.set("checks", "failed", std::to_string(checks.size() - passed));
+  out.set("checks", "failed", std::to_string(failed));
+  out.set("checks", "notconverged", std::to_string(unsettled));
   out.set("checks", "table", table);
 }
 
@@ -468,6 +502,7 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   }
   cost_numbers(r.numbers, scenes, files.traces);
   dilute_numbers(r.numbers, scenes);
+  rare_numbers(r.numbers, scenes);
   model_section(r.numbers, files.models, scenes, where);
   MdRuns all = scenes;
   r.widths = width_numbers(r.numbers, files.widths, where, all);

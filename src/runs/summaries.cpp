@@ -148,11 +148,13 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       v.plateau = b.converged;
     };
     if (name == "dilute_n") {
-      v.value = window.time / (r.averaged_time * width);
+      // In the paper's units, 1/d.
+      const double per_d = s.d > 0 ? s.d : 1.0;
+      v.value = window.time * per_d / (r.averaged_time * width);
       if (has_series) {
         std::vector<double> z(ser.window_time.size());
         for (std::size_t b = 0; b < z.size(); ++b)
-          z[b] = ser.window_time[b] / (r.batch_length * width);
+          z[b] = ser.window_time[b] * per_d / (r.batch_length * width);
         from(observers::blocking_error(z));
       }
     } else if (name == "plateau_T") {

@@ -1,7 +1,7 @@
 #pragma once
 // The summaries of an md run's scalar observables (meta.observables), each with two errors:
 //   dilute_n     mean density over the dilute window (runs/observables.h: bin centres in
-//                2 <= x~ <= 0.1 x~1)
+//                2 <= x~ <= 0.1 x~1), in 1/d
 //   plateau_T    temperature there (in T0), the time-weighted <v^2> - <v>^2 of the window
 //   spread_S     S = integral over [0, x1] of (n - 1/x1) dx, rods beyond the commuter's share
 //                left of the packed boundary x1 = L - (N - 1) d

@@ -1,0 +1,60 @@
+// A figure-data check on a quantity whose error is not established says "not converged" instead
+// of passing or failing.
+#include "pipeline/checks.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "approx.h"
+#include "common/output.h"
+#include "runs/ensemble.h"
+#include "runs/md_output.h"
+
+using namespace knudsen;
+
+namespace {
+// A short md result of N = 20 rods with `replicas` replicas, written as DIR/STEM.json.
+void write_run(const std::string& dir, const std::string& stem, int replicas) {
+  runs::EnsembleConfig e;
+  e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
+  e.md.duration = 100 * e.md.system.t0();
+  e.md.transient = 20 * e.md.system.t0();
+  e.md.seed = 5;
+  e.md.bin = 1.0;
+  e.md.trace_every = e.md.duration / 64;
+  e.replicas = replicas;
+  e.threads = 2;
+  nlohmann::json j;
+  j["meta"]["params"] = {{"N", 20},    {"L", 1000.0},         {"d", 1.0}, {"e", 0.99}, {"T0", 1.0},
+                         {"bin", 1.0}, {"replicas", replicas}};
+  runs::write_results(j, runs::run_ensemble(e).records, e.md.system, 1.0);
+  std::ofstream(dir + "/" + stem + ".json") << dump_json(j);
+}
+}  // namespace
+
+TEST_CASE("A check on a quantity that is not converged is neither passed nor failed",
+          "[pipeline]") {
+  const std::string dir = "checks_test_" + std::to_string(getpid());
+  REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
+  write_run(dir, "one", 1);
+  const nlohmann::json plan = {
+      {"checks",
+       {{{"figure", "t"}, {"kind", "dilute-centre-density"}, {"md", "one"}},
+        {{"figure", "t"}, {"kind", "dilute-temperature"}, {"md", "one"}},
+        {{"figure", "t"}, {"kind", "mass"}, {"md", "one"}}}}};
+  const auto results = pipeline::run_plan(plan, {dir, ""});
+  REQUIRE(results.size() == 3);
+  // One replica: no scatter to compare with, so the window quantities are not converged.
+  for (int i : {0, 1}) {
+    CAPTURE(pipeline::describe(results[i]));
+    CHECK_FALSE(results[i].converged);
+    CHECK(pipeline::describe(results[i]).rfind("NOT CONVERGED", 0) == 0);
+    CHECK(results[i].why.find("one replica") != std::string::npos);
+  }
+  // The mass has no statistical error: it is judged as before.
+  CHECK(results[2].converged);
+  CHECK(results[2].passed);
+  REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
+}
