@@ -88,13 +88,17 @@ int run_hydro(int argc, char** argv) {
   const int points = static_cast<int>(params.integer("points"));
   std::vector<ProfilePoint> pts;
   const std::clock_t start = std::clock();
-  if (params.text("method") == "exact") {
-    const models::ExactSolution sol(pb);
+  // What both methods give: the profile and the solution's scalars.
+  auto sample = [&](const auto& sol) {
     pts = models::sample_profile([&](double x) { return sol.at_position(x); }, L, points);
     meta["n0"] = sol.n0();
     meta["Phi0"] = sol.Phi0();
     meta["p"] = sol.p();
     meta["T_L"] = sol.T_L();
+  };
+  if (params.text("method") == "exact") {
+    const models::ExactSolution sol(pb);
+    sample(sol);
     meta["lnT_L"] = sol.lnT_L();
     meta["x1"] = nullptr;  // T̃ > 0 up to the wall (see paper/exact_solution.tex)
     if (auto xr = sol.x_below_roundoff()) meta["x_T_below_roundoff"] = *xr;
@@ -102,11 +106,7 @@ int run_hydro(int argc, char** argv) {
     meta["function_evaluations"] = 0;
   } else {
     const models::ShootingSolution sol(pb, models::ShootingOptions{rtol});
-    pts = models::sample_profile([&](double x) { return sol.at_position(x); }, L, points);
-    meta["n0"] = sol.n0();
-    meta["Phi0"] = sol.Phi0();
-    meta["p"] = sol.p();
-    meta["T_L"] = sol.T_L();
+    sample(sol);
     meta["lnT_L"] = std::log(sol.T_L());
     if (auto x1 = sol.x1()) {
       meta["x1"] = *x1;

@@ -9,6 +9,7 @@
 
 #include "common/output.h"
 #include "models/exact_solution.h"
+#include "models/gsl_brent.h"
 
 namespace knudsen::models {
 
@@ -77,10 +78,7 @@ FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights wei
   }
   double lnC = lo + (hi - lo) * best / (grid - 1);
   if (best > 0 && best < grid - 1) {
-    struct Ctx {
-      decltype(chi2_of)* f;
-    } ctx{&chi2_of};
-    gsl_function F{[](double q, void* c) { return (*static_cast<Ctx*>(c)->f)(q); }, &ctx};
+    gsl_function F = gsl_callback(chi2_of);
     gsl_error_handler_t* old = gsl_set_error_handler_off();
     gsl_min_fminimizer* m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
     const double a = lo + (hi - lo) * (best - 1) / (grid - 1),

@@ -2,7 +2,6 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
-#include <gsl/gsl_roots.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +10,8 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+
+#include "models/gsl_brent.h"
 
 namespace knudsen::models {
 
@@ -96,26 +97,12 @@ struct ShootingSolution::Impl {
       if (!single_step(x0, y0, t, y)) return -1.0;
       return std::min(y[0], y[1]);
     };
-    struct Ctx {
-      decltype(g_of)* g;
-    } ctx{&g_of};
-    gsl_function F{[](double t, void* c) {
-                     std::array<double, 3> y;
-                     return (*static_cast<Ctx*>(c)->g)(t, y);
-                   },
-                   &ctx};
-    gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(solver, &F, 0.0, h);
-    double lo = 0, hi = h;
-    for (int it = 0; it < 100; ++it) {
-      gsl_root_fsolver_iterate(solver);
-      lo = gsl_root_fsolver_x_lower(solver);
-      hi = gsl_root_fsolver_x_upper(solver);
-      if (gsl_root_test_interval(lo, hi, 0.0, 4 * std::numeric_limits<double>::epsilon()) !=
-          GSL_CONTINUE)
-        break;
-    }
-    gsl_root_fsolver_free(solver);
+    auto g = [&](double t) {
+      std::array<double, 3> y;
+      return g_of(t, y);
+    };
+    const double lo =
+        brent_root(g, 0.0, h, 0.0, 4 * std::numeric_limits<double>::epsilon(), 100).lo;
     // Report the last point on the physical side, so θ >= 0 and the state is a computed one.
     Outcome out;
     out.x = x0 + lo;
@@ -184,23 +171,10 @@ struct ShootingSolution::Impl {
     if (excess(0.0) >= 0) return std::nullopt;
     double hi = guess > 0 ? 2 * guess : 1.0;
     for (int k = 0; k < 200 && excess(hi) <= 0; ++k) hi *= 4;
-    struct Ctx {
-      decltype(excess)* f;
-    } ctx{&excess};
-    gsl_function F{[](double phi0, void* c) { return (*static_cast<Ctx*>(c)->f)(phi0); }, &ctx};
-    gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(solver, &F, 0.0, hi);
-    double root = hi;
-    for (int it = 0; it < 200; ++it) {
-      ++work.inner_iterations;
-      gsl_root_fsolver_iterate(solver);
-      root = gsl_root_fsolver_root(solver);
-      if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver), gsl_root_fsolver_x_upper(solver),
-                                 0.0, 4 * std::numeric_limits<double>::epsilon()) != GSL_CONTINUE)
-        break;
-    }
-    gsl_root_fsolver_free(solver);
-    return root;
+    const BrentRoot r =
+        brent_root(excess, 0.0, hi, 0.0, 4 * std::numeric_limits<double>::epsilon(), 200);
+    work.inner_iterations += r.iterations;
+    return r.root;
   }
 
   // Outer residual: where the zero-flux point of the trajectory lies relative to the wall, made
@@ -253,23 +227,11 @@ ShootingSolution::ShootingSolution(const HydroProblem& problem, const ShootingOp
   double q_lo = q_hi - std::log(4.0);
   for (int k = 0; k < 400 && residual(q_lo) < 0; ++k) q_lo -= std::log(4.0);
 
-  struct Ctx {
-    decltype(residual)* f;
-  } ctx{&residual};
-  gsl_function F{[](double q, void* c) { return (*static_cast<Ctx*>(c)->f)(q); }, &ctx};
-  gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_root_fsolver_set(solver, &F, q_lo, q_hi);
-  double q = q_hi;
-  for (int it = 0; it < 200; ++it) {
-    ++I.work.outer_iterations;
-    gsl_root_fsolver_iterate(solver);
-    q = gsl_root_fsolver_root(solver);
-    // ln p̃ to a few ulps; |q| may be near 0, hence the small absolute part.
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver), gsl_root_fsolver_x_upper(solver),
-                               1e-15, 4 * std::numeric_limits<double>::epsilon()) != GSL_CONTINUE)
-      break;
-  }
-  gsl_root_fsolver_free(solver);
+  // ln p̃ to a few ulps; |q| may be near 0, hence the small absolute part.
+  const BrentRoot outer =
+      brent_root(residual, q_lo, q_hi, 1e-15, 4 * std::numeric_limits<double>::epsilon(), 200);
+  I.work.outer_iterations += outer.iterations;
+  const double q = outer.root;
   residual(q);  // leaves the final trajectory recorded at the converged p̃
   p_ = std::exp(q);
   gsl_set_error_handler(old_handler);

@@ -25,11 +25,7 @@ double ExactProfile::bin_size(int k) const {
 BinSums ExactProfile::total(int k) const {
   BinSums s;
   for (int b = 0; b < batch_count(); ++b) {
-    const BinSums& x = batch(b, k);
-    s.time += x.time;
-    s.vel += x.vel;
-    s.vel2 += x.vel2;
-    s.exchange += x.exchange;
+    s += batch(b, k);
   }
   return s;
 }
@@ -42,15 +38,9 @@ void ExactProfile::close_batch() {
   batches_.resize(start + nbins_);
   for (int k = 0; k < nbins_; ++k) {
     crossing += crossings_[k];
-    run.time += diff_[k].time;
-    run.vel += diff_[k].vel;
-    run.vel2 += diff_[k].vel2;
+    run += diff_[k];  // the difference arrays carry no exchange
     if (crossing == 0) run = BinSums{};
-    BinSums& out = batches_[start + k];
-    out.time = current_[k].time + run.time;
-    out.vel = current_[k].vel + run.vel;
-    out.vel2 = current_[k].vel2 + run.vel2;
-    out.exchange = current_[k].exchange;
+    batches_[start + k] = current_[k] + run;
   }
   clear_current();
 }
@@ -59,10 +49,7 @@ void ExactProfile::merge_pairs() {
   const int half = batch_count() / 2;
   for (int b = 0; b < half; ++b)
     for (int k = 0; k < nbins_; ++k) {
-      const BinSums& x = batch(2 * b, k);
-      const BinSums& y = batch(2 * b + 1, k);
-      batches_[static_cast<std::size_t>(b) * nbins_ + k] = {
-          x.time + y.time, x.vel + y.vel, x.vel2 + y.vel2, x.exchange + y.exchange};
+      batches_[static_cast<std::size_t>(b) * nbins_ + k] = batch(2 * b, k) + batch(2 * b + 1, k);
     }
   batches_.resize(static_cast<std::size_t>(half) * nbins_);
   batch_length_ *= 2;

@@ -30,6 +30,7 @@ struct BinSums {
     exchange += o.exchange;
     return *this;
   }
+  friend BinSums operator+(BinSums a, const BinSums& b) { return a += b; }
 };
 
 class ExactProfile {

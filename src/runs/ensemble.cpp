@@ -172,12 +172,7 @@ std::vector<observers::BinSums> region_series(const Replica& r, WindowBins bins)
   const auto& p = r.recorder.profile;
   std::vector<observers::BinSums> series(p.batch_count());
   for (int b = 0; b < p.batch_count(); ++b)
-    for (int k = bins.first; k < bins.last; ++k) {
-      const auto& x = p.batch(b, k);
-      series[b].time += x.time;
-      series[b].vel += x.vel;
-      series[b].vel2 += x.vel2;
-    }
+    for (int k = bins.first; k < bins.last; ++k) series[b] += p.batch(b, k);
   return series;
 }
 

@@ -313,9 +313,9 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["expansions"] = expansions_summary(records, sys);
   const bool all = c.n_converged == c.bins_visited && c.T_converged == c.bins_visited;
   m["errors"] = {
-      {"method",
-       "batch means of 1024 batches per replica with automatic blocking "
-       "(Flyvbjerg-Petersen levels, Jonsson's test); replicas combined as independent"},
+      {"method", "batch means of " + std::to_string(observers::ExactProfile::kMaxBatches) +
+                     " batches per replica with automatic blocking (Flyvbjerg-Petersen levels, "
+                     "Jonsson's test); replicas combined as independent"},
       {"bins_visited", c.bins_visited},
       {"plateau_reached", {{"n", c.n_converged}, {"T", c.T_converged}, {"E_exch", c.E_converged}}},
       {"all_converged", all}};
