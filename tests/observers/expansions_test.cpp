@@ -21,8 +21,11 @@ double edge_centre(double D, double x1, double d) {
 TEST_CASE("An excursion of the cluster's edge is one expansion with its depth and duration",
           "[observers]") {
   // The same dimensionless motion for N = 20 and N = 567, and in another length unit.
-  for (auto [N, L, d] :
+  for (const auto& system :
        {std::tuple{20, 1000.0, 1.0}, std::tuple{567, 1000.0, 1.0}, std::tuple{567, 250.0, 0.25}}) {
+    // Plain variables, not a structured binding: clang 14 cannot capture one in a lambda.
+    const int N = std::get<0>(system);
+    const double L = std::get<1>(system), d = std::get<2>(system);
     CAPTURE(N, L, d);
     const double x1 = L - (N - 1) * d;
     X rec(N, L, d, 1.0);
