@@ -1,6 +1,7 @@
 #include "runs/summaries.h"
 
 #include <gsl/gsl_cdf.h>
+#include <gsl/gsl_errno.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,27 @@
 #include "runs/observables.h"
 
 namespace knudsen::runs {
+
+namespace {
+
+// The p-quantile of the F(d1, d2) distribution, by bisection of its CDF in log x. GSL's own
+// inverse (gsl_cdf_fdist_Pinv) fails to converge, and aborts, for d2 below 1 or above about
+// 1e5, and the effective degrees of freedom of a blocking variance reach both.
+double f_quantile(double p, double d1, double d2) {
+  gsl_error_handler_t* old = gsl_set_error_handler_off();
+  double lo = -700, hi = 700;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (gsl_cdf_fdist_P(std::exp(mid), d1, d2) < p)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  gsl_set_error_handler(old);
+  return std::exp(0.5 * (lo + hi));
+}
+
+}  // namespace
 
 const std::vector<std::string>& summary_names() {
   static const std::vector<std::string> names = {"dilute_n", "plateau_T", "spread_S",
@@ -109,8 +131,8 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
     s.reason = "the blocking error is zero while the replicas scatter";
   } else {
     s.F = s.error_replicas * s.error_replicas / var_blk;
-    s.F_lo = gsl_cdf_fdist_Pinv(0.005, R - 1, nu);
-    s.F_hi = gsl_cdf_fdist_Pinv(0.995, R - 1, nu);
+    s.F_lo = f_quantile(0.005, R - 1, nu);
+    s.F_hi = f_quantile(0.995, R - 1, nu);
     // One-sided: replicas scattering less than blocking allows (F < F_lo) come from batch
     // series that are anticorrelated, where blocking bounds the error from above and the
     // larger, blocking, error is reported.
