@@ -25,12 +25,14 @@ do for [i=1:5] { stats dat(word(scenes, i).'-launches') using 2 nooutput; eval s
 plot for [i=1:5] dat(word(scenes, i).'-launches') using ($1 > 0 ? $1 * sqrt(step) : 1/0):($2 / value(sprintf('total%d', i))) \
        with points pt 7 ps 0.6 lc rgb word(colours, i) title word(names, i), \
      '+' using 1:(F($1 * sqrt(step)) - F($1 / sqrt(step))) with lines ls 4 title tex('flux Maxwellian', 'flux Maxwellian')
+# Totals with the axes autoscaled: stats skips the points outside the current ranges.
+set autoscale xy
+do for [i=1:5] { stats dat(word(scenes, i).'-depths') using 2 nooutput; eval sprintf('dtotal%d = STATS_sum', i) }
 set xrange [1e-3:1]
 set yrange [1e-7:1]
 set xlabel tex('depth $D$ of the cluster edge (fraction of $\tilde x_1$)', 'depth D of the cluster edge (fraction of x1)')
 set ylabel 'fraction of time deeper than D'
 set key bottom left
-do for [i=1:5] { stats dat(word(scenes, i).'-depths') using 2 nooutput; eval sprintf('dtotal%d = STATS_sum', i) }
 # P(D > lower edge of bin k) = 1 - (time in bins below k) / total: a running sum, reset at each
 # file's first row.
 plot for [i=1:5] dat(word(scenes, i).'-depths') \
