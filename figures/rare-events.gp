@@ -13,6 +13,10 @@ colours = "'#9467bd' '#d62728' '#ff7f0e' '#1f77b4' '#2ca02c'"
 set logscale xy
 set format x tex('$10^{%T}$', '10^{%T}')
 set format y tex('$10^{%T}$', '10^{%T}')
+# Each file's total, for the normalisations, before any axis range is set: stats skips the
+# points outside the current ranges.
+do for [i=1:5] { stats dat(word(scenes, i).'-launches') using 2 nooutput; eval sprintf('total%d = STATS_sum', i) }
+do for [i=1:5] { stats dat(word(scenes, i).'-depths') using 2 nooutput; eval sprintf('dtotal%d = STATS_sum', i) }
 set xrange [1e-4:10]
 set yrange [1e-9:1]
 set xlabel tex('launch speed $u/\sqrt{T_0/m}$', 'launch speed u/sqrt(T0/m)')
@@ -20,14 +24,9 @@ set ylabel 'launches per bin / all'
 set key bottom right
 F(v) = 1 - exp(-v * v / 2)
 step = 10**0.1
-# Totals of each file's second column, for the normalisation.
-do for [i=1:5] { stats dat(word(scenes, i).'-launches') using 2 nooutput; eval sprintf('total%d = STATS_sum', i) }
 plot for [i=1:5] dat(word(scenes, i).'-launches') using ($1 > 0 ? $1 * sqrt(step) : 1/0):($2 / value(sprintf('total%d', i))) \
        with points pt 7 ps 0.6 lc rgb word(colours, i) title word(names, i), \
      '+' using 1:(F($1 * sqrt(step)) - F($1 / sqrt(step))) with lines ls 4 title tex('flux Maxwellian', 'flux Maxwellian')
-# Totals with the axes autoscaled: stats skips the points outside the current ranges.
-set autoscale xy
-do for [i=1:5] { stats dat(word(scenes, i).'-depths') using 2 nooutput; eval sprintf('dtotal%d = STATS_sum', i) }
 set xrange [1e-3:1]
 set yrange [1e-7:1]
 set xlabel tex('depth $D$ of the cluster edge (fraction of $\tilde x_1$)', 'depth D of the cluster edge (fraction of x1)')
