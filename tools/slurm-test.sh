@@ -6,9 +6,11 @@
 # In a temporary directory it writes a munge key and a slurm.conf (this machine as the one node
 # with its CPUs, proctrack/linuxproc, task/none, select/cons_tres, free ports), starts munged,
 # slurmctld and slurmd, and then, in copies of the pipeline's make files there:
-#   1. runs the quick MD data with SCHEDULER=slurm, the scenes with several replicas split into
-#      one-replica shards, and compares every profile and trace, bit for bit, with the local
-#      quick data in data/ (make FIDELITY=quick md-data, made first if missing);
+#   1. runs three quick MD scenes with SCHEDULER=slurm (fig1, 4 replicas; fig3a, one trace;
+#      fig5-N567, 8 replicas), the replicas split into one-replica shards, and compares every
+#      profile and trace, bit for bit, with the local quick data in data/ (made first if missing).
+#      Three scenes cover every kind of run the pipeline sends to a scheduler; all of the quick
+#      data would be some 90 jobs and minutes more of make test for nothing new;
 #   2. runs fig1 at ten times the quick length the same way, stops one of its four shards with
 #      scancel --signal=TERM while it runs, and compares the merged result, resumed, with a local
 #      run of the same length.
@@ -149,13 +151,14 @@ same() {
   done
 }
 
-# 1. The quick MD data through SLURM against the local run.
-make --no-print-directory -C "$here" FIDELITY=quick md-data >"$work/local-quick.log" 2>&1 \
+# 1. Three quick MD scenes through SLURM against the local run.
+scenes=(data/fig1-quick.json data/fig3a-quick.json data/fig5-N567-quick.json)
+make --no-print-directory -C "$here" FIDELITY=quick "${scenes[@]}" >"$work/local-quick.log" 2>&1 \
   || fail "the local quick MD data failed (log: $work/local-quick.log)"
 tree slurm
 t0=$(date +%s)
-pipeline slurm -j4 FIDELITY=quick SCHEDULER=slurm SHARD_HOURS=0.0001 md-data >"$work/quick.log" 2>&1 \
-  || fail "make md-data FIDELITY=quick SCHEDULER=slurm failed (log: $work/quick.log)"
+pipeline slurm -j4 FIDELITY=quick SCHEDULER=slurm SHARD_HOURS=0.0001 "${scenes[@]}" >"$work/quick.log" 2>&1 \
+  || fail "make ${scenes[*]} FIDELITY=quick SCHEDULER=slurm failed (log: $work/quick.log)"
 runs=0
 for f in "$work"/slurm/data/*-quick.json; do
   name=$(basename "$f")
@@ -166,7 +169,7 @@ for f in "$work"/slurm/data/*-quick.json; do
 done
 shards=$(ls "$work"/slurm/data/*-shard*-quick.json 2>/dev/null | wc -l)
 jobs=$(grep -c "^slurm: knudsen-" "$work/quick.log")
-((runs > 0 && shards > 0)) || fail "expected merged shards among the quick runs (runs $runs, shards $shards)"
+((runs == ${#scenes[@]} && shards > 0)) || fail "expected merged shards among the quick runs (runs $runs, shards $shards)"
 echo "test-slurm: $runs quick MD runs through SLURM ($jobs jobs, $shards of them shards merged) in $(($(date +%s) - t0)) s: every profile and trace identical to the local run"
 
 # 2. One shard of fig1 stopped by SIGTERM while it runs, resumed, merged, against a local run.
