@@ -12,7 +12,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: bench-reference build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
+.PHONY: bench-reference reference build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
         sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm clean distclean help
 .DEFAULT_GOAL := build
 
@@ -58,9 +58,21 @@ bench: build
 	@for b in $(BUILD)/knudsen-bench-*; do echo "== $$b"; $$b || exit 1; done
 
 # Default-fidelity summaries against long reference runs of other seeds (README, Benchmarks).
-REF ?= /work/ref
-bench-reference: build $(foreach s,fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567,data/$(s).json)
-	KNUDSEN=$(KNUDSEN) bench/against-reference.sh --ref $(REF)
+# A reference is seed 9001 (the scenes use 1) over ten times the scene's default averaging time,
+# as replicas x t0 each; the four take about half a CPU hour and are made once, by make reference.
+REF ?= data/reference
+REF_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+ref_run_fig4-e0.999 := 16 250000
+ref_run_fig4-e0.9995 := 16 250000
+ref_run_fig5-N187 := 16 625000
+ref_run_fig5-N567 := 8 250000
+reference: $(foreach s,$(REF_SCENES),$(REF)/$(s)-long.json)
+$(REF)/%-long.json: paper/scenes/%.json | build
+	@mkdir -p $(REF)
+	$(KNUDSEN) md --scene $< --replicas $(word 1,$(ref_run_$*)) --duration $(word 2,$(ref_run_$*)) \
+	  --seed 9001 --threads $(JOBS) --out $@ --csv $(@:.json=.csv)
+bench-reference: build reference $(foreach s,$(REF_SCENES),data/$(s).json)
+	KNUDSEN=$(KNUDSEN) bench/against-reference.sh --ref $(REF) --scenes "$(REF_SCENES)"
 
 # The sanitizers and the fuzzer share one clang tree, build-sanitize/: AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer at -O1, every report fatal.

@@ -12,7 +12,7 @@
 # any comparison fails.
 set -euo pipefail
 KNUDSEN=${KNUDSEN:-build/knudsen}
-REF=/work/ref
+REF=data/reference
 DATA=data
 SCENES="fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567"
 SEEDS=""
