@@ -10,6 +10,7 @@
 #include "common/output.h"
 #include "models/exact_solution.h"
 #include "models/gsl_brent.h"
+#include "models/normal_equations.h"
 
 namespace knudsen::models {
 
@@ -97,6 +98,36 @@ FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights wei
     gsl_set_error_handler(old);
   }
 
+  // The scan's best point at either end of its range: the minimum lies beyond the bracket.
+  fit.at_bound = best == 0 || best == grid - 1;
+  fit.C_lo = std::exp(lo);
+  fit.C_hi = std::exp(hi);
+
+  // The normal equations in ln C around the optimum: a Gauss–Newton step (which polishes the
+  // minimum Brent found, accepted only where it lowers χ²) and (JᵀJ)⁻¹, the variance of ln C.
+  const double h = 1e-4;
+  auto linearise = [&](double at) {
+    const auto up = model_of(std::exp(at + h)), down = model_of(std::exp(at - h)),
+               mid = model_of(std::exp(at));
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(used.size()), 1);
+    Eigen::VectorXd r(static_cast<Eigen::Index>(used.size()));
+    for (size_t k = 0; k < used.size(); ++k) {
+      const size_t i = used[k];
+      J(static_cast<Eigen::Index>(k), 0) = (up[i] - down[i]) / (2 * h) / sigma[i];
+      r(static_cast<Eigen::Index>(k)) = (md.n[i] - mid[i]) / sigma[i];
+    }
+    return solve_normal_equations(J, r);
+  };
+  NormalEquations ne = linearise(lnC);
+  if (!fit.at_bound) {
+    for (int it = 0; it < 5 && ne.regular && std::fabs(ne.step(0)) > 1e-12; ++it) {
+      const double next = lnC + ne.step(0);
+      if (!(next > lo && next < hi) || !(chi2_of(next) < chi2_of(lnC))) break;
+      lnC = next;
+      ne = linearise(lnC);
+    }
+  }
+
   fit.C = std::exp(lnC);
   fit.problem = pb;
   fit.problem.C = fit.C;
@@ -104,24 +135,22 @@ FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights wei
   fit.dof = fit.bins_used - 1;
   fit.chi2 = chi2_of(lnC);
   fit.chi2_reduced = fit.dof > 0 ? fit.chi2 / fit.dof : 0;
-  // Standard error from the linearised model: 1/σ_C² = Σ (∂ñ_i/∂C / σ_i)².
-  const double h = 1e-4;
-  const auto up = model_of(fit.C * (1 + h)), down = model_of(fit.C * (1 - h)), at = model_of(fit.C);
-  double info = 0, rss = 0;
-  for (size_t i : used) {
-    info += std::pow((up[i] - down[i]) / (2 * h * fit.C) / sigma[i], 2);
-    rss += std::pow(md.n[i] - at[i], 2);
-  }
-  fit.C_err = info > 0 ? 1 / std::sqrt(info) : INFINITY;
+  // σ_C = C σ_lnC to first order.
+  fit.C_err = ne.regular ? fit.C * std::sqrt(ne.covariance(0, 0)) : INFINITY;
   fit.C_err_scaled = fit.C_err * std::sqrt(std::max(fit.chi2_reduced, 0.0));
   // Unit weights carry no scale of their own: only the residuals say how well C is fixed.
   if (uniform) fit.C_err = fit.C_err_scaled;
+  const auto at = model_of(fit.C);
+  double rss = 0;
+  for (size_t i : used) rss += std::pow(md.n[i] - at[i], 2);
   fit.rms_residual = std::sqrt(rss / static_cast<double>(used.size()));
   return fit;
 }
 
 nlohmann::json to_json(const FitResult& f) {
   return {{"C", f.C},
+          {"at_bound", f.at_bound},
+          {"C_bracket", {f.C_lo, f.C_hi}},
           {"C_err", number_or_null(f.C_err)},
           {"C_err_scaled", number_or_null(f.C_err_scaled)},
           {"weights", f.weights == FitWeights::Uniform ? "uniform" : "errors"},

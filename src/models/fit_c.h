@@ -6,8 +6,9 @@
 // bin: when the model cannot follow the data to within their error bars (a reduced χ² far above
 // 1), error weights only pick out the bins where the MD is most precise, not those where the
 // model is meant to hold, and the unweighted fit is the one that matches the profile's shape.
-// C_err_scaled multiplies C_err by sqrt(reduced χ²) (the Birge ratio), the usual error of a fit
-// whose residuals exceed its weights.
+// C and C_err come from the normal equations of the fit linearised in ln C around the minimum
+// (models/normal_equations.h). C_err_scaled multiplies C_err by sqrt(reduced χ²) (the Birge ratio),
+// the usual error of a fit whose residuals exceed its weights.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ enum class FitWeights { Errors, Uniform };
 struct FitResult {
   double C = 0, C_err = 0;  // best C and its standard error from the weights
   double C_err_scaled = 0;
+  // The scan of C over [C_lo, C_hi] found its least χ² at an end: the data want a C outside the
+  // bracket (e.g. a profile sharper than any the model makes), and C is the bound, not a fit.
+  bool at_bound = false;
+  double C_lo = 0, C_hi = 0;
   FitWeights weights = FitWeights::Errors;
   double chi2 = 0, chi2_reduced = 0, rms_residual = 0;
   long long bins_used = 0, bins_skipped = 0, dof = 0;

@@ -62,3 +62,54 @@ TEST_CASE("An unweighted fit also recovers C, with its error from the residuals"
   CHECK(fit.C_err == fit.C_err_scaled);
   CHECK(fit.bins_used == 40);
 }
+
+namespace {
+// The model's own bin averages at C on 40 bins of 5 rod lengths (N = 50, L/d = 200), each given
+// the error bar `sigma` (relative to the bin's density when `relative`).
+DensityProfile model_profile(double C, double sigma, bool relative) {
+  std::vector<double> centres, edges;
+  for (int i = 0; i < 40; ++i) centres.push_back(2.5 + 5.0 * i);
+  const auto n = bin_averaged_density(problem(50, 200, 0.999, C), bin_edges(centres, 200));
+  DensityProfile md{centres, n, n};
+  for (auto& s : md.n_err) s = relative ? sigma * s : sigma;
+  return md;
+}
+}  // namespace
+
+TEST_CASE("The fit inverts the model: a profile made from it at a known C gives that C back",
+          "[fit]") {
+  for (double C : {3.0, 20.0, 300.0, 5000.0}) {
+    const FitResult fit = fit_C(problem(50, 200, 0.999, 0.0), model_profile(C, 0.01, true));
+    INFO("made at C = " << C << ", fitted " << fit.C << " ± " << fit.C_err << ", chi2 "
+                        << fit.chi2);
+    CHECK(fit.C == approx(C, 1e-7));
+    CHECK(fit.chi2 < 1e-10);
+    CHECK_FALSE(fit.at_bound);
+  }
+}
+
+TEST_CASE("The error of C from the normal equations is the linearised error in C itself", "[fit]") {
+  // 1/σ_C² = Σ (∂ñ_i/∂C / σ_i)², the derivative taken here in C by central differences, where
+  // the fit takes it in ln C: the two agree to the differences' truncation error.
+  const double C = 20, sigma = 0.002;
+  const DensityProfile md = model_profile(C, sigma, false);
+  const FitResult fit = fit_C(problem(50, 200, 0.999, 0.0), md);
+  const auto edges = bin_edges(md.x, 200);
+  const double h = 1e-3;
+  const auto up = bin_averaged_density(problem(50, 200, 0.999, C * (1 + h)), edges);
+  const auto down = bin_averaged_density(problem(50, 200, 0.999, C * (1 - h)), edges);
+  double info = 0;
+  for (size_t i = 0; i < up.size(); ++i)
+    info += std::pow((up[i] - down[i]) / (2 * h * C) / sigma, 2);
+  INFO("normal equations: " << fit.C_err << ", in C: " << 1 / std::sqrt(info));
+  CHECK(fit.C_err == approx(1 / std::sqrt(info), 1e-5));
+  SECTION("and it predicts how far C moves when the profile is displaced by one error bar") {
+    // A profile displaced along the model's own derivative by σ_C moves the fit by σ_C.
+    DensityProfile shifted = md;
+    for (size_t i = 0; i < up.size(); ++i)
+      shifted.n[i] += fit.C_err * (up[i] - down[i]) / (2 * h * C);
+    const FitResult moved = fit_C(problem(50, 200, 0.999, 0.0), shifted);
+    INFO("moved from " << fit.C << " to " << moved.C << ", sigma_C " << fit.C_err);
+    CHECK(moved.C - fit.C == approx(fit.C_err, 0.02));
+  }
+}
