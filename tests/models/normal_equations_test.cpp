@@ -2,8 +2,8 @@
 
 #include "approx.h"
 
-using knudsen::test::approx;
 using knudsen::models::solve_normal_equations;
+using knudsen::test::approx;
 
 TEST_CASE("The normal equations of a weighted straight line give its closed-form fit", "[fit]") {
   // y = a + b x with errors σ_i: the closed form has Δ = S Sxx - Sx², var a = Sxx/Δ,
