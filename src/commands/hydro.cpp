@@ -1,11 +1,13 @@
 // knudsen hydro: the steady state of the hydrodynamic model (paper Sec. III), by the closed form
 // or by the paper's shooting method, for the paper's vdw closure or Du–Li–Kadanoff's ideal gas.
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <optional>
 
 #include "commands/scene_specs.h"
 #include "common/command.h"
+#include "common/error.h"
 #include "common/output.h"
 #include "models/exact_solution.h"
 #include "models/fit_c.h"
@@ -81,6 +83,12 @@ int run_hydro(int argc, char** argv) {
     }
     pb.C = fit.C;
     meta["fit"] = models::to_json(fit);
+    if (fit.at_bound)
+      std::fprintf(stderr,
+                   "hydro: the fit of C ran to the bound C = %.3g of its bracket [%g, %g]: no C "
+                   "of the model fits %s (meta.fit.at_bound; checks and claims on it fail or "
+                   "are not settled)\n",
+                   fit.C, fit.C_lo, fit.C_hi, md->path.c_str());
   } else {
     pb.C = params.real("C");
   }

@@ -69,7 +69,8 @@ FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights wei
   };
 
   // A coarse scan over 10 decades brackets the minimum; Brent refines it in ln C.
-  const double lo = std::log(1e-4), hi = std::log(1e6);
+  constexpr double kCLo = 1e-4, kCHi = 1e6;
+  const double lo = std::log(kCLo), hi = std::log(kCHi);
   const int grid = 41;
   int best = 0;
   std::vector<double> val(grid);
@@ -100,8 +101,8 @@ FitResult fit_C(const HydroProblem& pb, const DensityProfile& md, FitWeights wei
 
   // The scan's best point at either end of its range: the minimum lies beyond the bracket.
   fit.at_bound = best == 0 || best == grid - 1;
-  fit.C_lo = std::exp(lo);
-  fit.C_hi = std::exp(hi);
+  fit.C_lo = kCLo;
+  fit.C_hi = kCHi;
 
   // The normal equations in ln C around the optimum: a Gauss–Newton step (which polishes the
   // minimum Brent found, accepted only where it lowers χ²) and (JᵀJ)⁻¹, the variance of ln C.

@@ -204,6 +204,16 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
   std::sort(ms.begin(), ms.end(),
             [](const ModelData& a, const ModelData& b) { return a.sys.e < b.sys.e; });
   std::vector<CheckResult> out;
+  // A C at its fit's bound is no fit: the spreads it gives compare nothing.
+  for (const auto& m : ms)
+    if (const std::string why = fit_at_bound(m); !why.empty()) {
+      CheckResult r{"",     "fit of C inside its bracket (before the hydro widening with e)",
+                    m.path, m.meta.value("C", NAN),
+                    NAN,    0.0,
+                    false,  why,
+                    true,   ""};
+      return {r};
+    }
   for (std::size_t i = 1; i < ms.size(); ++i) {
     char q[160];
     std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)",

@@ -274,6 +274,14 @@ Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
                         {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
 }
 
+// A claim on a model whose C ran to its fit's bound is not settled, and says why.
+Claim unless_fit_at_bound(Claim c, const ModelData& h) {
+  if (fit_at_bound(h).empty()) return c;
+  c.converged = false;
+  c.measured += " (not settled: the fit of $C$ ran to its bound, no $C$ fits the MD profile)";
+  return c;
+}
+
 std::string cell(double v, int digits) {
   if (std::isinf(v)) return v > 0 ? "$\\infty$" : "$-\\infty$";
   return "$" + latex_number(v, digits) + "$";
@@ -334,15 +342,17 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   out.push_back(exchange_zero_claim(exr.front(), ex.front()));
   out.push_back(exchange_peak_claim(exr, ex));
   const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
-  for (auto& c :
-       temperature_shape_claims(load_md(where.path(tm)), load_model(where.path(th)), tm, th))
-    out.push_back(std::move(c));
+  const ModelData hydro_t = load_model(where.path(th));
+  for (auto& c : temperature_shape_claims(load_md(where.path(tm)), hydro_t, tm, th))
+    out.push_back(unless_fit_at_bound(std::move(c), hydro_t));
   out.push_back(
       hybrid_density_claim(load_md(where.path(stem_at(cl, "hybrid"))), stem_at(cl, "hybrid")));
+  const ModelData vanishing = load_model(where.path(stem_at(cl, "vanishing")));
   out.push_back(
-      vanishing_claim(load_model(where.path(stem_at(cl, "vanishing"))), stem_at(cl, "vanishing")));
+      unless_fit_at_bound(vanishing_claim(vanishing, stem_at(cl, "vanishing")), vanishing));
   const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
-  out.push_back(one_c_claim(load_model(where.path(c0)), load_model(where.path(c1)), c0, c1));
+  const ModelData ca = load_model(where.path(c0)), cb = load_model(where.path(c1));
+  out.push_back(unless_fit_at_bound(unless_fit_at_bound(one_c_claim(ca, cb, c0, c1), ca), cb));
   return out;
 }
 

@@ -1,5 +1,8 @@
 #include "pipeline/run_data.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "common/error.h"
 #include "common/output.h"
 #include "runs/md_output.h"
@@ -37,6 +40,14 @@ ModelData load_model(const std::string& path) {
   if (m.x.size() < 2 || m.n.size() != m.x.size() || m.T.size() != m.x.size())
     throw UsageError(path + ": profile columns x, n, T must have the same length (at least 2)");
   return m;
+}
+
+std::string fit_at_bound(const ModelData& m) {
+  if (!m.meta.contains("fit") || !m.meta.at("fit").value("at_bound", false)) return "";
+  char c[32];
+  std::snprintf(c, sizeof c, "%.3g", m.meta.value("C", NAN));
+  return "the fit of C in " + m.path + " ran to its bound C = " + c +
+         ": no C of the model fits that MD profile";
 }
 
 }  // namespace knudsen::pipeline

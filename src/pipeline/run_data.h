@@ -27,4 +27,8 @@ struct ModelData {
 MdResult load_md(const std::string& path);  // runs::read_md_result with its profiles
 ModelData load_model(const std::string& path);
 
+// When the model's C comes from a fit that ran to its bracket's bound (meta.fit.at_bound): what
+// to say instead of a number; empty otherwise.
+std::string fit_at_bound(const ModelData& m);
+
 }  // namespace knudsen::pipeline

@@ -1,10 +1,12 @@
 // The hydro and hybrid commands from the outside: outputs, and bad input refused with exit
 // status 2, one line naming the parameter, and no file written.
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "approx.h"
 #include "cli.h"
+#include "pipeline/checks.h"
 
 using knudsen::test::approx;
 using knudsen::test::file_exists;
@@ -52,6 +54,44 @@ TEST_CASE("hydro --fit reads an md profile and records the fit", "[cli][hydro]")
   CHECK(j["meta"]["fit"]["C"].get<double>() == approx(20.0, 0.02));
   CHECK(j["meta"]["C"] == j["meta"]["fit"]["C"]);
   std::remove(kOut.c_str());
+}
+
+TEST_CASE("A fit of C that runs to its bound is reported, and the checks on it fail",
+          "[cli][hydro][check]") {
+  // The synthetic profile made as sharp as a packed cluster: one commuter's density before the
+  // cluster, close packing in it; no C of the model (and none in its bracket) makes that.
+  auto md = read_json(kSynthetic);
+  auto& n = md["profile"]["n"];
+  const auto& x = md["profile"]["x"];
+  for (size_t i = 0; i < n.size(); ++i) n[i] = x[i].get<double>() < 150 ? 1.0 / 150 : 1.0;
+  const std::string sharp = scratch("sharp.json"), fitted = scratch("fitted.json"),
+                    other = scratch("other.json");
+  std::ofstream(sharp) << md.dump();
+  const Run r = run("hydro --N 50 --L 200 --e 0.999 --fit " + sharp +
+                    " --fit-weights uniform --points 200 --out " + fitted);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  SECTION("hydro says so on stderr and in meta.fit") {
+    CHECK(r.err.find("ran to the bound C = 1e+06") != std::string::npos);
+    const auto j = read_json(fitted);
+    CHECK(j["meta"]["fit"]["at_bound"] == true);
+    CHECK(j["meta"]["fit"]["C_bracket"] == nlohmann::json::array({1e-4, 1e6}));
+  }
+  SECTION("the hydro widening check on it fails with that reason, not with a number") {
+    REQUIRE(run("hydro --N 50 --L 200 --e 0.9995 --C 10 --points 200 --out " + other).status == 0);
+    const nlohmann::json plan_json = {
+        {"checks",
+         {{{"figure", "t"},
+           {"kind", "hydro-widening"},
+           {"models", {other.substr(0, other.size() - 5), fitted.substr(0, fitted.size() - 5)}}}}}};
+    const auto results = knudsen::pipeline::run_plan(plan_json, {".", ""});
+    REQUIRE(results.size() == 1);
+    INFO(knudsen::pipeline::describe(results[0]));
+    CHECK_FALSE(results[0].passed);
+    CHECK(results[0].converged);
+    CHECK(results[0].relation.find("ran to its bound C = 1e+06") != std::string::npos);
+  }
+  for (const auto& f : {sharp, fitted, other}) std::remove(f.c_str());
 }
 
 TEST_CASE("hybrid writes the step profile of Eqs. (16)-(17)", "[cli][hybrid]") {

@@ -113,3 +113,19 @@ TEST_CASE("The error of C from the normal equations is the linearised error in C
     CHECK(moved.C - fit.C == approx(fit.C_err, 0.02));
   }
 }
+
+TEST_CASE("A profile sharper than any the model makes runs the fit to its bound, which it says",
+          "[fit]") {
+  SECTION("a packed cluster with one commuter's density before it wants a C above the bracket") {
+    DensityProfile md = model_profile(20, 0.01, true);
+    for (size_t i = 0; i < md.x.size(); ++i) md.n[i] = md.x[i] < 150 ? 1.0 / 150 : 1.0;
+    const FitResult fit = fit_C(problem(50, 200, 0.999, 0.0), md, FitWeights::Uniform);
+    INFO("C = " << fit.C << ", chi2 " << fit.chi2);
+    CHECK(fit.at_bound);
+    CHECK(fit.C == approx(fit.C_hi, 1e-12));
+    CHECK(to_json(fit).at("at_bound") == true);
+  }
+  SECTION("a profile made inside the bracket is not at its bound") {
+    CHECK_FALSE(fit_C(problem(50, 200, 0.999, 0.0), model_profile(20, 0.01, true)).at_bound);
+  }
+}
