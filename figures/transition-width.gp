@@ -1,7 +1,8 @@
 # New: the spread S of the cluster towards the hot wall (rods left of the close-packed boundary,
-# see paper/report.tex) against 1 - e for N = 187: MD, mean and standard error of independent
-# replicas (red), and the hydrodynamic model at the one fitted C (blue). The table is written by
-# knudsen report-numbers: columns e, S_md, S_md_err, S_hydro, replicas.
+# see paper/report.tex) against 1 - e for N = 187: MD, each scene's summary spread_S with the
+# larger of its blocking and replica errors (red), and the hydrodynamic model at the one fitted C
+# (blue). The table is written by knudsen report-numbers: columns e, S_md, S_md_err, S_hydro,
+# replicas, converged.
 load 'figures/style.gp'
 set datafile separator whitespace
 set xrange [5e-5:2e-3]

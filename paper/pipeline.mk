@@ -37,8 +37,7 @@ md_checkpoint = $(if $(or $(filter paper,$(FIDELITY)),$(SCHEDULER)),--checkpoint
 
 # How an MD run (data/<run>) averages at this fidelity: "scale S", every replica the scene's
 # duration times S, or "total T", T t0 over all its replicas as the shard plan splits them.
-run_scene     = $(or $(RUN_SCENE_$(1)),$(1))
-run_averaging = $(if $(filter $(call run_scene,$(1)),$(TRACE_SCENES)),scale 1,$(if $(filter quick,$(FIDELITY)),scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),total $(PAPER_DURATION),scale 1)))
+run_averaging = $(if $(filter $(1),$(TRACE_SCENES)),scale 1,$(if $(filter quick,$(FIDELITY)),scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),total $(PAPER_DURATION),scale 1)))
 # Its md flags: the averaging time; for a run of one shard also its replicas, where the plan
 # changes them.
 md_averaging = $(if $(filter total,$(firstword $(call run_averaging,$(1)))),--duration $(PLAN_DURATION_$(1)),$(if $(filter-out 1,$(lastword $(call run_averaging,$(1)))),--duration-scale $(lastword $(call run_averaging,$(1)))))
@@ -89,14 +88,7 @@ C_SCENE := fig5-N187
 C_FILE  := data/$(C_SCENE)-hydro$(SFX).json
 fitted_C = $$($(KNUDSEN) extract --in $(C_FILE) --key /meta/C)
 
-# Independent replicas (seeds 2..) of the Fig. 4 scenes, for the MD transition width.
-WIDTH_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187
-REPLICAS     := 2 3 4
-
 MD_SCENES    := fig1 fig1ab fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-# Every MD run, data/<run>: the scenes, and the width replicas <scene>-r<K> (seed K).
-MD_RUNS      := $(MD_SCENES) $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(s)-r$(r)))
-$(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(eval RUN_SCENE_$(s)-r$(r) := $(s))$(eval RUN_FLAGS_$(s)-r$(r) := --seed $(r))))
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width rare-events work-precision \
                 md-work-precision
@@ -118,11 +110,10 @@ MODEL_DATA  := $(HYDRO_DATA) $(call d,fig5-N187-shooting).json $(call d,fig5-N18
 ERRFIT_DATA := $(call d,$(C_SCENE)-hydro-errfit).json $(call d,$(C_SCENE)-ideal-errfit).json
 # C fitted again on the N = 567 profile alone, with the C scene's weights, beside the one C.
 CFIT_DATA   := $(call d,fig5-N567-Cfit).json
-REPLICA_DATA := $(foreach s,$(WIDTH_SCENES),$(foreach r,$(REPLICAS),$(call d,$(s)-r$(r)).json))
 BENCH_DATA  := $(call d,work-precision).json $(call d,md-work-precision).json
 COLLISION_DATA := $(call d,fig2).json
 CHECK_DATA  := $(MD_DATA) $(MODEL_DATA) $(COLLISION_DATA)
-ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(CFIT_DATA) $(REPLICA_DATA) $(BENCH_DATA)
+ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(CFIT_DATA) $(BENCH_DATA)
 REPORT      := paper/report$(SFX).pdf
 NUMBERS     := paper/generated/report$(SFX)-numbers.tex
 WIDTHS      := $(call d,transition-width).dat
@@ -157,7 +148,7 @@ all: deps-report build
 pipeline-all: report figures
 
 data: $(ALL_DATA)
-md-data: $(MD_DATA) $(REPLICA_DATA)
+md-data: $(MD_DATA)
 figures: $(FIG_PDF) $(FIG_PNG)
 report: $(REPORT)
 
@@ -181,13 +172,6 @@ data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDS
 	$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
 	rm -f data/$*$(SFX).ckpt
 
-define replica_rule
-data/%-r$(1)$$(SFX).json: $$(SCENES)/%.json $$(call plan_of,%-r$(1)) | $$(KNUDSEN)
-	$$(call md_launch,$$*-r$(1),$$*-r$(1)_0,$$(@:.json=)) $$(KNUDSEN) md --scene $$< --seed $(1) $$(call md_fidelity,$$*-r$(1)) $$(call md_checkpoint,$$(@:.json=)) $$(MD_QUIET) --out $$@
-	rm -f $$(@:.json=.ckpt)
-endef
-$(foreach r,$(REPLICAS),$(eval $(call replica_rule,$(r))))
-
 # The calibration of each scene, the plan of each run, and the rules of the runs split in shards.
 define calibration_rule
 data/calibration/$(1).json data/calibration/$(1)-transient.json &: $(SCENES)/$(1).json | $(KNUDSEN)
@@ -195,30 +179,30 @@ data/calibration/$(1).json data/calibration/$(1)-transient.json &: $(SCENES)/$(1
 endef
 
 define plan_rule
-data/plan/$(1)$(SFX).mk: $(SCENES)/$(call run_scene,$(1)).json data/calibration/$(call run_scene,$(1)).json \
+data/plan/$(1)$(SFX).mk: $(SCENES)/$(1).json data/calibration/$(1).json \
     tools/shard-plan.sh $(PLAN_SETTINGS) | $(KNUDSEN)
-	tools/shard-plan.sh plan $(KNUDSEN) $(1) $$< data/calibration/$(call run_scene,$(1))-transient.json \
-	  data/calibration/$(call run_scene,$(1)).json $(call run_averaging,$(1)) $(SHARD_HOURS) $$@
+	tools/shard-plan.sh plan $(KNUDSEN) $(1) $$< data/calibration/$(1)-transient.json \
+	  data/calibration/$(1).json $(call run_averaging,$(1)) $(SHARD_HOURS) $$@
 endef
 
-# $(1) the run; the runs of MD_SCENES also write their profile as CSV.
+# $(1) the run.
 define sharded_rule
 SHARD_FILES_$(1) := $(foreach k,$(PLAN_SHARDS_$(1)),data/$(1)-shard$(k)$(SFX).json)
-$$(SHARD_FILES_$(1)): data/$(1)-shard%$(SFX).json: $(SCENES)/$(call run_scene,$(1)).json data/plan/$(1)$(SFX).mk | $(KNUDSEN)
+$$(SHARD_FILES_$(1)): data/$(1)-shard%$(SFX).json: $(SCENES)/$(1).json data/plan/$(1)$(SFX).mk | $(KNUDSEN)
 	$$(call md_launch,$(1)-shard$$*,$(1)_$$*,data/$(1)-shard$$*$(SFX)) $(KNUDSEN) md --scene $$< \
-	  $(RUN_FLAGS_$(1)) $(call md_averaging,$(1)) $$(PLAN_FLAGS_$(1)_$$*) \
+	  $(call md_averaging,$(1)) $$(PLAN_FLAGS_$(1)_$$*) \
 	  $$(call md_checkpoint,data/$(1)-shard$$*$(SFX)) $(MD_QUIET) --out $$@
 	rm -f data/$(1)-shard$$*$(SFX).ckpt
-data/$(1)$(SFX).json $(if $(filter $(1),$(MD_SCENES)),data/$(1)$(SFX).csv) &: $$(SHARD_FILES_$(1)) | $(KNUDSEN)
-	$(KNUDSEN) merge $$^ --out data/$(1)$(SFX).json $(if $(filter $(1),$(MD_SCENES)),--csv data/$(1)$(SFX).csv)
+data/$(1)$(SFX).json data/$(1)$(SFX).csv &: $$(SHARD_FILES_$(1)) | $(KNUDSEN)
+	$(KNUDSEN) merge $$^ --out data/$(1)$(SFX).json --csv data/$(1)$(SFX).csv
 endef
 
 ifneq ($(PLANNED),)
-  PLAN_FILES := $(MD_RUNS:%=data/plan/%$(SFX).mk)
-  $(foreach s,$(sort $(foreach r,$(MD_RUNS),$(call run_scene,$(r)))),$(eval $(call calibration_rule,$(s))))
-  $(foreach r,$(MD_RUNS),$(eval $(call plan_rule,$(r))))
+  PLAN_FILES := $(MD_SCENES:%=data/plan/%$(SFX).mk)
+  $(foreach s,$(MD_SCENES),$(eval $(call calibration_rule,$(s))))
+  $(foreach r,$(MD_SCENES),$(eval $(call plan_rule,$(r))))
   include $(PLAN_FILES)
-  $(foreach r,$(MD_RUNS),$(if $(word 2,$(PLAN_SHARDS_$(r))),$(eval $(call sharded_rule,$(r)))))
+  $(foreach r,$(MD_SCENES),$(if $(word 2,$(PLAN_SHARDS_$(r))),$(eval $(call sharded_rule,$(r)))))
 endif
 
 # The shards of every MD run at this fidelity, their estimated CPU time and the wall time on

@@ -39,19 +39,11 @@ bool all_bins_converged(const MdResult& m) {
   return e && e->contains("all_converged") && e->at("all_converged").get<bool>();
 }
 
-// The run's own summary of an observable if it wrote one, else `fallback` from the profile.
-Observed observed(const MdResult& m, const char* name, const Estimate& fallback) {
-  if (m.meta.contains("observables") && m.meta.at("observables").contains(name)) {
-    // A value or error written as null (not finite) reads as NaN and settles nothing.
-    const auto& o = m.meta.at("observables").at(name);
-    auto number = [&](const char* key) {
-      return o.contains(key) && o.at(key).is_number() ? o.at(key).get<double>() : NAN;
-    };
-    return {
-        number("value"), number("error"),
-        o.contains("converged") && o.at("converged").is_boolean() && o.at("converged").get<bool>()};
-  }
-  return {fallback.value, fallback.err, all_bins_converged(m)};
+// The run's own summary of an observable; a value or error written as null reads as NaN and
+// settles nothing.
+Observed observed(const MdResult& m, const char* name) {
+  const Estimate e = md_summary(m, name);
+  return {e.value, e.err, e.converged};
 }
 
 std::string scene(const std::string& stem) {
@@ -154,11 +146,12 @@ std::vector<Claim> width_claims(std::vector<WidthRow> w) {
   const WidthRow &lo = w.front(), &hi = w.back();
   const std::string es =
       "$e=" + latex_number(hi.e, 6) + "$ minus $e=" + latex_number(lo.e, 6) + "$";
-  // The replica scatter of the width scenes is the error; it is an estimate with few degrees of
-  // freedom, but an honest one (each replica an independent run).
-  return {interval_claim("MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
-                         "MD spread $S$, " + es + ", replica errors", "$<0$",
-                         {hi.md - lo.md, std::hypot(hi.md_err, lo.md_err), true}, -kInf, 0.0, 3),
+  // Each S is its run's summary spread_S, with the larger of its blocking and replica errors.
+  return {interval_claim(
+              "MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
+              "MD spread $S$, " + es + ", the runs' errors", "$<0$",
+              {hi.md - lo.md, std::hypot(hi.md_err, lo.md_err), hi.md_converged && lo.md_converged},
+              -kInf, 0.0, 3),
           interval_claim("hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
                          "hydrodynamic spread $S$ at one $C$, " + es, "$>0$",
                          {hi.hydro - lo.hydro, 0.0, true}, 0.0, kInf, 3)};
@@ -179,22 +172,10 @@ Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
 }
 
 // Fig. 6: E_exch peaks at the cluster's edge: within a tenth of the cluster's length of x̃1.
-Claim exchange_peak_claim(const std::vector<MdResult>& runs,
-                          const std::vector<std::string>& stems) {
-  const MdResult& m = runs.front();
-  Observed o;
-  std::string where = scene(stems.front());
-  if (m.meta.contains("observables") && m.meta.at("observables").contains("exch_peak_x")) {
-    o = observed(m, "exch_peak_x", {});
-    o.value -= m.sys.x1_packed();
-  } else {
-    // One position per independent run: their mean and its standard error.
-    std::vector<double> at;
-    for (const auto& r : runs) at.push_back(argmax_position(r.x, r.E) - r.sys.x1_packed());
-    const Estimate e = replica_mean(at);
-    o = {e.value, e.err, runs.size() >= 2};
-    where += " and " + std::to_string(runs.size() - 1) + " replicas";
-  }
+Claim exchange_peak_claim(const MdResult& m, const std::string& stem) {
+  Observed o = observed(m, "exch_peak_x");
+  o.value -= m.sys.x1_packed();
+  const std::string where = scene(stem);
   const double tenth = 0.1 * (m.sys.N - 1);
   return interval_claim(
       "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
@@ -290,11 +271,11 @@ std::string cell(double v, int digits) {
 }  // namespace
 
 Observed observed_dilute_n(const MdResult& m) {
-  return observed(m, "dilute_n", window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)));
+  return observed(m, "dilute_n");
 }
 
 Observed observed_plateau_T(const MdResult& m) {
-  return observed(m, "plateau_T", window_mean(m.x, m.T, m.T_err, dilute_window(m.sys)));
+  return observed(m, "plateau_T");
 }
 
 const char* verdict_name(Verdict v) {
@@ -336,10 +317,9 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   if (tr.size() < 2) throw UsageError("check plan: \"claims\".\"traces\" needs two scenes");
   out.push_back(x_cm_closer_claim(tr[0], tr[1], traces[0], traces[1]));
   for (auto& c : width_claims(widths)) out.push_back(std::move(c));
-  const auto ex = stems_at(cl, "exchange");
-  std::vector<MdResult> exr;
-  for (const auto& s : ex) exr.push_back(load_md(where.path(s)));
-  out.push_back(exchange_zero_claim(exr.front(), ex.front()));
+  const std::string ex = stem_at(cl, "exchange");
+  const MdResult exr = load_md(where.path(ex));
+  out.push_back(exchange_zero_claim(exr, ex));
   out.push_back(exchange_peak_claim(exr, ex));
   const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
   const ModelData hydro_t = load_model(where.path(th));

@@ -78,19 +78,6 @@ double model_mass(const ModelData& m) {
   return trapezoid_to(m.x, m.n, m.x.back());
 }
 
-Estimate md_spread(const MdResult& m) {
-  const double x1 = m.sys.x1_packed(), nk = commuter_density(m.sys);
-  Estimate r;
-  for (std::size_t i = 0; i < m.x.size(); ++i) {
-    const double lo = m.x[i] - m.bin / 2, hi = std::min(m.x[i] + m.bin / 2, x1);
-    if (hi <= lo) continue;
-    const double f = (hi - lo) / m.bin;
-    r.value += (m.n[i] - nk) * (hi - lo);
-    r.err += m.n_err[i] * m.bin * f;
-  }
-  return r;
-}
-
 double model_spread(const ModelData& m) {
   std::vector<double> excess(m.n.size());
   const double nk = commuter_density(m.sys);
@@ -131,27 +118,17 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& v, d
   return v[i - 1] + w * (v[i] - v[i - 1]);
 }
 
-Estimate replica_mean(const std::vector<double>& values) {
-  const double k = static_cast<double>(values.size());
-  if (values.empty())
-    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
-  double mean = 0;
-  for (double v : values) mean += v / k;
-  if (values.size() < 2) return {mean, std::numeric_limits<double>::infinity()};
-  double ss = 0;
-  for (double v : values) ss += (v - mean) * (v - mean);
-  return {mean, std::sqrt(ss / (k - 1) / k)};
-}
-
 Estimate md_summary(const runs::MdResult& m, const std::string& name) {
   const auto* o = m.meta.contains("observables") && m.meta.at("observables").contains(name)
                       ? &m.meta.at("observables").at(name)
                       : nullptr;
   if (!o) {
-    Estimate e = name == "dilute_n" ? window_mean(m.x, m.n, m.n_err, dilute_window(m.sys))
-                                    : window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
+    Estimate e;
+    e.value = e.err = NAN;
+    if (name == "dilute_n") e = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys));
+    if (name == "plateau_T") e = window_mean(m.x, m.T, m.T_err, dilute_window(m.sys));
     e.converged = false;
-    e.why = "the result has no summaries (an older build)";
+    e.why = "the result has no summary " + name + " (an older build)";
     return e;
   }
   auto number = [&](const char* k) {

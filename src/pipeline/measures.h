@@ -18,10 +18,11 @@ struct Estimate {
   std::string why;
 };
 
-// The run's summary of a window observable ("dilute_n", in 1/d, or "plateau_T", in T0) from
-// meta.observables: the value, its error (the larger of blocking and replica scatter) and
-// whether it converged. A result without summaries gives the profile's window mean, its
-// convergence unknown (converged false).
+// The run's summary of an observable (runs/summaries.h: "dilute_n" in 1/d, "plateau_T" in T0,
+// "spread_S" in rods, "exch_peak_x" in d) from meta.observables: the value, its error (the
+// larger of blocking and replica scatter) and whether it converged. A result without that
+// summary gives, for dilute_n and plateau_T, the profile's window mean, else NaN; either way
+// not converged.
 Estimate md_summary(const runs::MdResult& m, const std::string& name);
 
 // The Knudsen-gas predictions for the region next to the hot wall: one rod spread over the free
@@ -58,8 +59,8 @@ double model_mass(const ModelData& m);
 // uniform share, found to the left of the close-packed boundary x̃1,
 //   S = ∫_0^{x̃1} (ñ - ñ_K) dx̃,   ñ_K = commuter_density.
 // A close-packed immobile cluster has S = 0; S is the width (in d) of a close-packed slab
-// holding the same rods, the transition-width measure of the report.
-Estimate md_spread(const MdResult& m);
+// holding the same rods, the transition-width measure of the report. The MD value is the run's
+// summary spread_S (runs/summaries.h, read by md_summary), with its errors.
 double model_spread(const ModelData& m);
 
 // First bin centre, scanning from the hot wall, where ñ reaches `level`; nullopt if never.
@@ -75,8 +76,5 @@ double x_cm_bound(const System& s);
 
 // Linear interpolation of (x, v) at xq (clamped to the ends); x increasing.
 double interpolate(const std::vector<double>& x, const std::vector<double>& v, double xq);
-
-// Mean and standard error of the mean of independent replicas.
-Estimate replica_mean(const std::vector<double>& values);
 
 }  // namespace knudsen::pipeline

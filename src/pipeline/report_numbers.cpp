@@ -58,8 +58,9 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "Tfn", footnote27_temperature(s), 4);
   out.number(stem, "Tlin", 1 - (s.N - 1) * (1 - s.e), 4);
   out.number(stem, "Tfnsig", (T.value - footnote27_temperature(s)) / T.err, 2);
-  const Estimate S = md_spread(m);
+  const Estimate S = md_summary(m, "spread_S");
   out.pm(stem, "spread", S.value, S.err);
+  out.set(stem, "spreadconv", S.converged ? "converged" : "not converged");
   out.number(stem, "Eargmax", argmax_position(m.x, m.E), 4);
   out.number(stem, "Einside", argmax_position(m.x, m.E) - s.x1_packed(), 2);
   out.number(stem, "xhalf", first_reaching(m.x, m.n, 0.5).value_or(NAN), 4);
@@ -313,8 +314,7 @@ struct ModelRun {
   std::string stem, md;  // md: the scene whose dilute density its ñ(0) is set against, or ""
 };
 struct WidthScene {
-  std::vector<std::string> md;  // the scene, then its replicas
-  std::string hydro;
+  std::string md, hydro;
 };
 struct Manifest {
   std::vector<std::string> md;
@@ -346,11 +346,7 @@ Manifest read_manifest(const nlohmann::json& plan) {
     m.models.push_back({stem, scene.is_string() ? scene.get<std::string>() : ""});
   const auto widths = report.value("widths", nlohmann::json::array());
   for (const auto& w : widths) {
-    WidthScene ws{{}, text_at(w, "hydro", "report.widths")};
-    if (!w.contains("md") || !w.at("md").is_array() || w.at("md").empty())
-      throw UsageError("check plan: report.widths needs \"md\": the scene and its replicas");
-    for (const auto& s : w.at("md")) ws.md.push_back(s.get<std::string>());
-    m.widths.push_back(ws);
+    m.widths.push_back({text_at(w, "md", "report.widths"), text_at(w, "hydro", "report.widths")});
   }
   const auto bench = plan.value("benchmarks", nlohmann::json::object());
   m.hydro_bench = bench.value("hydro", "");
@@ -437,23 +433,21 @@ void model_section(LatexNumbers& out, const std::vector<ModelRun>& models, const
   }
 }
 
-// The MD transition width of each width scene from its independent runs, beside the hydro one.
+// The MD transition width of each width scene, its summary spread_S over its replicas, beside
+// the hydro one.
 std::vector<WidthRow> width_numbers(LatexNumbers& out, const std::vector<WidthScene>& widths,
                                     const DataLocation& where, MdRuns& all) {
   std::vector<WidthRow> rows;
   for (const auto& w : widths) {
-    std::vector<double> spreads;
-    for (const auto& stem : w.md) {
-      if (!all.count(stem)) all.emplace(stem, load_md(where.path(stem)));
-      spreads.push_back(md_spread(all.at(stem)).value);
-    }
-    const Estimate S = replica_mean(spreads);
+    if (!all.count(w.md)) all.emplace(w.md, load_md(where.path(w.md)));
+    const MdResult& m = all.at(w.md);
+    const Estimate S = md_summary(m, "spread_S");
     const double hydro = model_spread(load_model(where.path(w.hydro)));
-    const std::string& scene = w.md.front();
-    rows.push_back({all.at(scene).sys.e, S.value, S.err, hydro, static_cast<int>(spreads.size())});
-    out.pm(scene, "width", S.value, S.err);
-    out.set(scene, "widthreps", std::to_string(spreads.size()));
-    out.number(scene, "widthhydro", hydro, 3);
+    const int replicas = value_at(m.meta, "/replica_count", m.path).get<int>();
+    rows.push_back({m.sys.e, S.value, S.err, hydro, S.converged, replicas});
+    out.pm(w.md, "width", S.value, S.err);
+    out.set(w.md, "widthconv", S.converged ? "converged" : "not converged");
+    out.number(w.md, "widthhydro", hydro, 3);
   }
   return rows;
 }
@@ -518,11 +512,12 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
 
 std::string width_table(const std::vector<WidthRow>& rows) {
   std::string t =
-      "# e S_md S_md_err S_hydro replicas (S: rods left of the close-packed boundary)\n";
+      "# e S_md S_md_err S_hydro replicas converged (S: rods left of the close-packed "
+      "boundary)\n";
   char b[160];
   for (const auto& w : rows) {
-    std::snprintf(b, sizeof b, "%.8g %.8g %.8g %.8g %d\n", w.e, w.md, w.md_err, w.hydro,
-                  w.replicas);
+    std::snprintf(b, sizeof b, "%.8g %.8g %.8g %.8g %d %d\n", w.e, w.md, w.md_err, w.hydro,
+                  w.replicas, w.md_converged ? 1 : 0);
     t += b;
   }
   return t;

@@ -14,7 +14,8 @@ namespace knudsen::pipeline {
 
 struct WidthRow {
   double e = 0;
-  double md = 0, md_err = 0, hydro = 0;
+  double md = 0, md_err = 0, hydro = 0;  // md: the scene's summary spread_S and its error
+  bool md_converged = false;
   int replicas = 0;
 };
 
@@ -27,7 +28,7 @@ struct ReportNumbers {
 // "report" (model runs, transition-width runs) and "benchmarks" sections.
 ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where);
 
-// The table behind the transition-width figure: e, S_md, S_md_err, S_hydro, replicas.
+// The table behind the transition-width figure: e, S_md, S_md_err, S_hydro, replicas, converged.
 std::string width_table(const std::vector<WidthRow>& rows);
 
 }  // namespace knudsen::pipeline

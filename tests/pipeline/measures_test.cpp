@@ -27,13 +27,10 @@ pl::MdResult packed_md(int N, double L) {
 
 }  // namespace
 
-TEST_CASE("A packed cluster with one commuter has the right mass and no spread", "[pipeline]") {
+TEST_CASE("A packed cluster with one commuter has the right mass", "[pipeline]") {
   const pl::MdResult m = packed_md(187, 1000);
   SECTION("the binned density integrates to N") {
     CHECK(pl::md_mass(m).value == approx(187, 1e-12));
-  }
-  SECTION("no rod beyond the commuter lies left of the packed boundary") {
-    CHECK(pl::md_spread(m).value == approx(0, 0, 1e-12));
   }
   SECTION("the dilute window sees the commuter density 1/(L/d - (N-1))") {
     const auto n = pl::window_mean(m.x, m.n, m.n_err, pl::dilute_window(m.sys));
@@ -50,12 +47,6 @@ TEST_CASE("Footnote 27's temperature is the regained speed ratio", "[pipeline]")
     const double a = pl::footnote27_temperature(s);
     CHECK(pl::footnote27_ambiguity(s) == approx((1 - a) * (1 - a) / 2, 1e-12));
   }
-}
-
-TEST_CASE("Replicas give a mean and its standard error", "[pipeline]") {
-  const auto r = pl::replica_mean({1, 2, 3, 4});
-  CHECK(r.value == approx(2.5));
-  CHECK(r.err == approx(std::sqrt(5.0 / 3.0 / 4.0)));
 }
 
 TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {

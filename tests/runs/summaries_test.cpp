@@ -5,6 +5,7 @@
 #include <random>
 
 #include "approx.h"
+#include "observers/exact_profile.h"
 #include "runs/ensemble.h"
 
 using namespace knudsen;
@@ -98,5 +99,42 @@ TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[
     CHECK(d.into_window == 2);
     runs::require_deep_expansions(t, d);
     CHECK(t.converged);
+  }
+}
+
+// A profile whose every batch holds N - 1 rods packed against the right wall and the commuter
+// spread evenly over [0, x1], plus `extra` rods spread evenly over the `over` bins left of x1.
+namespace {
+observers::ExactProfile cluster_profile(const engine::System& s, double extra, int over) {
+  const double tb = 10;
+  observers::ExactProfile p(s.L, s.d, tb);
+  const double x1 = s.L - (s.N - 1) * s.d;
+  for (int b = 0; b < 4; ++b) {
+    for (int j = 0; j < s.N - 1; ++j) p.add_point(s.L - (j + 0.5) * s.d, 0, tb);
+    for (int k = 0; k < p.bins() && (k + 1) * s.d <= x1; ++k) {
+      const double centre = (k + 0.5) * s.d;
+      double share = tb * s.d / x1;
+      if (centre > x1 - over * s.d) share += extra * tb / over;
+      p.add_point(centre, 0, share);
+    }
+    p.close_batch();
+  }
+  return p;
+}
+}  // namespace
+
+TEST_CASE("S counts the rods beyond the commuter found left of the packed boundary", "[runs]") {
+  // The same dimensionless system in two unit systems gives the same count of rods.
+  const engine::System s =
+      GENERATE(engine::System{187, 1000, 1, 0.99, 1}, engine::System{187, 500, 0.5, 0.99, 0.25});
+  CAPTURE(s.L, s.d);
+  SECTION("a packed cluster and one commuter have S = 0 in every batch") {
+    for (double S : runs::observable_series(cluster_profile(s, 0, 10), s).spread)
+      CHECK(S == approx(0, 0, 1e-9));
+  }
+  SECTION("one more rod spread left of x1 gives S = 1, however wide the spread") {
+    for (int over : {1, 10, 100})
+      for (double S : runs::observable_series(cluster_profile(s, 1, over), s).spread)
+        CHECK(S == approx(1, 1e-9));
   }
 }
