@@ -135,6 +135,17 @@ FIG_DATA_rare-events := $(foreach s,$(RARE_SCENES),$(call d,$(s)-launches).dat $
 FIG_DATA_work-precision := $(call d,work-precision).dat $(call d,work-precision-exact).dat
 FIG_DATA_md-work-precision := $(call d,md-work-precision).dat
 
+# The convergence figure: the summaries of nested prefixes of the Fig. 4/5 scenes' batch series
+# (knudsen convergence), from the runs above, no new MD; and the distributions of every MD
+# scene's expansions (knudsen expansions).
+CONV_SCENES  := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+CONV_DATA    := $(foreach s,$(CONV_SCENES),$(call d,$(s)-convergence).json)
+EXPSTAT_DATA := $(foreach s,$(RARE_SCENES),$(call d,$(s)-expansion-stats).json)
+ALL_DATA     += $(CONV_DATA) $(EXPSTAT_DATA)
+FIGURES      += convergence expansions
+FIG_DATA_convergence := $(CONV_DATA:.json=.dat)
+FIG_DATA_expansions  := $(foreach s,$(RARE_SCENES),$(foreach k,depth duration waiting shares,$(call d,$(s)-exp-$(k)).dat))
+
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 
@@ -267,6 +278,27 @@ data/%-launches$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
 
 data/%-depths$(SFX).dat: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --columns /meta/expansions/depth_bin_lo,/meta/expansions/depth_time_t0 --out $@
+
+data/%-convergence$(SFX).json: data/%$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) convergence --in $< --out $@
+
+# Per prefix: t, batches, then per quantity its value and both errors over the longest prefix's
+# value, and converged (1/0).
+CONV_COLUMNS := t_t0,batches,dilute_n/value_over_final,dilute_n/error_blocking_over_final,dilute_n/error_replicas_over_final,dilute_n/converged,plateau_T/value_over_final,plateau_T/error_blocking_over_final,plateau_T/error_replicas_over_final,plateau_T/converged,spread_S/value_over_final,spread_S/error_blocking_over_final,spread_S/error_replicas_over_final,spread_S/converged
+data/%-convergence$(SFX).dat: data/%-convergence$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --rows /rows --columns $(CONV_COLUMNS) --out $@
+
+data/%-expansion-stats$(SFX).json: data/%$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) expansions --in $< --out $@
+
+data/%-exp-depth$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /depth/x,/depth/p --out $@
+data/%-exp-duration$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /duration/x,/duration/p --out $@
+data/%-exp-waiting$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /waiting/x,/waiting/p,/waiting/poisson --out $@
+data/%-exp-shares$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --rows /shares --columns depth,time,density,spread --out $@
 
 $(call d,work-precision).json: | $(KNUDSEN)
 	$(BUILD)/knudsen-bench-hydro_work_precision --out $@

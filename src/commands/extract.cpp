@@ -1,7 +1,7 @@
 // knudsen extract: values out of a knudsen JSON for make and gnuplot, which cannot read JSON:
 // one value (--key /meta/C, printed) or columns of arrays (--columns /trace/t,/trace/x_cm --out F);
 // with --rows /shooting the columns are fields of the objects of that array (--columns
-// rtol,cpu_seconds).
+// rtol,cpu_seconds, or pointers into them, dilute_n/value); booleans are written as 1 and 0.
 #include <cstdio>
 #include <sstream>
 
@@ -82,7 +82,9 @@ int run_extract_command(int argc, char** argv) {
   for (std::size_t r = 0; r < cols.front().size(); ++r) {
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const auto& v = cols[c][r];
-      std::snprintf(b, sizeof b, "%s%.12g", c ? " " : "", v.is_number() ? v.get<double>() : NAN);
+      // Booleans as 1 and 0, for gnuplot's conditions.
+      const double x = v.is_number() ? v.get<double>() : v.is_boolean() ? v.get<bool>() : NAN;
+      std::snprintf(b, sizeof b, "%s%.12g", c ? " " : "", x);
       text += b;
     }
     text += "\n";

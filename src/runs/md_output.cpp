@@ -56,30 +56,11 @@ std::vector<observers::Expansion> expansions_from_json(const nlohmann::json& j,
   return xs;
 }
 
-nlohmann::json summary_json(const Summary& s, double t0) {
-  nlohmann::json j = {{"value", number_or_null(s.value)},
-                      {"error", number_or_null(s.error)},
-                      {"error_blocking", number_or_null(s.error_blocking)},
-                      {"error_replicas", number_or_null(s.error_replicas)},
-                      {"converged", s.converged},
-                      {"replicas", s.replicas},
-                      {"variance_ratio", number_or_null(s.F)},
-                      {"variance_ratio_accepted", {number_or_null(s.F_lo), number_or_null(s.F_hi)}},
-                      {"needed_time_t0", number_or_null(s.needed_time / t0)},
-                      {"time_for_1pct_t0", number_or_null(s.time_for_1pct / t0)}};
-  if (!s.converged) j["not_converged_because"] = s.reason;
-  return j;
-}
-
 nlohmann::json observables_json(const std::vector<ReplicaRecord>& records,
                                 const engine::System& sys, double bin) {
   nlohmann::json j = nlohmann::json::object();
-  const DeepExpansions deep = deep_expansions(records);
-  for (const auto& name : summary_names()) {
-    Summary s = summarise(replica_values(records, sys, bin, name));
-    if (name != "exch_peak_x") require_deep_expansions(s, deep);
-    j[name] = summary_json(s, sys.t0());
-  }
+  for (const auto& name : summary_names())
+    j[name] = summary_json(observable_summary(records, sys, bin, name), sys.t0());
   return j;
 }
 
@@ -132,6 +113,21 @@ nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
 }
 
 }  // namespace
+
+nlohmann::json summary_json(const Summary& s, double t0) {
+  nlohmann::json j = {{"value", number_or_null(s.value)},
+                      {"error", number_or_null(s.error)},
+                      {"error_blocking", number_or_null(s.error_blocking)},
+                      {"error_replicas", number_or_null(s.error_replicas)},
+                      {"converged", s.converged},
+                      {"replicas", s.replicas},
+                      {"variance_ratio", number_or_null(s.F)},
+                      {"variance_ratio_accepted", {number_or_null(s.F_lo), number_or_null(s.F_hi)}},
+                      {"needed_time_t0", number_or_null(s.needed_time / t0)},
+                      {"time_for_1pct_t0", number_or_null(s.time_for_1pct / t0)}};
+  if (!s.converged) j["not_converged_because"] = s.reason;
+  return j;
+}
 
 nlohmann::json record_to_json(const ReplicaRecord& r) {
   std::vector<double> t0, t1, t2, ex;

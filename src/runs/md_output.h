@@ -18,6 +18,9 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
 void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
                    const engine::System& system, double bin);
 
+// A summary as meta.observables holds it (times in t0).
+nlohmann::json summary_json(const Summary& s, double t0);
+
 // The system of a result from its meta.params; UsageError naming `source` when a key is missing.
 engine::System system_from_params(const nlohmann::json& params, const std::string& source);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/error.h"
 #include "observers/blocking.h"
 #include "observers/profile_statistics.h"
 #include "runs/ensemble.h"
@@ -146,23 +147,37 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
 
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
-                                         const std::string& name) {
+                                         const std::string& name, int batches) {
+  const bool prefix = batches != kAllBatches;
+  if (prefix && name == "exch_peak_x")
+    throw UsageError("the E_exch peak has no prefix estimate (its batches do not add up)");
   std::vector<ReplicaValue> out;
   const double x1 = s.L - (s.N - 1) * s.d, unit = s.d > 0 ? s.d : s.L / 1000;
   for (const auto& r : records) {
     const auto& ser = r.series;
-    const int K = static_cast<int>(r.totals.size());
+    const int K = static_cast<int>(r.totals.size()), B = static_cast<int>(ser.window_time.size());
+    if (prefix && (batches < 1 || batches > B))
+      throw UsageError("a prefix of " + std::to_string(batches) + " batches of replica " +
+                       std::to_string(r.index) + ", which has " + std::to_string(B));
+    // The first nb batches of a series (all of them for the whole run).
+    const int nb = prefix ? batches : B;
+    auto head = [nb](const std::vector<double>& v) {
+      return std::vector<double>(v.begin(), v.begin() + nb);
+    };
+    const double T = prefix ? nb * r.batch_length : r.averaged_time;
     const WindowBins win = window_bins(s, bin, K);
     double width = 0;
     observers::BinSums window;
     for (int k = win.first; k < win.last; ++k) {
       width += std::min(bin, s.L - k * bin);
-      window += r.totals[k];
+      if (!prefix) window += r.totals[k];
     }
+    for (int b = 0; prefix && b < nb; ++b)
+      window += observers::BinSums{ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
     ReplicaValue v;
-    v.weight = r.averaged_time;
+    v.weight = T;
     // The blocking estimate from the batch series (results without them: none, no plateau).
-    const bool has_series = !ser.window_time.empty();
+    const bool has_series = B > 0;
     v.error = std::numeric_limits<double>::quiet_NaN();
     auto from = [&](const observers::BlockingResult& b) {
       v.error = b.error;
@@ -172,11 +187,10 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
     if (name == "dilute_n") {
       // In the paper's units, 1/d.
       const double per_d = s.d > 0 ? s.d : 1.0;
-      v.value = window.time * per_d / (r.averaged_time * width);
+      v.value = window.time * per_d / (T * width);
       if (has_series) {
-        std::vector<double> z(ser.window_time.size());
-        for (std::size_t b = 0; b < z.size(); ++b)
-          z[b] = ser.window_time[b] * per_d / (r.batch_length * width);
+        std::vector<double> z(nb);
+        for (int b = 0; b < nb; ++b) z[b] = ser.window_time[b] * per_d / (r.batch_length * width);
         from(observers::blocking_error(z));
       }
     } else if (name == "plateau_T") {
@@ -184,24 +198,26 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       v.value = (window.vel2 / window.time - u * u) / s.T0;
       v.weight = window.time;
       if (has_series) {
-        std::vector<observers::BinSums> sums(ser.window_time.size());
-        for (std::size_t b = 0; b < sums.size(); ++b)
+        std::vector<observers::BinSums> sums(nb);
+        for (int b = 0; b < nb; ++b)
           sums[b] = {ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
         from(observers::velocity_moments(sums).T_err);
         v.error /= s.T0;
       }
     } else if (name == "spread_S" || name == "exch_peak_x") {
       const bool S = name == "spread_S";
-      if (has_series) from(observers::blocking_error(S ? ser.spread : ser.exch_peak));
-      // The value from the replica's whole profile (for S the same as the batch mean).
+      if (has_series) from(observers::blocking_error(head(S ? ser.spread : ser.exch_peak)));
+      // The value from the replica's whole profile (for S the same as the batch mean); a
+      // prefix's S is the mean of its batches'.
       double acc = 0, best = -std::numeric_limits<double>::infinity();
-      for (int k = 0; k < K; ++k) {
+      for (int k = 0; k < K && !prefix; ++k) {
         const double w = std::min(bin, s.L - k * bin), lo = k * bin, hi = std::min(lo + w, x1);
         const auto& t = r.totals[k];
         if (S && hi > lo) acc += (t.time / (r.averaged_time * w) - 1 / x1) * (hi - lo);
         const double E = t.exchange / (r.averaged_time * w);
         if (!S && E > best) best = E, acc = (lo + 0.5 * w) / unit;
       }
+      for (int b = 0; prefix && b < nb; ++b) acc += ser.spread[b] / nb;
       v.value = acc;
     }
     out.push_back(v);
@@ -209,13 +225,22 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
   return out;
 }
 
-DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records) {
+Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                           double bin, const std::string& name, int batches) {
+  Summary sum = summarise(replica_values(records, s, bin, name, batches));
+  if (name != "exch_peak_x") require_deep_expansions(sum, deep_expansions(records, batches));
+  return sum;
+}
+
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, int batches) {
   using X = observers::ExpansionRecorder;
   DeepExpansions d;
   double total = 0, deep_time = 0;
   for (const auto& r : records) {
-    d.averaged_time += r.averaged_time;
+    const double until = batches == kAllBatches ? r.averaged_time : batches * r.batch_length;
+    d.averaged_time += until;
     for (const auto& x : r.expansions) {
+      if (x.start >= until) continue;
       d.deep += x.depth >= kDeepDepth;
       d.into_window += x.depth >= 0.9;
       d.deepest = std::max(d.deepest, x.depth);

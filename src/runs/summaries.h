@@ -87,13 +87,25 @@ struct DeepExpansions {
   double averaged_time = 0;  // summed over replicas, time units
   double needed_time = 0;
 };
-DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records);
+// `batches`: only the expansions that began within each replica's first `batches` batches, and
+// only that much averaging time (kAllBatches: the whole run). Their depths are the full ones, and
+// time_fraction is always that of the whole run.
+constexpr int kAllBatches = -1;
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records,
+                               int batches = kAllBatches);
 // Applies the requirement to a summary (needed_time, time_for_1pct, converged).
 void require_deep_expansions(Summary& s, const DeepExpansions& deep);
-// Each replica's value of the observable `name` (one of summary_names()) from its record.
+// Each replica's value of the observable `name` (one of summary_names()) from its record. With
+// `batches` (not kAllBatches) from the first `batches` of its batch series alone, value and
+// blocking error both: a prefix of the run, as if it had stopped there (dilute_n, plateau_T and
+// spread_S only; the E_exch peak of a prefix is not a sum of its batches').
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
-                                         const std::string& name);
+                                         const std::string& name, int batches = kAllBatches);
+// The summary of `name` in meta.observables, with its expansion requirement (all but
+// exch_peak_x); with `batches`, that of the prefix (replica_values, deep_expansions).
+Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                           double bin, const std::string& name, int batches = kAllBatches);
 
 // The summaries' keys in meta.observables, in order.
 const std::vector<std::string>& summary_names();

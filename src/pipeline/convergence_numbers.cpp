@@ -1,0 +1,122 @@
+#include "pipeline/convergence_numbers.h"
+
+#include <cmath>
+#include <map>
+
+#include "common/error.h"
+#include "common/json_file.h"
+#include "pipeline/measures.h"
+#include "pipeline/run_data.h"
+
+namespace knudsen::pipeline {
+namespace {
+
+struct Quantity {
+  const char *name, *latex, *key;
+};
+constexpr Quantity kQuantities[] = {{"dilute_n", "$\\tilde n$", "dilute"},
+                                    {"plateau_T", "$\\tilde T$", "plateau"},
+                                    {"spread_S", "$S$", "spread"}};
+
+// The reason of runs/summaries.h in a few words.
+std::string short_reason(const std::string& why) {
+  if (why.find("one replica") != std::string::npos) return "one replica";
+  if (why.find("plateau") != std::string::npos) return "blocking plateau not reached";
+  if (why.find("scatter more") != std::string::npos) return "replicas scatter beyond blocking";
+  if (why.find("expansions reached") != std::string::npos) return "too few deep expansions";
+  if (why.find("blocking error is zero") != std::string::npos) return "no blocking error";
+  return why.empty() ? "no summary" : why;
+}
+
+std::string verdict(const Estimate& e) {
+  return e.converged ? "yes" : "no (" + short_reason(e.why) + ")";
+}
+
+std::vector<std::string> stems_at(const nlohmann::json& report, const char* key) {
+  std::vector<std::string> v;
+  if (!report.contains(key)) return v;
+  if (!report.at(key).is_array())
+    throw UsageError(std::string("check plan: report.") + key + " must be a list of md stems");
+  for (const auto& s : report.at(key)) v.push_back(s.get<std::string>());
+  return v;
+}
+
+double number_at(const nlohmann::json& j, const std::string& pointer) {
+  const auto p = nlohmann::json::json_pointer(pointer);
+  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : NAN;
+}
+
+// A key without the characters LaTeX's \csname tolerates but \kn's users would mistype.
+std::string plain(std::string s) {
+  std::string out;
+  for (char c : s)
+    if (std::isalnum(static_cast<unsigned char>(c))) out += c;
+  return out;
+}
+
+}  // namespace
+
+void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
+  const auto report = plan.value("report", nlohmann::json::object());
+  std::map<std::string, MdResult> md;
+  auto run = [&](const std::string& stem) -> const MdResult& {
+    if (!md.count(stem)) md.emplace(stem, load_md(where.path(stem)));
+    return md.at(stem);
+  };
+
+  // Figure by figure.
+  const auto figures = report.value("figure_scenes", nlohmann::json::object());
+  for (const auto& [figure, stems] : figures.items()) {
+    std::string text = "\\emph{Converged at fidelity \\kn{build}{fidelity}:} ";
+    bool first = true;
+    for (const auto& s : stems) {
+      const std::string stem = s.get<std::string>();
+      const MdResult& m = run(stem);
+      text += std::string(first ? "" : "; ") + "\\texttt{" + latex_text(stem) + "}: ";
+      first = false;
+      for (std::size_t q = 0; q < std::size(kQuantities); ++q)
+        text += std::string(q ? ", " : "") + kQuantities[q].latex + " " +
+                verdict(md_summary(m, kQuantities[q].name));
+    }
+    out.set(figure, "convergence", text + ".");
+  }
+
+  // The convergence table and its slopes.
+  std::string table;
+  for (const auto& stem : stems_at(report, "convergence")) {
+    const MdResult& m = run(stem);
+    const std::string f = where.path(stem + "-convergence");
+    const nlohmann::json c = read_json_file(f, "convergence result");
+    out.set("conv", "minbatches", std::to_string(std::lround(number_at(c, "/slopes/min_batches"))));
+    for (std::size_t q = 0; q < std::size(kQuantities); ++q) {
+      const auto& Q = kQuantities[q];
+      const Estimate e = md_summary(m, Q.name);
+      const double blk = number_at(c, std::string("/slopes/") + Q.name + "/error_blocking");
+      const double rep = number_at(c, std::string("/slopes/") + Q.name + "/error_replicas");
+      out.number("conv", plain(stem) + Q.key + "blk", blk, 2);
+      out.number("conv", plain(stem) + Q.key + "rep", rep, 2);
+      table += (q ? std::string() : "\\texttt{" + latex_text(stem) + "}") + " & " + Q.latex +
+               " & $" + latex_pm(e.value, e.err) + "$ & " + verdict(e) + " & $" +
+               latex_number(blk, 2) + "$ & $" + latex_number(rep, 2) + "$\\\\\n";
+    }
+  }
+  out.set("conv", "table", table);
+
+  // The shares the expansions carry.
+  std::string shares;
+  for (const auto& stem : stems_at(report, "expansions")) {
+    const std::string f = where.path(stem + "-expansion-stats");
+    const nlohmann::json x = read_json_file(f, "expansion statistics");
+    auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
+    shares += "\\texttt{" + latex_text(stem) + "} & " +
+              std::to_string(std::lround(number_at(x, "/count"))) + " & " +
+              num(number_at(x, "/mean_waiting_t0"));
+    for (const char* k : {"/shares/0", "/shares/1"})
+      for (const char* v : {"/time", "/density", "/spread"})
+        shares += " & " + num(number_at(x, std::string(k) + v));
+    shares += "\\\\\n";
+  }
+  out.set("rare", "shares", shares);
+}
+
+}  // namespace knudsen::pipeline

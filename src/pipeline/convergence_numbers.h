@@ -1,0 +1,25 @@
+#pragma once
+// The report's statements of what is converged, from the runs' own summaries (meta.observables),
+// never typed by hand:
+//   \kn{FIG}{convergence}  per figure of "report"."figure_scenes" ({"fig4": [md stems], ...}):
+//                          a sentence saying, scene by scene, which of the window's density and
+//                          temperature and S are converged at this fidelity, and why not;
+//   \kn{conv}{table}       rows of the convergence table: per scene of "report"."convergence"
+//                          (md stems; data <stem>-convergence, knudsen convergence) and quantity,
+//                          the whole run's value and error, converged, and the slopes of both
+//                          errors against the averaging time;
+//   \kn{conv}{STEMQ...}    those slopes one by one (\kn{conv}{fig5-N187dilutenblk}, ...);
+//   \kn{rare}{shares}      rows of the expansion table: per scene of "report"."expansions" (md
+//                          stems; data <stem>-expansion-stats, knudsen expansions) the count, the
+//                          mean waiting time, and the shares of time, ñ and S during expansions
+//                          beyond 0.1 and 0.5 of the free length.
+#include <nlohmann/json.hpp>
+
+#include "pipeline/checks.h"
+#include "pipeline/latex_numbers.h"
+
+namespace knudsen::pipeline {
+
+void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where);
+
+}  // namespace knudsen::pipeline
