@@ -1,11 +1,12 @@
 // knudsen convergence: the summaries of an md result's nested prefixes (runs/convergence.h), for
 // the convergence figure: the estimate and both errors of the window's density and temperature
 // and of S against the averaging time, and the slope of each error on log-log axes.
+#include "runs/convergence.h"
+
 #include "common/command.h"
 #include "common/error.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "runs/convergence.h"
 #include "runs/md_output.h"
 #include "runs/md_result.h"
 
@@ -14,11 +15,11 @@ namespace {
 
 int run_convergence(int argc, char** argv) {
   using K = ParamKind;
-  const Params p = Params::parse(
-      "convergence",
-      {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
-       {"out", K::Text, nullptr, "the prefixes' summaries (JSON)", {}, false, false}},
-      argc, argv);
+  const Params p =
+      Params::parse("convergence",
+                    {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
+                     {"out", K::Text, nullptr, "the prefixes' summaries (JSON)", {}, false, false}},
+                    argc, argv);
   const std::string in = p.text("in");
   const runs::MdResult m = runs::read_md_result(in, runs::MdContent::Records);
   check_writable(p.text("out"), "--out");

@@ -1,13 +1,14 @@
 // knudsen expansions: the distributions of an md result's recorded expansions (depth, duration,
 // waiting time, as survival functions) and the shares of the window's density and of S that
 // the expansions carry (runs/expansion_statistics.h).
+#include "observers/expansions.h"
+
 #include <cmath>
 
 #include "common/command.h"
 #include "common/error.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "observers/expansions.h"
 #include "runs/expansion_statistics.h"
 #include "runs/md_result.h"
 #include "runs/summaries.h"

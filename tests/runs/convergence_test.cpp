@@ -82,7 +82,7 @@ TEST_CASE("The log-log slope of a power law is its exponent, whatever the units"
   for (double v : {1.0, 3.0, 10.0, 30.0, 100.0}) {
     x.push_back(v);
     y.push_back(2 / std::sqrt(v));
-    x2.push_back(1e3 * v);         // another time unit
+    x2.push_back(1e3 * v);          // another time unit
     y2.push_back(1e-5 * y.back());  // and another unit of the error
   }
   CHECK(runs::log_slope(x, y) == approx(-0.5, 1e-12));

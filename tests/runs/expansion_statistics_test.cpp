@@ -40,8 +40,7 @@ TEST_CASE("A deep expansion carries the share of the density its batches hold", 
   CHECK(all.density == approx(35.0 / 120));
 }
 
-TEST_CASE("Survival functions start at one and fall by one over the sample each value",
-          "[runs]") {
+TEST_CASE("Survival functions start at one and fall by one over the sample each value", "[runs]") {
   const auto s = runs::survival({3.0, 1.0, 2.0, 4.0});
   REQUIRE(s.x.size() == 4);
   CHECK(s.x.front() == 1.0);
