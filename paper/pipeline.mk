@@ -12,9 +12,14 @@
 
 FIDELITY ?= default
 SCENES   := paper/scenes
-# Quick: 1/20 of each scene's averaging time, for CI. Paper: the paper's 5e7 t0 for every profile,
-# in all over its replicas (the shard plan below splits it).
+# Quick: 1/20 of each scene's total averaging time, for CI, in at most QUICK_REPLICAS replicas:
+# the cut takes replicas before length, since a replica's length decides which of the cluster's
+# rare slow expansions it can meet (at 1/20 of their length, fig5-N187's 8 replicas of 6250 t0
+# met none, and no hydrodynamic profile was as sharp as theirs), while 4 replicas still give
+# their scatter 3 degrees of freedom. Paper: the paper's 5e7 t0 for every profile, in all over
+# its replicas (the shard plan below splits it).
 QUICK_SCALE    := 0.05
+QUICK_REPLICAS := 4
 PAPER_DURATION := 5e7
 # The x_CM traces and the configurations of Fig. 1(a, b) show a window of the dynamics, the same
 # at every fidelity.
@@ -36,11 +41,16 @@ endif
 md_checkpoint = $(if $(or $(filter paper,$(FIDELITY)),$(SCHEDULER)),--checkpoint $(1).ckpt --checkpoint-every 600 $(if $(SCHEDULER),,$(if $(wildcard $(1).ckpt),--resume $(1).ckpt)))
 
 # How an MD run (data/<run>) averages at this fidelity: "scale S", every replica the scene's
-# duration times S, or "total T", T t0 over all its replicas as the shard plan splits them.
-run_averaging = $(if $(filter $(1),$(TRACE_SCENES)),scale 1,$(if $(filter quick,$(FIDELITY)),scale $(QUICK_SCALE),$(if $(filter paper,$(FIDELITY)),total $(PAPER_DURATION),scale 1)))
-# Its md flags: the averaging time; for a run of one shard also its replicas, where the plan
-# changes them.
-md_averaging = $(if $(filter total,$(firstword $(call run_averaging,$(1)))),--duration $(PLAN_DURATION_$(1)),$(if $(filter-out 1,$(lastword $(call run_averaging,$(1)))),--duration-scale $(lastword $(call run_averaging,$(1)))))
+# duration times S; "cut S,K", the scene's total averaging time times S in at most K of its R
+# replicas (each the scene's duration times S R/min(R, K)); or "total T", T t0 over all its
+# replicas as the shard plan splits them.
+run_averaging = $(if $(filter $(1),$(TRACE_SCENES)),scale 1,$(if $(filter quick,$(FIDELITY)),cut $(QUICK_SCALE)$(comma)$(QUICK_REPLICAS),$(if $(filter paper,$(FIDELITY)),total $(PAPER_DURATION),scale 1)))
+comma := ,
+# Its md flags: the averaging time (a planned run's from its plan); for a run of one shard also
+# its replicas, where the plan changes them.
+averaging_mode  = $(firstword $(call run_averaging,$(1)))
+averaging_value = $(lastword $(call run_averaging,$(1)))
+md_averaging = $(if $(filter total,$(call averaging_mode,$(1))),--duration $(PLAN_DURATION_$(1)),$(if $(filter cut,$(call averaging_mode,$(1))),$(if $(PLANNED),--duration $(PLAN_DURATION_$(1)),--duration-scale $(firstword $(subst $(comma), ,$(call averaging_value,$(1)))) --replicas-at-most $(lastword $(subst $(comma), ,$(call averaging_value,$(1))))),$(if $(filter-out 1,$(call averaging_value,$(1))),--duration-scale $(call averaging_value,$(1)))))
 md_fidelity  = $(strip $(call md_averaging,$(1)) $(PLAN_FLAGS_$(1)_0))
 
 # --- shards and schedulers (README, "On a cluster") --------------------------------------------
@@ -70,7 +80,7 @@ PLANNED := $(and $(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter pap
 plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
 # A plan is remade when these settings change.
 PLAN_SETTINGS      := data/plan/settings$(SFX).txt
-PLAN_SETTINGS_TEXT := SHARD_HOURS=$(SHARD_HOURS) QUICK_SCALE=$(QUICK_SCALE) PAPER_DURATION=$(PAPER_DURATION)
+PLAN_SETTINGS_TEXT := SHARD_HOURS=$(SHARD_HOURS) QUICK_SCALE=$(QUICK_SCALE) QUICK_REPLICAS=$(QUICK_REPLICAS) PAPER_DURATION=$(PAPER_DURATION)
 ifneq ($(PLANNED),)
   $(shell mkdir -p data/plan data/calibration && { echo '$(PLAN_SETTINGS_TEXT)' | cmp -s - $(PLAN_SETTINGS) \
     || echo '$(PLAN_SETTINGS_TEXT)' > $(PLAN_SETTINGS); })

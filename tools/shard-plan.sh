@@ -5,7 +5,9 @@
 #     runs the calibration of a scene (below).
 #   tools/shard-plan.sh plan KNUDSEN STEM SCENE TRANSIENT.json AVERAGING.json MODE VALUE HOURS OUT.mk
 #     writes the plan of one run as a makefile fragment. MODE scale: every replica averages the
-#     scene's duration times VALUE, with the scene's replicas. MODE total: VALUE t0 in all, split
+#     scene's duration times VALUE, with the scene's replicas. MODE cut, VALUE "S,K": the scene's
+#     total times S in at most K replicas, each longer by the scene's replicas over K where it has
+#     more (md --duration-scale S --replicas-at-most K). MODE total: VALUE t0 in all, split
 #     over the scene's replicas or, where one replica would need more than HOURS of CPU, over as
 #     many replicas as keep each within it. The replicas are then grouped into as few shards as
 #     keep each within HOURS, as evenly as possible.
@@ -69,6 +71,12 @@ plan() {
         R = ceil(per_t0 * value / rate / (budget - start_cpu))
         if (R < rs) R = rs
         D = value / R
+      } else if (mode == "cut") {
+        # The scene total times S in at most K replicas, as md --duration-scale S
+        # --replicas-at-most K runs it (src/commands/md.cpp).
+        split(value, sk, ",")
+        R = rs < sk[2] + 0 ? rs : sk[2] + 0
+        D = duration * (sk[1] * (rs / R))
       } else {
         R = rs
         D = duration * value
@@ -152,7 +160,7 @@ case "${1:-}" in
   plan)
     shift
     [[ $# -eq 9 ]] || die "usage: tools/shard-plan.sh plan KNUDSEN STEM SCENE TRANSIENT.json AVERAGING.json MODE VALUE HOURS OUT.mk"
-    [[ $6 == scale || $6 == total ]] || die "MODE must be scale or total (got '$6')"
+    [[ $6 == scale || $6 == cut || $6 == total ]] || die "MODE must be scale, cut or total (got '$6')"
     awk -v h="$8" 'BEGIN { exit !(h + 0 > 0) }' || die "SHARD_HOURS must be a number > 0 (got '$8')"
     plan "$@"
     ;;

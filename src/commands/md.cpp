@@ -25,8 +25,22 @@ int run_md_command(int argc, char** argv) {
   runs::EnsembleConfig e;
   runs::MdConfig& c = e.md;
   c.system = commands::system_of(p);
-  const double scale = p.real("duration-scale");
+  require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
+          std::to_string(p.integer("replicas")));
+  double scale = p.real("duration-scale");
   require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", to_text(scale));
+  long long replicas = p.integer("replicas");
+  // A level that cuts the averaging time cuts replicas before their length: a replica's length
+  // decides which of the cluster's rare slow expansions it can meet, the count only how well
+  // their scatter is known. tools/shard-plan.sh makes the same split for a planned run.
+  if (p.has("replicas-at-most")) {
+    const long long most = p.integer("replicas-at-most");
+    require(most >= 1 && most <= 4096, "replicas-at-most", "in [1, 4096]", std::to_string(most));
+    if (replicas > most) {
+      scale *= static_cast<double>(replicas) / static_cast<double>(most);
+      replicas = most;
+    }
+  }
   p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
   p.derive("trace-every", p.real("duration") * scale / 4096);
   const double t0 = c.system.t0();
@@ -42,8 +56,6 @@ int run_md_command(int argc, char** argv) {
           to_text(trace));
   require(p.integer("seed") >= 0, "seed", "a non-negative integer",
           std::to_string(p.integer("seed")));
-  require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
-          std::to_string(p.integer("replicas")));
   require(p.integer("first-replica") >= 0 && p.integer("first-replica") <= 1000000000,
           "first-replica", "in [0, 1e9]", std::to_string(p.integer("first-replica")));
   require(p.integer("threads") >= 1 && p.integer("threads") <= 256, "threads", "in [1, 256]",
@@ -82,7 +94,7 @@ int run_md_command(int argc, char** argv) {
     for (double t : at) c.snapshot_at.push_back(t * t0);
   }
   e.observable = p.text("observable");
-  e.replicas = static_cast<int>(p.integer("replicas"));
+  e.replicas = static_cast<int>(replicas);
   e.first_replica = static_cast<int>(p.integer("first-replica"));
   e.threads = static_cast<int>(p.integer("threads"));
   c.init = p.text("init");

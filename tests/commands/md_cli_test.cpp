@@ -38,6 +38,7 @@ TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]"
   expect_refused("--duration 1 --init hot", "init");
   expect_refused("--duration 1 --bogus 3", "--bogus");
   expect_refused("--duration 1 --replicas 0", "replicas");
+  expect_refused("--duration 1 --replicas 4 --replicas-at-most 0", "replicas-at-most");
   expect_refused("--duration 1 --target-error 0.01", "max-duration");
   expect_refused("--scene /nonexistent/scene.json", "/nonexistent/scene.json");
   expect_refused("--scene " + write_temp(kBad, "{\"N\": 20, \"duraton\": 5}"), "duraton");
@@ -59,6 +60,32 @@ TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
   CHECK(j["profile"]["n"].size() == 50);
   std::remove(kOut.c_str());
   std::remove(scene.c_str());
+}
+
+TEST_CASE("A cut to fewer replicas keeps the total averaging time in longer ones", "[cli][md]") {
+  const std::string base = "md --N 20 --L 200 --e 0.99 --transient 20 --seed 4 --quiet ";
+  SECTION("4 replicas of 200 t0 at most 2 are 2 replicas of 400 t0, bit for bit") {
+    REQUIRE(run_cli(base +
+                    "--replicas 4 --duration 400 --duration-scale 0.5 --replicas-at-most 2 "
+                    "--out " +
+                    kA)
+                .status == 0);
+    REQUIRE(run_cli(base + "--replicas 2 --duration 400 --out " + kB).status == 0);
+    const auto a = read_json(kA), b = read_json(kB);
+    CHECK(a["meta"]["replica_count"] == 2);
+    CHECK(a["meta"]["averaged_time_per_replica_t0"].get<double>() == approx(400.0));
+    CHECK(a["meta"]["averaged_time_t0"].get<double>() == approx(4 * 200.0));
+    CHECK(a["profile"] == b["profile"]);
+    CHECK(a["meta"]["params"]["replicas-at-most"] == 2);
+  }
+  SECTION("a run with no more replicas than the bound is left as it is") {
+    REQUIRE(run_cli(base + "--replicas 2 --duration 400 --replicas-at-most 4 --out " + kA).status ==
+            0);
+    REQUIRE(run_cli(base + "--replicas 2 --duration 400 --out " + kB).status == 0);
+    CHECK(read_json(kA)["profile"] == read_json(kB)["profile"]);
+  }
+  std::remove(kA.c_str());
+  std::remove(kB.c_str());
 }
 
 TEST_CASE("merge refuses shards of different runs and repeated replicas", "[cli][merge]") {
