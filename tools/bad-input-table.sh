@@ -42,6 +42,8 @@ cases=(
   "a flag given twice|md --duration 1 --out o.json --N 5 --N 6"
   "a stray positional argument|md --duration 1 --out o.json extra"
   "N = 0|md --duration 1 --out o.json --N 0"
+  "a target error with one replica|md --duration 1 --out o.json --target-error 0.01 --max-duration 10"
+  "replicas-at-most 0|md --duration 1 --out o.json --replicas 4 --replicas-at-most 0"
   "N negative|md --duration 1 --out o.json --N -5"
   "N not an integer|md --duration 1 --out o.json --N 1e3"
   "N beyond 1e8|md --duration 1 --out o.json --N 99999999999"

@@ -68,6 +68,8 @@ int run_md_command(int argc, char** argv) {
     const double longest = p.real("max-duration");
     require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)",
             to_text(longest));
+    // The error aimed at compares blocking with the replicas' scatter, which needs two.
+    require(replicas >= 2, "replicas", "at least 2 with --target-error", std::to_string(replicas));
     e.target_error = te;
     e.max_duration = longest * t0;
   } else if (p.has("max-duration")) {
@@ -188,6 +190,8 @@ int run_md_command(int argc, char** argv) {
                            {"value", res.target.value},
                            {"error", res.target.error},
                            {"converged", res.target.converged}};
+  if (e.target_error > 0 && !res.target.converged)
+    m["stop"]["target"]["not_converged_because"] = res.target.reason;
   if (p.has("csv")) write_file_atomically(p.text("csv"), runs::profile_csv(j));
   write_file_atomically(out, dump_json(j));
   if (!quiet)

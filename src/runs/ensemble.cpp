@@ -161,30 +161,13 @@ Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<do
   return c;
 }
 
-namespace {
-
-WindowBins dilute_bins(const Replica& r) {
-  const auto& p = r.recorder.profile;
-  return window_bins(r.chain.system(), p.bin_width(), p.bins());
-}
-
-std::vector<observers::BinSums> region_series(const Replica& r, WindowBins bins) {
-  const auto& p = r.recorder.profile;
-  std::vector<observers::BinSums> series(p.batch_count());
-  for (int b = 0; b < p.batch_count(); ++b)
-    for (int k = bins.first; k < bins.last; ++k) series[b] += p.batch(b, k);
-  return series;
-}
-
-}  // namespace
-
 TargetEstimate target_estimate(const std::vector<Replica>& replicas,
                                const std::string& observable) {
   TargetEstimate est;
-  est.converged = true;
+  std::vector<ReplicaRecord> recs;
+  for (const auto& r : replicas) recs.push_back(make_record(r));
   if (observable == "profile-n") {
-    std::vector<ReplicaRecord> recs;
-    for (const auto& r : replicas) recs.push_back(make_record(r));
+    est.converged = true;
     const auto& p = replicas.front().recorder.profile;
     std::vector<double> x, w;
     for (int k = 0; k < p.bins(); ++k) {
@@ -197,41 +180,16 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
     for (const auto& r : recs) est.converged = est.converged && r.n_converged == r.bins_visited;
     return est;
   }
-  double total_weight = 0, variance = 0, value = 0;
-  std::vector<double> values, errors, weights;
-  for (const auto& r : replicas) {
-    const WindowBins bins = dilute_bins(r);
-    const auto series = region_series(r, bins);
-    const auto& p = r.recorder.profile;
-    double width = 0;
-    for (int k = bins.first; k < bins.last; ++k) width += p.bin_size(k);
-    if (observable == "dilute-n") {
-      std::vector<double> n(series.size());
-      for (std::size_t b = 0; b < series.size(); ++b)
-        n[b] = series[b].time / (p.batch_length() * width);
-      const auto res = observers::blocking_error(n);
-      values.push_back(res.mean);
-      errors.push_back(res.error);
-      weights.push_back(p.averaged_time());
-      est.converged = est.converged && res.converged;
-    } else {
-      const auto m = observers::velocity_moments(series);
-      double occupation = 0;
-      for (const auto& s : series) occupation += s.time;
-      values.push_back(m.T / r.chain.system().T0);
-      errors.push_back(m.T_err.error / r.chain.system().T0);
-      weights.push_back(occupation);
-      est.converged = est.converged && m.T_err.converged;
-    }
-  }
-  for (double w : weights) total_weight += w;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double w = weights[i] / total_weight;
-    value += w * values[i];
-    variance += w * w * errors[i] * errors[i];
-  }
-  est.value = value;
-  est.error = std::sqrt(variance) / (observable == "dilute-n" ? value : 1.0);
+  // The run's own summary of the window quantity, as its output will hold it: the larger of
+  // the blocking and replica errors, converged only where the two agree.
+  const bool density = observable == "dilute-n";
+  const Summary s = observable_summary(recs, replicas.front().chain.system(),
+                                       replicas.front().recorder.profile.bin_width(),
+                                       density ? "dilute_n" : "plateau_T");
+  est.value = s.value;
+  est.error = density ? s.error / s.value : s.error;
+  est.converged = s.converged;
+  est.reason = s.reason;
   return est;
 }
 

@@ -64,9 +64,12 @@ Combined combine(const std::vector<ReplicaRecord>& records, const std::vector<do
 
 // The estimate of an observable a run aims its accuracy at (--observable; the list and the
 // dilute region are in runs/observables.h).
+// dilute-n and plateau-T are the run's summaries of dilute_n and plateau_T (runs/observables.h),
+// with the larger of the blocking and replica errors; profile-n the combined profile's.
 struct TargetEstimate {
   double value = 0, error = 0;  // the observable and its error as the target compares it
-  bool converged = false;       // every replica's estimate reached its blocking plateau
+  bool converged = false;       // dilute-n, plateau-T: the summary's rule; profile-n: plateaus
+  std::string reason;           // why not converged
 };
 TargetEstimate target_estimate(const std::vector<Replica>& replicas, const std::string& observable);
 

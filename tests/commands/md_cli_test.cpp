@@ -40,6 +40,10 @@ TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]"
   expect_refused("--duration 1 --replicas 0", "replicas");
   expect_refused("--duration 1 --replicas 4 --replicas-at-most 0", "replicas-at-most");
   expect_refused("--duration 1 --target-error 0.01", "max-duration");
+  expect_refused("--duration 1 --target-error 0.01 --max-duration 10", "replicas");
+  expect_refused(
+      "--duration 1 --target-error 0.01 --max-duration 10 --replicas 4 --replicas-at-most 1",
+      "replicas");
   expect_refused("--scene /nonexistent/scene.json", "/nonexistent/scene.json");
   expect_refused("--scene " + write_temp(kBad, "{\"N\": 20, \"duraton\": 5}"), "duraton");
   expect_refused("--scene " + write_temp(kBad, "{\"N\": 20, "), "not valid JSON");

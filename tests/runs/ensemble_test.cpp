@@ -65,16 +65,30 @@ TEST_CASE("Four replicas halve the error of one", "[runs][physics]") {
 
 TEST_CASE("A target error stops the run once the estimate is converged and small enough",
           "[runs]") {
+  // At e = 0.999: at e = 0.99 this small cluster's expansions make its replicas scatter beyond
+  // what blocking allows for as long as 1e5 t0, and the honest error never settles.
   auto e = small_run(2, 2);
+  e.md.system.e = 0.999;
   e.target_error = 0.01;
   e.observable = "dilute-n";
   e.max_duration = 1e5 * e.md.system.t0();
   const auto res = runs::run_ensemble(e);
-  INFO(res.stop_reason << ": error " << res.target.error << " after " << res.rounds << " rounds");
+  INFO(res.stop_reason << ": error " << res.target.error << " after " << res.rounds << " rounds ("
+                       << res.target.reason << ")");
   CHECK(res.stop_reason == "target error reached");
   CHECK(res.target.error <= 0.01);
   CHECK(res.target.converged);
   CHECK(res.target.value == Approx(1.0 / (1000 - 19)).epsilon(0.05));
+  SECTION("and the error it stopped at is the output's summary of the dilute density") {
+    nlohmann::json j;
+    runs::write_results(j, res.records, e.md.system, 1.0);
+    const auto& s = j["meta"]["observables"]["dilute_n"];
+    CAPTURE(s.dump());
+    CHECK(res.target.value == Approx(s["value"].get<double>()).epsilon(1e-12));
+    CHECK(res.target.error * res.target.value == Approx(s["error"].get<double>()).epsilon(1e-12));
+    CHECK(s["error"].get<double>() >= s["error_blocking"].get<double>());
+    CHECK(s["error"].get<double>() >= s["error_replicas"].get<double>());
+  }
   SECTION("and an unreachable target stops at max-duration, saying so") {
     e.target_error = 1e-9;
     e.max_duration = 800 * e.md.system.t0();
