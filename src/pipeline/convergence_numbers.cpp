@@ -25,6 +25,7 @@ std::string short_reason(const std::string& why) {
   if (why.find("scatter more") != std::string::npos) return "replicas scatter beyond blocking";
   if (why.find("expansions reached") != std::string::npos) return "too few deep expansions";
   if (why.find("blocking error is zero") != std::string::npos) return "no blocking error";
+  if (why.find("drifts") != std::string::npos) return "drifts: not stationary";
   return why.empty() ? "no summary" : why;
 }
 

@@ -123,6 +123,7 @@ nlohmann::json summary_json(const Summary& s, double t0) {
                       {"replicas", s.replicas},
                       {"variance_ratio", number_or_null(s.F)},
                       {"variance_ratio_accepted", {number_or_null(s.F_lo), number_or_null(s.F_hi)}},
+                      {"drift_first_tenth_to_second_half", number_or_null(s.drift)},
                       {"needed_time_t0", number_or_null(s.needed_time / t0)},
                       {"time_for_1pct_t0", number_or_null(s.time_for_1pct / t0)}};
   if (!s.converged) j["not_converged_because"] = s.reason;

@@ -147,7 +147,7 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
 
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
-                                         const std::string& name, int batches) {
+                                         const std::string& name, int batches, int first) {
   const bool prefix = batches != kAllBatches;
   if (prefix && name == "exch_peak_x")
     throw UsageError("the E_exch peak has no prefix estimate (its batches do not add up)");
@@ -156,13 +156,14 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
   for (const auto& r : records) {
     const auto& ser = r.series;
     const int K = static_cast<int>(r.totals.size()), B = static_cast<int>(ser.window_time.size());
-    if (prefix && (batches < 1 || batches > B))
-      throw UsageError("a prefix of " + std::to_string(batches) + " batches of replica " +
-                       std::to_string(r.index) + ", which has " + std::to_string(B));
-    // The first nb batches of a series (all of them for the whole run).
-    const int nb = prefix ? batches : B;
-    auto head = [nb](const std::vector<double>& v) {
-      return std::vector<double>(v.begin(), v.begin() + nb);
+    if (prefix && (first < 0 || batches <= first || batches > B))
+      throw UsageError("batches " + std::to_string(first) + " to " + std::to_string(batches) +
+                       " of replica " + std::to_string(r.index) + ", which has " +
+                       std::to_string(B));
+    // Batches [b0, b0 + nb) of a series (all of them for the whole run).
+    const int b0 = prefix ? first : 0, nb = prefix ? batches - first : B;
+    auto head = [b0, nb](const std::vector<double>& v) {
+      return std::vector<double>(v.begin() + b0, v.begin() + b0 + nb);
     };
     const double T = prefix ? nb * r.batch_length : r.averaged_time;
     const WindowBins win = window_bins(s, bin, K);
@@ -172,7 +173,7 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       width += std::min(bin, s.L - k * bin);
       if (!prefix) window += r.totals[k];
     }
-    for (int b = 0; prefix && b < nb; ++b)
+    for (int b = b0; prefix && b < b0 + nb; ++b)
       window += observers::BinSums{ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
     ReplicaValue v;
     v.weight = T;
@@ -190,7 +191,8 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       v.value = window.time * per_d / (T * width);
       if (has_series) {
         std::vector<double> z(nb);
-        for (int b = 0; b < nb; ++b) z[b] = ser.window_time[b] * per_d / (r.batch_length * width);
+        for (int b = 0; b < nb; ++b)
+          z[b] = ser.window_time[b0 + b] * per_d / (r.batch_length * width);
         from(observers::blocking_error(z));
       }
     } else if (name == "plateau_T") {
@@ -200,7 +202,7 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       if (has_series) {
         std::vector<observers::BinSums> sums(nb);
         for (int b = 0; b < nb; ++b)
-          sums[b] = {ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
+          sums[b] = {ser.window_time[b0 + b], ser.window_vel[b0 + b], ser.window_vel2[b0 + b], 0};
         from(observers::velocity_moments(sums).T_err);
         v.error /= s.T0;
       }
@@ -217,7 +219,7 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
         const double E = t.exchange / (r.averaged_time * w);
         if (!S && E > best) best = E, acc = (lo + 0.5 * w) / unit;
       }
-      for (int b = 0; prefix && b < nb; ++b) acc += ser.spread[b] / nb;
+      for (int b = b0; prefix && b < b0 + nb; ++b) acc += ser.spread[b] / nb;
       v.value = acc;
     }
     out.push_back(v);
@@ -228,7 +230,23 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
 Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
                            double bin, const std::string& name, int batches) {
   Summary sum = summarise(replica_values(records, s, bin, name, batches));
-  if (name != "exch_peak_x") require_deep_expansions(sum, deep_expansions(records, batches));
+  if (name == "exch_peak_x") return sum;
+  require_deep_expansions(sum, deep_expansions(records, batches));
+  // Stationarity (Geweke's comparison): the first tenth of the (prefix of the) run against its
+  // second half.
+  std::size_t B = records.empty() ? 0 : records.front().series.window_time.size();
+  for (const auto& r : records) B = std::min(B, r.series.window_time.size());
+  const int nb = batches == kAllBatches ? static_cast<int>(B) : batches;
+  if (!sum.converged || nb / 10 < observers::kMinBlocks) return sum;
+  const Summary a = summarise(replica_values(records, s, bin, name, nb / 10, 0));
+  const Summary b = summarise(replica_values(records, s, bin, name, nb, nb / 2));
+  sum.drift = std::abs(b.value - a.value) / std::hypot(a.error, b.error);
+  if (sum.drift > kDriftLimit) {
+    sum.converged = false;
+    sum.reason = "the estimate drifts: the run's first tenth differs from its second half by " +
+                 std::to_string(sum.drift).substr(0, 4) +
+                 " of their errors (not yet stationary, e.g. a transient too short)";
+  }
   return sum;
 }
 

@@ -18,7 +18,11 @@
 //     of Fisher's F(R - 1, nu), nu the effective (Welch-Satterthwaite) degrees of freedom of the
 //     combined blocking variance, each replica contributing its blocks - 1;
 //   - the run is shorter than the averaging time its expansion statistics ask for the error it
-//     reports (DeepExpansions below).
+//     reports (DeepExpansions below);
+//   - the estimate drifts: the summaries of the first tenth and of the second half of every
+//     replica's batches (Geweke's comparison) differ by more than kDriftLimit times the root of
+//     the sum of their squared errors: a run not yet stationary, whose replicas may all drift
+//     alike and so agree with blocking (tested with 10 kMinBlocks batches or more).
 #include <limits>
 #include <string>
 #include <vector>
@@ -56,6 +60,7 @@ struct Summary {
   std::string reason;  // why not converged ("" when converged)
   int replicas = 0;
   double F = 0, F_lo = 0, F_hi = 0;  // the variance ratio and its accepted interval
+  double drift = 0;  // |second half - first tenth| / their combined error (0: not tested)
   // The averaging time (summed over replicas, time units) the run's expansion statistics ask
   // for the error it reports, and for a 1% error (see Intrusions).
   double needed_time = 0, time_for_1pct = 0, averaged_time = 0;
@@ -96,14 +101,17 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records,
 // Applies the requirement to a summary (needed_time, time_for_1pct, converged).
 void require_deep_expansions(Summary& s, const DeepExpansions& deep);
 // Each replica's value of the observable `name` (one of summary_names()) from its record. With
-// `batches` (not kAllBatches) from the first `batches` of its batch series alone, value and
+// `batches` (not kAllBatches) from its batches [first, batches) alone, value and
 // blocking error both: a prefix of the run, as if it had stopped there (dilute_n, plateau_T and
 // spread_S only; the E_exch peak of a prefix is not a sum of its batches').
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
-                                         const std::string& name, int batches = kAllBatches);
+                                         const std::string& name, int batches = kAllBatches,
+                                         int first = 0);
 // The summary of `name` in meta.observables, with its expansion requirement (all but
-// exch_peak_x); with `batches`, that of the prefix (replica_values, deep_expansions).
+// exch_peak_x) and its stationarity test (kDriftLimit); with `batches`, that of the prefix
+// (replica_values, deep_expansions).
+constexpr double kDriftLimit = 3;
 Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
                            double bin, const std::string& name, int batches = kAllBatches);
 

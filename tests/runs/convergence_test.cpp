@@ -97,3 +97,34 @@ TEST_CASE("Prefix lengths are distinct, ascending and end at every batch", "[run
   CHECK(p.front() == 2);
   for (std::size_t i = 1; i < p.size(); ++i) CHECK(p[i] > p[i - 1]);
 }
+
+TEST_CASE("A run whose replicas all drift alike is not converged, however well they agree",
+          "[runs]") {
+  // 8 replicas of 256 batches rising from 1 to 1.01 under noise of 0.01 a batch: too slow a
+  // trend for blocking to see a correlation (lag one: about 0.08), and every replica drifts the
+  // same way, so the two errors agree; but the means of the first tenth and of the second half
+  // differ by 0.007, about 9 of their errors.
+  const engine::System sys{10, 1000.0, 1.0, 0.9, 1.0};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.01);
+  std::vector<runs::ReplicaRecord> records(8);
+  for (auto& r : records) {
+    r.batches = 256;
+    r.batch_length = 1.0;
+    r.averaged_time = 256;
+    r.totals.resize(1000);
+    for (int b = 0; b < r.batches; ++b) {
+      const double x = 1 + 0.01 * b / r.batches + g(rng);
+      r.series.window_time.push_back(x);
+      r.series.window_vel.push_back(0);
+      r.series.window_vel2.push_back(x);
+      r.series.spread.push_back(x);
+      r.series.exch_peak.push_back(0);
+    }
+  }
+  const auto s = runs::observable_summary(records, sys, 1.0, "spread_S", 256);
+  CAPTURE(s.drift, s.reason, s.F, s.F_hi);
+  CHECK_FALSE(s.converged);
+  CHECK(s.drift == approx(9, 0.5));
+  CHECK(s.reason.find("drifts") != std::string::npos);
+}
