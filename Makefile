@@ -12,7 +12,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: bench-reference reference build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
+.PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
         sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm clean distclean help
 .DEFAULT_GOAL := build
 
@@ -50,6 +50,12 @@ $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 
 build: deps-build $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
+
+# Only what the pipeline runs: knudsen and the two work-precision benchmarks, not the tests
+# (about half of a fresh build).
+PIPELINE_TARGETS := knudsen knudsen-bench-hydro_work_precision knudsen-bench-md_work_precision
+build-pipeline: deps-build $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target $(PIPELINE_TARGETS)
 
 unit-tests: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -73,7 +73,7 @@ ifneq ($(filter-out slurm,$(SCHEDULER)),)
   $(error SCHEDULER must be slurm or unset (got '$(SCHEDULER)'))
 endif
 # Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
-NOPLAN_GOALS := build deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
+NOPLAN_GOALS := build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
                 format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input \
                 bad-input-check test-slurm clean distclean help
 PLANNED := $(and $(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
@@ -164,7 +164,7 @@ FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 .SECONDARY:
 
 # `make all` builds once, then runs the pipeline on every core.
-all: deps-report build
+all: deps-report build-pipeline
 	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=$(FIDELITY) pipeline-all
 pipeline-all: report figures
 
@@ -181,7 +181,7 @@ check: $(CHECK_DATA) | $(KNUDSEN)
 	$(KNUDSEN) check --plan paper/checks.json --data data --suffix "$(SFX)"
 
 $(KNUDSEN):
-	$(MAKE) build
+	$(MAKE) build-pipeline
 
 $(shell mkdir -p data paper/generated)
 
