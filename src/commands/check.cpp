@@ -10,15 +10,7 @@
 namespace knudsen {
 namespace {
 
-int run_check_command(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p = Params::parse(
-      "check",
-      {{"plan", K::Text, "paper/checks.json", "the list of checks", {}, false, false},
-       {"data", K::Text, "data", "directory of the data files", {}, false, false},
-       {"suffix", K::Text, "", "fidelity suffix of the data files (e.g. -quick)", {}, false, false},
-       {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false}},
-      argc, argv);
+int run_check_command(const Params& p, int, char**) {
   nlohmann::json plan = read_json_file(p.text("plan"), "plan");
   if (p.has("figure") && plan.contains("checks")) {
     nlohmann::json kept = nlohmann::json::array();
@@ -37,8 +29,15 @@ int run_check_command(int argc, char** argv) {
   return failed == 0 ? 0 : 1;
 }
 
-const CommandRegistration reg{"check", "figure-data checks against the physics (make check)",
-                              &run_check_command};
+using K = ParamKind;
+const CommandRegistration reg{
+    "check",
+    "figure-data checks against the physics (make check)",
+    {{"plan", K::Text, "paper/checks.json", "the list of checks", {}, false, false},
+     {"data", K::Text, "data", "directory of the data files", {}, false, false},
+     {"suffix", K::Text, "", "fidelity suffix of the data files (e.g. -quick)", {}, false, false},
+     {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false}},
+    &run_check_command};
 
 }  // namespace
 }  // namespace knudsen

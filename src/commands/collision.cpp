@@ -9,18 +9,7 @@
 namespace knudsen {
 namespace {
 
-int run_collision_command(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p = Params::parse(
-      "collision",
-      {{"e", K::Real, nullptr, "coefficient of restitution, 0 < e <= 1"},
-       {"v1", K::Real, nullptr, "velocity of the left rod before the collision, in sqrt(T0/m)"},
-       {"v2", K::Real, nullptr, "velocity of the right rod before the collision (below v1)"},
-       {"d", K::Real, 1.0, "rod diameter"},
-       {"samples", K::Integer, 401, "sample times of the worldlines, the contact in the middle"},
-       {"out", K::Text, nullptr, "output JSON file", {}, false, false},
-       {"csv", K::Text, nullptr, "also write the worldlines as CSV", {}, true, false}},
-      argc, argv);
+int run_collision_command(const Params& p, int argc, char** argv) {
   runs::TwoRodSetup s;
   s.e = p.real("e");
   s.v1 = p.real("v1");
@@ -63,9 +52,18 @@ int run_collision_command(int argc, char** argv) {
   return 0;
 }
 
-const CommandRegistration reg{"collision",
-                              "two rods through one collision by the engine's rule (Fig. 2)",
-                              &run_collision_command};
+using K = ParamKind;
+const CommandRegistration reg{
+    "collision",
+    "two rods through one collision by the engine's rule (Fig. 2)",
+    {{"e", K::Real, nullptr, "coefficient of restitution, 0 < e <= 1"},
+     {"v1", K::Real, nullptr, "velocity of the left rod before the collision, in sqrt(T0/m)"},
+     {"v2", K::Real, nullptr, "velocity of the right rod before the collision (below v1)"},
+     {"d", K::Real, 1.0, "rod diameter"},
+     {"samples", K::Integer, 401, "sample times of the worldlines, the contact in the middle"},
+     {"out", K::Text, nullptr, "output JSON file", {}, false, false},
+     {"csv", K::Text, nullptr, "also write the worldlines as CSV", {}, true, false}},
+    &run_collision_command};
 
 }  // namespace
 }  // namespace knudsen

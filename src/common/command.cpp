@@ -1,6 +1,7 @@
 #include "common/command.h"
 
 #include <map>
+#include <utility>
 
 namespace knudsen {
 namespace {
@@ -17,6 +18,13 @@ std::map<std::string, Entry>& registry() {
 CommandRegistration::CommandRegistration(const char* name, const char* summary, CommandFn fn) {
   registry()[name] = Entry{summary, fn};
 }
+
+CommandRegistration::CommandRegistration(const char* name, const char* summary,
+                                         std::vector<ParamSpec> specs, ParsedCommandFn fn)
+    : CommandRegistration(name, summary,
+                          [name, specs = std::move(specs), fn](int argc, char** argv) {
+                            return fn(Params::parse(name, specs, argc, argv), argc, argv);
+                          }) {}
 
 CommandFn find_command(const std::string& name) {
   auto it = registry().find(name);

@@ -25,54 +25,31 @@ std::string field(const nlohmann::json& entry, const char* name) {
   return entry.at(name).get<std::string>();
 }
 
+// How a check compares its value with what is expected, within its tolerance, and the words
+// its line says it in. Only `within` refuses a value that is not finite outright.
+struct Relation {
+  const char* text;
+  bool (*holds)(double value, double expected, double tol);
+};
+constexpr Relation kWithin{"|value - expected| <= tolerance", [](double v, double e, double t) {
+                             return std::isfinite(v) && std::abs(v - e) <= t;
+                           }};
+constexpr Relation kExceeds{"value > expected + tolerance",
+                            [](double v, double e, double t) { return v > e + t; }};
+constexpr Relation kAtMost{"value <= expected + tolerance",
+                           [](double v, double e, double t) { return v <= e + t; }};
+constexpr Relation kAtLeast{"value >= expected - tolerance",
+                            [](double v, double e, double t) { return v >= e - t; }};
+
+CheckResult compare(const Relation& rel, const std::string& quantity, const std::string& file,
+                    double value, double expected, double tol) {
+  return {"",       quantity, file, value, expected, tol, rel.holds(value, expected, tol),
+          rel.text, true,     ""};
+}
+
 CheckResult within(const std::string& quantity, const std::string& file, double value,
                    double expected, double tol) {
-  CheckResult r{"",
-                quantity,
-                file,
-                value,
-                expected,
-                tol,
-                std::abs(value - expected) <= tol,
-                "|value - expected| <= tolerance",
-                true,
-                ""};
-  if (!std::isfinite(value)) r.passed = false;
-  return r;
-}
-
-CheckResult exceeds(const std::string& quantity, const std::string& file, double value,
-                    double tol) {
-  return {"",   quantity, file, value, 0.0, tol, value > tol, "value > expected + tolerance",
-          true, ""};
-}
-
-CheckResult at_most(const std::string& quantity, const std::string& file, double value,
-                    double bound, double tol) {
-  return {"",
-          quantity,
-          file,
-          value,
-          bound,
-          tol,
-          value <= bound + tol,
-          "value <= expected + tolerance",
-          true,
-          ""};
-}
-
-CheckResult at_least(const std::string& quantity, const std::string& file, double value,
-                     double bound, double tol) {
-  return {"",
-          quantity,
-          file,
-          value,
-          bound,
-          tol,
-          value >= bound - tol,
-          "value >= expected - tolerance",
-          true,
-          ""};
+  return compare(kWithin, quantity, file, value, expected, tol);
 }
 
 // The trapezoid rule's error, bounded by the difference between the rule on every sample and on
@@ -106,17 +83,6 @@ std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLoc
                  kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
 }
 
-// The md data an entry names and the mean density of its dilute window.
-struct DiluteDensity {
-  MdResult m;
-  Estimate n;
-};
-DiluteDensity dilute_density(const nlohmann::json& c, const DataLocation& w) {
-  MdResult m = load_md(w.path(field(c, "md")));
-  const Estimate n = md_summary(m, "dilute_n");
-  return {std::move(m), n};
-}
-
 // A check on a quantity whose error is not established says so instead of passing or failing.
 CheckResult judged(CheckResult r, const Estimate& e) {
   r.converged = e.converged;
@@ -124,14 +90,28 @@ CheckResult judged(CheckResult r, const Estimate& e) {
   return r;
 }
 
+// The mean density of the md data's dilute window (its summary dilute_n) against `expected`, by
+// `rel`, within 3 of its errors and `slack` more.
+std::vector<CheckResult> dilute_density_against(const nlohmann::json& c, const DataLocation& w,
+                                                const Relation& rel, const char* quantity,
+                                                double (*expected)(const System&),
+                                                double (*slack)(const System&)) {
+  const MdResult m = load_md(w.path(field(c, "md")));
+  const Estimate n = md_summary(m, "dilute_n");
+  return {judged(
+      compare(rel, quantity, m.path, n.value, expected(m.sys), kSigmas * n.err + slack(m.sys)), n)};
+}
+
+double no_slack(const System&) {
+  return 0.0;
+}
+
+// The continuum formula does not resolve the commuter's own diameter: its centre ranges over
+// L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
-  const auto [m, n] = dilute_density(c, w);
-  // The continuum formula does not resolve the commuter's own diameter: its centre ranges over
-  // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
-  const double resolution = commuter_centre_density(m.sys) - commuter_density(m.sys);
-  return {judged(within("dilute density n against 1/(L/d - (N-1))", m.path, n.value,
-                        commuter_density(m.sys), kSigmas * n.err + resolution),
-                 n)};
+  return dilute_density_against(
+      c, w, kWithin, "dilute density n against 1/(L/d - (N-1))", commuter_density,
+      [](const System& s) { return commuter_centre_density(s) - commuter_density(s); });
 }
 
 // The sharper statement the data support (see the report): one rod whose centre ranges over
@@ -140,20 +120,16 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 // (dilute-density-lower-bound).
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
-  const auto [m, n] = dilute_density(c, w);
-  return {judged(within("dilute density n against 1/(L/d - N)", m.path, n.value,
-                        commuter_centre_density(m.sys), kSigmas * n.err),
-                 n)};
+  return dilute_density_against(c, w, kWithin, "dilute density n against 1/(L/d - N)",
+                                commuter_centre_density, no_slack);
 }
 
 // For a cluster that expands now and then, only a bound: an expansion shortens the commuter's
 // range and can let a second rod into the dilute region, and both raise the density there.
 std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
                                                           const DataLocation& w) {
-  const auto [m, n] = dilute_density(c, w);
-  return {judged(at_least("dilute density n at least 1/(L/d - N)", m.path, n.value,
-                          commuter_centre_density(m.sys), kSigmas * n.err),
-                 n)};
+  return dilute_density_against(c, w, kAtLeast, "dilute density n at least 1/(L/d - N)",
+                                commuter_centre_density, no_slack);
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
@@ -169,8 +145,8 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
   const MdResult m = load_md(w.path(field(c, "md")));
   std::vector<CheckResult> out;
   const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
-  out.push_back(
-      at_most("largest |E_exch| in the dilute region", m.path, dil.value, 0.0, kSigmas * dil.err));
+  out.push_back(compare(kAtMost, "largest |E_exch| in the dilute region", m.path, dil.value, 0.0,
+                        kSigmas * dil.err));
 
   // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
   // a quarter of the cluster's length inside it.
@@ -184,15 +160,15 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
   const std::size_t imax =
       static_cast<std::size_t>(std::max_element(m.E.begin(), m.E.end()) - m.E.begin());
   const std::size_t last = m.E.size() - 1;
-  out.push_back(exceeds("largest E_exch minus E_exch at the right wall", m.path,
-                        m.E[imax] - m.E[last], kSigmas * (m.E_err[imax] + m.E_err[last])));
+  out.push_back(compare(kExceeds, "largest E_exch minus E_exch at the right wall", m.path,
+                        m.E[imax] - m.E[last], 0.0, kSigmas * (m.E_err[imax] + m.E_err[last])));
   return out;
 }
 
 std::vector<CheckResult> x_cm_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   if (m.trace_x_cm.empty()) throw UsageError(m.path + ": no x_CM trace");
-  return {at_most("largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m),
+  return {compare(kAtMost, "largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m),
                   x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
 }
 
@@ -220,7 +196,7 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
                   ms[i].sys.e, ms[i - 1].sys.e);
     const double dS = model_spread(ms[i]) - model_spread(ms[i - 1]);
     const double tol = kSigmas * (quadrature_error(ms[i]) + quadrature_error(ms[i - 1]));
-    out.push_back(exceeds(q, ms[i].path, dS, tol));
+    out.push_back(compare(kExceeds, q, ms[i].path, dS, 0.0, tol));
   }
   return out;
 }

@@ -168,13 +168,8 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
   for (const auto& r : replicas) recs.push_back(make_record(r));
   if (observable == "profile-n") {
     est.converged = true;
-    const auto& p = replicas.front().recorder.profile;
-    std::vector<double> x, w;
-    for (int k = 0; k < p.bins(); ++k) {
-      w.push_back(p.bin_size(k));
-      x.push_back(p.bin_lo(k) + 0.5 * w.back());
-    }
-    const Combined c = combine(recs, x, w);
+    const BinGeometry g = bin_geometry(replicas.front().recorder.profile);
+    const Combined c = combine(recs, g.x, g.width);
     est.value = *std::max_element(c.n.value.begin(), c.n.value.end());
     est.error = *std::max_element(c.n.err.begin(), c.n.err.end()) / est.value;
     for (const auto& r : recs) est.converged = est.converged && r.n_converged == r.bins_visited;

@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "observers/exact_profile.h"
+#include "runs/observables.h"
 
 namespace knudsen::runs {
 
@@ -252,13 +253,8 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
 
 void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
                    const engine::System& sys, double bin) {
-  const observers::ExactProfile geometry(sys.L, bin, 1.0);
-  std::vector<double> x, w;
-  for (int k = 0; k < geometry.bins(); ++k) {
-    w.push_back(geometry.bin_size(k));
-    x.push_back(geometry.bin_lo(k) + 0.5 * w.back());
-  }
-  const Combined c = combine(records, x, w);
+  const BinGeometry g = bin_geometry(observers::ExactProfile(sys.L, bin, 1.0));
+  const Combined c = combine(records, g.x, g.width);
   j["profile"] = {{"x", c.x}};
   auto& prof = j["profile"];
   for (const auto& [name, col] : {std::pair{"n", &c.n}, std::pair{"T", &c.T}, std::pair{"u", &c.u},

@@ -26,4 +26,13 @@ std::vector<std::string> observable_names() {
   return names;
 }
 
+BinGeometry bin_geometry(const observers::ExactProfile& p) {
+  BinGeometry g;
+  for (int k = 0; k < p.bins(); ++k) {
+    g.width.push_back(p.bin_size(k));
+    g.x.push_back(p.bin_lo(k) + 0.5 * g.width.back());
+  }
+  return g;
+}
+
 }  // namespace knudsen::runs

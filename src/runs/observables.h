@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/system.h"
+#include "observers/exact_profile.h"
 
 namespace knudsen::runs {
 
@@ -28,5 +29,12 @@ struct Observable {
 };
 const std::vector<Observable>& observables();
 std::vector<std::string> observable_names();
+
+// The centres and widths of a profile's bins (the last one may be cut short by the wall), which
+// the profile's columns and the combined replicas are laid out on.
+struct BinGeometry {
+  std::vector<double> x, width;
+};
+BinGeometry bin_geometry(const observers::ExactProfile& p);
 
 }  // namespace knudsen::runs

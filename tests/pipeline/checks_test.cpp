@@ -11,21 +11,14 @@
 #include "common/output.h"
 #include "runs/ensemble.h"
 #include "runs/md_output.h"
+#include "runs/small_run.h"
 
 using namespace knudsen;
 
 namespace {
 // A short md result of N = 20 rods with `replicas` replicas, written as DIR/STEM.json.
 void write_run(const std::string& dir, const std::string& stem, int replicas) {
-  runs::EnsembleConfig e;
-  e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
-  e.md.duration = 100 * e.md.system.t0();
-  e.md.transient = 20 * e.md.system.t0();
-  e.md.seed = 5;
-  e.md.bin = 1.0;
-  e.md.trace_every = e.md.duration / 64;
-  e.replicas = replicas;
-  e.threads = 2;
+  const runs::EnsembleConfig e = test::small_run(replicas, 2, 100, 5);
   nlohmann::json j;
   j["meta"]["params"] = {{"N", 20},    {"L", 1000.0},         {"d", 1.0}, {"e", 0.99}, {"T0", 1.0},
                          {"bin", 1.0}, {"replicas", replicas}};

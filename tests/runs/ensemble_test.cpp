@@ -4,23 +4,12 @@
 
 #include "approx.h"
 #include "runs/md_output.h"
+#include "runs/small_run.h"
 
 using namespace knudsen;
+using knudsen::test::small_run;
 
 namespace {
-runs::EnsembleConfig small_run(int replicas, int threads) {
-  runs::EnsembleConfig e;
-  e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
-  e.md.duration = 200 * e.md.system.t0();
-  e.md.transient = 20 * e.md.system.t0();
-  e.md.seed = 99;
-  e.md.bin = 1.0;
-  e.md.trace_every = e.md.duration / 256;
-  e.replicas = replicas;
-  e.threads = threads;
-  return e;
-}
-
 nlohmann::json results(const std::vector<runs::ReplicaRecord>& records) {
   nlohmann::json j;
   runs::write_results(j, records, small_run(1, 1).md.system, 1.0);
