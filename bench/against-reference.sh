@@ -1,15 +1,15 @@
 #!/bin/bash
 # The md summaries of default-fidelity runs against long reference runs of the same scenes with
-# other seeds (at least 10x the averaging time): for dilute_n and plateau_T each run must be
-# flagged not converged, or lie within 3 of its own reported errors of the reference.
+# other seeds (at least 10x the averaging time): for dilute_n, plateau_T and spread_S each run
+# must be flagged not converged, or lie within 3 of its own reported errors of the reference.
 #
 #   bench/against-reference.sh [--seeds S1,S2,...] [--scenes "A B ..."] [--ref DIR] [--data DIR]
 #
 # Without --seeds it reads data/<scene>.json (made by `make data`); with --seeds it runs the
-# scene at default fidelity once per seed (into a temporary directory) and compares each. The
-# references REF/<scene>-long.json are read through `knudsen merge`, so that their summaries are
-# made by this binary (results of older builds give replica errors only). Exit status 1 when
-# any comparison fails.
+# scene at default fidelity once per seed (into a temporary directory) and compares each. Runs
+# and references (REF/<scene>-long.json) are both read through `knudsen merge`, so that their
+# summaries are made by this binary's rules, whichever build ran them. Exit status 1 when any
+# comparison fails.
 set -euo pipefail
 KNUDSEN=${KNUDSEN:-build/knudsen}
 REF=data/reference
@@ -31,7 +31,7 @@ get() { "$KNUDSEN" extract --in "$1" --key "$2"; }
 pass=0 fail=0
 printf '%-14s %-6s %-10s %-32s %-28s %8s %s\n' scene seed observable "value +- error" "reference +- error" "dev/err" verdict
 compare() {  # scene, seed label, run file, reference file
-  for q in dilute_n plateau_T; do
+  for q in dilute_n plateau_T spread_S; do
     v=$(get "$3" /meta/observables/$q/value) e=$(get "$3" /meta/observables/$q/error)
     c=$(get "$3" /meta/observables/$q/converged)
     rv=$(get "$4" /meta/observables/$q/value) re=$(get "$4" /meta/observables/$q/error)
@@ -45,7 +45,8 @@ compare() {  # scene, seed label, run file, reference file
 for s in $SCENES; do
   "$KNUDSEN" merge "$REF/$s-long.json" --out "$tmp/$s-ref.json"
   if [ -z "$SEEDS" ]; then
-    compare "$s" "scene" "$DATA/$s.json" "$tmp/$s-ref.json"
+    "$KNUDSEN" merge "$DATA/$s.json" --out "$tmp/$s.json"
+    compare "$s" "scene" "$tmp/$s.json" "$tmp/$s-ref.json"
   else
     for seed in $SEEDS; do
       "$KNUDSEN" md --scene "paper/scenes/$s.json" --seed "$seed" --threads 2 --quiet --out "$tmp/$s-$seed.json"
