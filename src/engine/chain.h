@@ -26,6 +26,7 @@
 #include "common/state_io.h"
 #include "engine/collapse_watch.h"
 #include "engine/collision_rule.h"
+#include "engine/deferred_sum.h"
 #include "engine/event_tree.h"
 #include "engine/hot_wall.h"
 #include "engine/system.h"
@@ -34,6 +35,7 @@ namespace knudsen::engine {
 
 // The observer interface the engine calls (all inline, so an unused hook costs nothing).
 struct NullObserver {
+  // The total time of the next stop; it may change only in stop().
   double next_stop() const { return std::numeric_limits<double>::infinity(); }
   template <class C>
   void stop(const C&) {}
@@ -172,25 +174,37 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
   const int N = sys_.N;
   const double e = sys_.e;
   std::uint64_t done = 0;
+  DeferredSum dissipated(counters_.energy_dissipated);  // flushed before the observer's stops
+  // An event before the horizon (the observer's next stop, t_end and the next epoch, in the
+  // epoch's time) needs no other test; the horizon moves only at a stop or a new epoch.
+  const auto horizon_now = [&] {
+    return std::min(std::min(obs.next_stop() - base_, t_end - base_), kEpoch);
+  };
+  double horizon = horizon_now();
   while (done < events) {
     const double next = tree_.min_time();
-    const double stop = obs.next_stop() - base_;
-    const double end = t_end - base_;
-    const double first = std::min(next, std::min(stop, end));
-    if (first >= kEpoch) {  // nothing happens before the next epoch: move the clock's origin
-      now_ = std::max(now_, kEpoch * std::floor(first / kEpoch));
-      new_epoch();
-      continue;
-    }
-    if (stop <= next && stop <= end) {  // an observer's scheduled stop comes first
-      now_ = stop > now_ ? stop : now_;
-      flush(obs);
-      obs.stop(*this);
-      continue;
-    }
-    if (end <= next) {
-      now_ = end > now_ ? end : now_;
-      break;
+    if (!(next < horizon)) {
+      const double stop = obs.next_stop() - base_;
+      const double end = t_end - base_;
+      const double first = std::min(next, std::min(stop, end));
+      if (first >= kEpoch) {  // nothing happens before the next epoch: move the clock's origin
+        now_ = std::max(now_, kEpoch * std::floor(first / kEpoch));
+        new_epoch();
+        horizon = horizon_now();
+        continue;
+      }
+      if (stop <= next && stop <= end) {  // an observer's scheduled stop comes first
+        now_ = stop > now_ ? stop : now_;
+        dissipated.flush();
+        flush(obs);
+        obs.stop(*this);
+        horizon = horizon_now();
+        continue;
+      }
+      if (end <= next) {
+        now_ = end > now_ ? end : now_;
+        break;
+      }
     }
     now_ = next > now_ ? next : now_;
     const int k = tree_.min_slot();
@@ -241,7 +255,7 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       v_[i] = out.left;
       v_[j] = out.right;
       const double gain = 0.5 * (out.right * out.right - vj * vj);
-      counters_.energy_dissipated += collision_energy_loss(vi, vj, ek);
+      dissipated.add(collision_energy_loss(vi, vj, ek));
       if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
         watch_.check(time(), counters_.collisions);
       obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);

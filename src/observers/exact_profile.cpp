@@ -1,6 +1,7 @@
 #include "observers/exact_profile.h"
 
 #include <cmath>
+#include <utility>
 
 namespace knudsen::observers {
 
@@ -22,6 +23,26 @@ double ExactProfile::bin_size(int k) const {
   return k == nbins_ - 1 ? length_ - k * w_ : w_;
 }
 
+void ExactProfile::add_crossing(double x_a, double x_b, double dt, double v) {
+  double lo = x_a, hi = x_b;
+  if (hi < lo) std::swap(lo, hi);
+  const int ia = bin_of(lo), ib = bin_of(hi);
+  const double inv = 1.0 / (v < 0 ? -v : v);
+  add(current_[ia], ((ia + 1) * w_ - lo) * inv, v, dt);
+  add(current_[ib], (hi - ib * w_) * inv, v, dt);
+  if (ib > ia + 1) {
+    const double tau = w_ * inv;
+    ++crossings_[ia + 1];
+    --crossings_[ib];
+    diff_[ia + 1].time += tau;
+    diff_[ia + 1].vel += tau * v;
+    diff_[ia + 1].vel2 += tau * v * v;
+    diff_[ib].time -= tau;
+    diff_[ib].vel -= tau * v;
+    diff_[ib].vel2 -= tau * v * v;
+  }
+}
+
 BinSums ExactProfile::total(int k) const {
   BinSums s;
   for (int b = 0; b < batch_count(); ++b) {
@@ -32,15 +53,17 @@ BinSums ExactProfile::total(int k) const {
 
 void ExactProfile::close_batch() {
   if (batch_count() == kMaxBatches) merge_pairs();
+  // Room for every batch at once: a run fills all of them, and growing by doubling would copy
+  // the batches and touch fresh pages each time (a tenth of a second per replica here).
+  const std::size_t most = static_cast<std::size_t>(kMaxBatches) * nbins_;
+  if (batches_.capacity() < most) batches_.reserve(most);
   BinSums run;
   std::int64_t crossing = 0;
-  const std::size_t start = batches_.size();
-  batches_.resize(start + nbins_);
   for (int k = 0; k < nbins_; ++k) {
     crossing += crossings_[k];
     run += diff_[k];  // the difference arrays carry no exchange
     if (crossing == 0) run = BinSums{};
-    batches_[start + k] = current_[k] + run;
+    batches_.push_back(current_[k] + run);
   }
   clear_current();
 }

@@ -54,31 +54,18 @@ class ExactProfile {
 
   void add_segment(double x_a, double x_b, double dt, double v) {
     if (!(dt > 0)) return;
-    double lo = x_a, hi = x_b;
-    if (hi < lo) std::swap(lo, hi);
-    const int ia = bin_of(lo), ib = bin_of(hi);
-    if (ia == ib) {
-      add(current_[ia], dt, v, dt);
+    // Most flights (those inside the cluster) stay in their bin: that test needs no ordering of
+    // the ends, whose sign would be a branch mispredicted half the time.
+    const int ka = bin_of(x_a), kb = bin_of(x_b);
+    if (ka == kb) {
+      add(current_[ka], dt, v);
       return;
     }
-    const double inv = 1.0 / (v < 0 ? -v : v);
-    add(current_[ia], ((ia + 1) * w_ - lo) * inv, v, dt);
-    add(current_[ib], (hi - ib * w_) * inv, v, dt);
-    if (ib > ia + 1) {
-      const double tau = w_ * inv;
-      ++crossings_[ia + 1];
-      --crossings_[ib];
-      diff_[ia + 1].time += tau;
-      diff_[ia + 1].vel += tau * v;
-      diff_[ia + 1].vel2 += tau * v * v;
-      diff_[ib].time -= tau;
-      diff_[ib].vel -= tau * v;
-      diff_[ib].vel2 -= tau * v * v;
-    }
+    add_crossing(x_a, x_b, dt, v);
   }
   void add_exchange(double x, double dE) { current_[bin_of(x)].exchange += dE; }
   // A rod seen at x with velocity v, standing for `weight` time units (snapshot sampling).
-  void add_point(double x, double v, double weight) { add(current_[bin_of(x)], weight, v, weight); }
+  void add_point(double x, double v, double weight) { add(current_[bin_of(x)], weight, v); }
 
   // Closes the current batch (its length is batch_length()).
   void close_batch();
@@ -93,13 +80,14 @@ class ExactProfile {
     int k = static_cast<int>(x * inv_w_);
     return k < 0 ? 0 : (k >= nbins_ ? nbins_ - 1 : k);
   }
-  static void add(BinSums& b, double tau, double v, double dt) {
-    // The partial-bin share tau of a flight can exceed dt by round-off only.
-    if (tau > dt) tau = dt;
+  static void add(BinSums& b, double tau, double v) {
     b.time += tau;
     b.vel += tau * v;
     b.vel2 += tau * v * v;
   }
+  // The partial-bin share tau of a flight can exceed dt by round-off only.
+  static void add(BinSums& b, double tau, double v, double dt) { add(b, tau > dt ? dt : tau, v); }
+  void add_crossing(double x_a, double x_b, double dt, double v);
   void merge_pairs();
   void clear_current();
 
