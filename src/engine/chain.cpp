@@ -14,6 +14,7 @@ Chain::Chain(const System& sys, std::uint64_t seed)
     : sys_(sys),
       rng_(seed),
       lf_(sys.free_length()),
+      epoch_(epoch_length(sys)),
       y_(sys.N),
       t_(sys.N, 0.0),
       v_(sys.N, 0.0),
@@ -54,7 +55,7 @@ void Chain::reschedule_all() {
 }
 
 void Chain::new_epoch() {
-  const double shift = kEpoch * std::floor(now_ / kEpoch);
+  const double shift = epoch_ * std::floor(now_ / epoch_);
   for (int k = 0; k <= sys_.N; ++k) {
     const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
     g_[k] = g > 0 ? g : 0.0;
@@ -198,7 +199,7 @@ void Chain::validate_loaded() const {
   auto finite = [](const std::vector<double>& v) {
     return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
   };
-  if (!std::isfinite(base_) || !(now_ >= 0 && now_ <= 2 * kEpoch))
+  if (!std::isfinite(base_) || !(now_ >= 0 && now_ <= 2 * epoch_))
     throw CorruptState("the stored clock is out of range");
   if (!finite(y_) || !finite(t_) || !finite(v_) || !finite(g_) || !finite(gt_) || !finite(rate_))
     throw CorruptState("a stored rod or gap value is not finite");

@@ -14,9 +14,11 @@
 // overlap and no event in the past can arise. Positions y_i are kept lazily beside the gaps (with
 // the time of each rod's last event) only for the observables, where round-off is harmless.
 //
-// Time is kept relative to an epoch that is moved forward every kEpoch time units (all stored
+// Time is kept relative to an epoch that is moved forward every epoch_length() (all stored
 // times are brought up to date and shifted), so that differences of nearby event times keep full
-// precision even after 10^10 time units of simulation.
+// precision even after 10^10 time units of simulation. The epoch is a fixed fraction of t0, so
+// that one dimensionless system follows the same trajectory in any unit system: scaling t0 by a
+// power of two scales every stored time, and so every rounding, exactly.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -60,7 +62,8 @@ Counters load_counters(StateReader& in);
 
 class Chain {
  public:
-  static constexpr double kEpoch = 2048.0;
+  // 2.048 t0: 2048 time units in the paper's units (L = 1000, T0 = 1, t0 = 1000).
+  static double epoch_length(const System& sys) { return 2048 * (sys.t0() / 1000); }
 
   Chain(const System& sys, std::uint64_t seed);
 
@@ -148,6 +151,7 @@ class Chain {
   System sys_;
   Rng rng_;
   double lf_;                               // free length L - N d
+  double epoch_;                            // epoch_length()
   double base_ = 0;                         // total time of the current epoch's origin
   double now_ = 0;                          // time since the epoch's origin
   std::vector<double> y_, t_, v_, offset_;  // per rod: reduced position at t_, velocity
@@ -178,7 +182,7 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
   // An event before the horizon (the observer's next stop, t_end and the next epoch, in the
   // epoch's time) needs no other test; the horizon moves only at a stop or a new epoch.
   const auto horizon_now = [&] {
-    return std::min(std::min(obs.next_stop() - base_, t_end - base_), kEpoch);
+    return std::min(std::min(obs.next_stop() - base_, t_end - base_), epoch_);
   };
   double horizon = horizon_now();
   while (done < events) {
@@ -187,8 +191,8 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       const double stop = obs.next_stop() - base_;
       const double end = t_end - base_;
       const double first = std::min(next, std::min(stop, end));
-      if (first >= kEpoch) {  // nothing happens before the next epoch: move the clock's origin
-        now_ = std::max(now_, kEpoch * std::floor(first / kEpoch));
+      if (first >= epoch_) {  // nothing happens before the next epoch: move the clock's origin
+        now_ = std::max(now_, epoch_ * std::floor(first / epoch_));
         new_epoch();
         horizon = horizon_now();
         continue;

@@ -1,8 +1,8 @@
 // One dimensionless system run in two unit systems must give the same numbers everywhere the
 // paper's units are used: the fit of C, the checks and the report's numbers. The second system
-// halves d and L and quarters T0: lengths and velocities halve, energies quarter, and times stay
-// the same, so the engine (whose clock is re-based at fixed times) follows the same trajectory
-// and every dimensionless number must agree to round-off.
+// halves d and L at the same T0: lengths and times halve (t0 = L sqrt(m / T0)), velocities and
+// energies stay, so the engine (whose clock is re-based at fixed fractions of t0) follows the
+// same trajectory and every dimensionless number must agree to round-off.
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -21,7 +21,7 @@ struct Units {
   std::string dir, system;  // scratch directory, and the flags of the system
 };
 const Units kUnitD{scratch("units_d1"), "--N 187 --L 1000 --d 1 --T0 1"};
-const Units kHalfD{scratch("units_d05"), "--N 187 --L 500 --d 0.5 --T0 0.25"};
+const Units kHalfD{scratch("units_d05"), "--N 187 --L 500 --d 0.5 --T0 1"};
 
 // The md run of the example, in one unit system, as DIR/run.json.
 std::string md_run(const Units& u) {
