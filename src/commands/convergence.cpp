@@ -13,13 +13,7 @@
 namespace knudsen {
 namespace {
 
-int run_convergence(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p =
-      Params::parse("convergence",
-                    {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
-                     {"out", K::Text, nullptr, "the prefixes' summaries (JSON)", {}, false, false}},
-                    argc, argv);
+int run_convergence(const Params& p, int argc, char** argv) {
   const std::string in = p.text("in");
   const runs::MdResult m = runs::read_md_result(in, runs::MdContent::Records);
   check_writable(p.text("out"), "--out");
@@ -61,8 +55,12 @@ int run_convergence(int argc, char** argv) {
   return 0;
 }
 
+using K = ParamKind;
 const CommandRegistration reg{
-    "convergence", "the summaries of an md result's nested prefixes, against averaging time",
+    "convergence",
+    "the summaries of an md result's nested prefixes, against averaging time",
+    {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
+     {"out", K::Text, nullptr, "the prefixes' summaries (JSON)", {}, false, false}},
     &run_convergence};
 
 }  // namespace

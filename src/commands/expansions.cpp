@@ -22,13 +22,7 @@ nlohmann::json survival_json(const runs::Survival& s, double unit) {
   return {{"x", x}, {"p", s.p}};
 }
 
-int run_expansions(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p = Params::parse(
-      "expansions",
-      {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
-       {"out", K::Text, nullptr, "the distributions and shares (JSON)", {}, false, false}},
-      argc, argv);
+int run_expansions(const Params& p, int argc, char** argv) {
   const std::string in = p.text("in");
   const runs::MdResult m = runs::read_md_result(in, runs::MdContent::Records);
   check_writable(p.text("out"), "--out");
@@ -68,8 +62,12 @@ int run_expansions(int argc, char** argv) {
   return 0;
 }
 
+using K = ParamKind;
 const CommandRegistration reg{
-    "expansions", "distributions of an md result's expansions and the shares they carry",
+    "expansions",
+    "distributions of an md result's expansions and the shares they carry",
+    {{"in", K::Text, nullptr, "a knudsen md result (or merge)", {}, false, false},
+     {"out", K::Text, nullptr, "the distributions and shares (JSON)", {}, false, false}},
     &run_expansions};
 
 }  // namespace

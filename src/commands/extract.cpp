@@ -15,40 +15,7 @@
 namespace knudsen {
 namespace {
 
-int run_extract_command(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p =
-      Params::parse("extract",
-                    {{"in", K::Text, nullptr, "a knudsen JSON output", {}, false, false},
-                     {"key",
-                      K::Text,
-                      nullptr,
-                      "JSON pointer of one value to print, e.g. /meta/C",
-                      {},
-                      true,
-                      false},
-                     {"columns",
-                      K::Text,
-                      nullptr,
-                      "comma-separated JSON pointers of equally long arrays",
-                      {},
-                      true,
-                      false},
-                     {"rows",
-                      K::Text,
-                      nullptr,
-                      "JSON pointer of an array of objects; --columns then names their fields",
-                      {},
-                      true,
-                      false},
-                     {"out",
-                      K::Text,
-                      nullptr,
-                      "table file for --columns (whitespace separated, NaN for null)",
-                      {},
-                      true,
-                      false}},
-                    argc, argv);
+int run_extract_command(const Params& p, int, char**) {
   const std::string in = p.text("in");
   const nlohmann::json j = read_json_file(in, "input");
   require(p.has("key") != p.has("columns"), "key/columns", "exactly one of --key and --columns",
@@ -93,8 +60,33 @@ int run_extract_command(int argc, char** argv) {
   return 0;
 }
 
+using K = ParamKind;
 const CommandRegistration reg{
-    "extract", "print a value or write columns of a knudsen JSON (for make, gnuplot)",
+    "extract",
+    "print a value or write columns of a knudsen JSON (for make, gnuplot)",
+    {{"in", K::Text, nullptr, "a knudsen JSON output", {}, false, false},
+     {"key", K::Text, nullptr, "JSON pointer of one value to print, e.g. /meta/C", {}, true, false},
+     {"columns",
+      K::Text,
+      nullptr,
+      "comma-separated JSON pointers of equally long arrays",
+      {},
+      true,
+      false},
+     {"rows",
+      K::Text,
+      nullptr,
+      "JSON pointer of an array of objects; --columns then names their fields",
+      {},
+      true,
+      false},
+     {"out",
+      K::Text,
+      nullptr,
+      "table file for --columns (whitespace separated, NaN for null)",
+      {},
+      true,
+      false}},
     &run_extract_command};
 
 }  // namespace

@@ -14,29 +14,7 @@
 namespace knudsen {
 namespace {
 
-int run_report_numbers(int argc, char** argv) {
-  using K = ParamKind;
-  const Params p =
-      Params::parse("report-numbers",
-                    {{"plan",
-                      K::Text,
-                      "paper/checks.json",
-                      "the check plan (names the data files)",
-                      {},
-                      false,
-                      false},
-                     {"data", K::Text, "data", "directory of the data files", {}, false, false},
-                     {"suffix", K::Text, "", "fidelity suffix of the data files", {}, false, false},
-                     {"fidelity",
-                      K::Choice,
-                      "default",
-                      "the fidelity named in the report",
-                      {"quick", "default", "paper"},
-                      false,
-                      false},
-                     {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
-                     {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
-                    argc, argv);
+int run_report_numbers(const Params& p, int, char**) {
   check_writable(p.text("out"), "--out");
   const nlohmann::json plan = read_json_file(p.text("plan"), "plan");
   const pipeline::DataLocation where{p.text("data"), p.text("suffix")};
@@ -52,8 +30,29 @@ int run_report_numbers(int argc, char** argv) {
   return 0;
 }
 
+using K = ParamKind;
 const CommandRegistration reg{
-    "report-numbers", "the report's numbers as LaTeX macros, from the data", &run_report_numbers};
+    "report-numbers",
+    "the report's numbers as LaTeX macros, from the data",
+    {{"plan",
+      K::Text,
+      "paper/checks.json",
+      "the check plan (names the data files)",
+      {},
+      false,
+      false},
+     {"data", K::Text, "data", "directory of the data files", {}, false, false},
+     {"suffix", K::Text, "", "fidelity suffix of the data files", {}, false, false},
+     {"fidelity",
+      K::Choice,
+      "default",
+      "the fidelity named in the report",
+      {"quick", "default", "paper"},
+      false,
+      false},
+     {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
+     {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
+    &run_report_numbers};
 
 }  // namespace
 }  // namespace knudsen
