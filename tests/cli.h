@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -17,8 +18,20 @@ struct CliRun {
   std::string err;  // what it printed on stderr
 };
 
+// A scratch file name of this process, in its own folder under the system's temporary
+// directory: ctest runs test cases as parallel processes, and nothing may land in the tree.
+inline std::string scratch(const std::string& name) {
+  static const std::string dir = [] {
+    const auto d =
+        std::filesystem::temp_directory_path() / ("knudsen-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d.string();
+  }();
+  return dir + "/" + name;
+}
+
 inline CliRun run_cli(const std::string& args) {
-  const std::string errfile = std::to_string(::getpid()) + "_cli_stderr.txt";
+  const std::string errfile = scratch("cli_stderr.txt");
   const std::string cmd =
       std::string(KNUDSEN_BINARY) + " " + args + " 2>" + errfile + " >/dev/null";
   const int rc = std::system(cmd.c_str());
@@ -30,11 +43,6 @@ inline CliRun run_cli(const std::string& args) {
 
 inline bool file_exists(const std::string& f) {
   return std::ifstream(f).good();
-}
-
-// A scratch file name of this process: ctest runs test cases as parallel processes in one folder.
-inline std::string scratch(const std::string& name) {
-  return std::to_string(::getpid()) + "_" + name;
 }
 
 inline nlohmann::json read_json(const std::string& f) {

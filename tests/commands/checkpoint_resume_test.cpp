@@ -68,9 +68,8 @@ nlohmann::json results(const std::string& path) {
 
 TEST_CASE("A run killed at random moments and resumed each time gives the uninterrupted run's bits",
           "[cli][checkpoint][kill]") {
-  const std::string tag = std::to_string(::getpid());
-  const std::string ref = "resume_ref_" + tag + ".json", out = "resume_out_" + tag + ".json";
-  const std::string ckpt = "resume_" + tag + ".ckpt";
+  const std::string ref = scratch("resume_ref.json"), out = scratch("resume_out.json");
+  const std::string ckpt = scratch("resume.ckpt");
   // A few seconds of work: transient and averaging, cluster start, with the trace on.
   // Slices of ~0.02 s, and ~4 s of work (2.9e7 collisions) in all.
   const std::vector<std::string> base = {"md",     "--N",         "187",  "--e",
@@ -121,9 +120,8 @@ TEST_CASE(
     "A run sent SIGTERM saves its state and exits with status 75; resumed, it gives the "
     "uninterrupted run's bits",
     "[cli][checkpoint][kill]") {
-  const std::string tag = std::to_string(::getpid());
-  const std::string ref = "term_ref_" + tag + ".json", out = "term_out_" + tag + ".json";
-  const std::string ckpt = "term_" + tag + ".ckpt";
+  const std::string ref = scratch("term_ref.json"), out = scratch("term_out.json");
+  const std::string ckpt = scratch("term.ckpt");
   // Two replicas of N = 20 (long stretches without an event, see tests/runs/interruption_test)
   // on two threads, about a second of work, in coarse bins (a small checkpoint); the periodic
   // checkpoint is far off, so only the signal can write one.

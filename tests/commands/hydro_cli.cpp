@@ -1,6 +1,7 @@
 // The hydro and hybrid commands from the outside: outputs, and bad input refused with exit
 // status 2, one line naming the parameter, and no file written.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -79,12 +80,14 @@ TEST_CASE("A fit of C that runs to its bound is reported, and the checks on it f
   }
   SECTION("the hydro widening check on it fails with that reason, not with a number") {
     REQUIRE(run("hydro --N 50 --L 200 --e 0.9995 --C 10 --points 200 --out " + other).status == 0);
-    const nlohmann::json plan_json = {
-        {"checks",
-         {{{"figure", "t"},
-           {"kind", "hydro-widening"},
-           {"models", {other.substr(0, other.size() - 5), fitted.substr(0, fitted.size() - 5)}}}}}};
-    const auto results = knudsen::pipeline::run_plan(plan_json, {".", ""});
+    const nlohmann::json plan_json = {{"checks",
+                                       {{{"figure", "t"},
+                                         {"kind", "hydro-widening"},
+                                         {"models",
+                                          {std::filesystem::path(other).stem().string(),
+                                           std::filesystem::path(fitted).stem().string()}}}}}};
+    const auto results = knudsen::pipeline::run_plan(
+        plan_json, {std::filesystem::path(fitted).parent_path().string(), ""});
     REQUIRE(results.size() == 1);
     INFO(knudsen::pipeline::describe(results[0]));
     CHECK_FALSE(results[0].passed);
