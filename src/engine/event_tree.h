@@ -2,7 +2,14 @@
 // A tournament tree over a fixed set of event slots: each slot holds the time of its next event
 // (+inf for none) and the root holds the earliest. In the chain there is exactly one candidate
 // event per gap (N + 1 slots: hot wall, N - 1 neighbour pairs, right wall), and an event changes
-// at most three adjacent slots, so updates are a set of leaves followed by one walk to the root.
+// at most three adjacent slots, so updates are a set of leaves followed by a walk to the root.
+//
+// Why the walk is written as it is: the next event cannot start before the root is known, so the
+// walk's latency, not its work, is the cost. A walk that re-reads both children of each node from
+// memory waits at every level for the store it made one level below. Here the node being
+// updated is carried up in registers and only its sibling is read; the siblings are not written
+// by the walk, so their loads can all be issued at once, and each level costs one 128-bit
+// compare and two conditional moves.
 #include <bit>
 #include <cstdint>
 #include <limits>
@@ -23,8 +30,12 @@ class EventTree {
 
   // Sets a leaf without restoring the tree; call settle() for the range afterwards.
   void set(int slot, double t) { node_[leaves_ + slot].key = key_of(t); }
-  // Restores the tree above the leaves lo..hi (inclusive).
-  void settle(int lo, int hi);
+  // Restores the tree above the leaves lo..hi (inclusive): one walk for lo and one for each
+  // further leaf that starts a new pair, so two walks for the three slots of a collision.
+  void settle(int lo, int hi) {
+    walk(leaves_ + lo);
+    for (int j = (lo + 2) & ~1; j <= hi; j += 2) walk(leaves_ + j);
+  }
   void update(int slot, double t) {
     set(slot, t);
     settle(slot, slot);
@@ -32,23 +43,31 @@ class EventTree {
   void rebuild();
 
  private:
+  // A node: the earliest event below it. Nodes are ordered by (time, slot), so the root is the
+  // earliest event with the lowest slot among equal times, whatever the order of updates, and a
+  // rebuilt tree agrees with an updated one (checkpoints rely on it). The order does not depend
+  // on which child is left, so a walk need not know it. Event times are never negative (the
+  // clock's origin is moved forward, see Chain), and for non-negative doubles, +inf included, the
+  // order of the bit patterns as unsigned integers is the order of the numbers.
   struct Node {
-    std::uint64_t key;  // bit pattern of the event time
     std::uint64_t slot;
+    std::uint64_t key;  // bit pattern of the event time
   };
-  // The earlier of a left and a right node, the left one on a tie. Applied to the two children
-  // of every node this makes the root the earliest event with the lowest slot among equal
-  // times, whatever the order of updates, so a rebuilt tree agrees with an updated one.
-  // Branch-free: which child wins is unpredictable, and a branch would mispredict half the time.
-  // Event times are never negative (the clock's origin is moved forward, see Chain), and for
-  // non-negative doubles, +inf included, the order of the bit patterns as unsigned integers is
-  // the order of the numbers.
-  static Node earlier(const Node& left, const Node& right) {
-    const std::uint64_t take_right = -static_cast<std::uint64_t>(right.key < left.key);
-    return {(left.key & ~take_right) | (right.key & take_right),
-            (left.slot & ~take_right) | (right.slot & take_right)};
+  using Order = unsigned __int128;  // (key, slot): one compare orders two nodes
+  static Order order_of(const Node& n) { return (Order{n.key} << 64) | n.slot; }
+  static Node node_of(Order o) {
+    return {static_cast<std::uint64_t>(o), static_cast<std::uint64_t>(o >> 64)};
   }
-  void recompute(int n) { node_[n] = earlier(node_[2 * n], node_[2 * n + 1]); }
+  static Order earlier(Order a, Order b) { return b < a ? b : a; }
+  // Restores the nodes above node n from n and the siblings along its path.
+  void walk(unsigned n) {
+    Node* const node = node_.data();
+    Order x = order_of(node[n]);
+    for (; n > 1; n >>= 1) {
+      x = earlier(x, order_of(node[n ^ 1]));
+      node[n >> 1] = node_of(x);
+    }
+  }
   static std::uint64_t key_of(double t) { return std::bit_cast<std::uint64_t>(t); }
   static double time_of(std::uint64_t k) { return std::bit_cast<double>(k); }
   int slots_, leaves_;
