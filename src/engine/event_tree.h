@@ -9,7 +9,8 @@
 // memory waits at every level for the store it made one level below. Here the node being
 // updated is carried up in registers and only its sibling is read; the siblings are not written
 // by the walk, so their loads can all be issued at once, and each level costs one 128-bit
-// compare and two conditional moves.
+// compare and two conditional moves. The three leaves of a collision share one walk above the
+// point where their paths meet.
 #include <bit>
 #include <cstdint>
 #include <limits>
@@ -30,9 +31,12 @@ class EventTree {
 
   // Sets a leaf without restoring the tree; call settle() for the range afterwards.
   void set(int slot, double t) { node_[leaves_ + slot].key = key_of(t); }
-  // Restores the tree above the leaves lo..hi (inclusive): one walk for lo and one for each
-  // further leaf that starts a new pair, so two walks for the three slots of a collision.
+  // Restores the tree above the leaves lo..hi (inclusive).
   void settle(int lo, int hi) {
+    if (hi > lo && hi - lo <= 2) {
+      settle_near(lo, hi);
+      return;
+    }
     walk(leaves_ + lo);
     for (int j = (lo + 2) & ~1; j <= hi; j += 2) walk(leaves_ + j);
   }
@@ -59,14 +63,34 @@ class EventTree {
     return {static_cast<std::uint64_t>(o), static_cast<std::uint64_t>(o >> 64)};
   }
   static Order earlier(Order a, Order b) { return b < a ? b : a; }
-  // Restores the nodes above node n from n and the siblings along its path.
-  void walk(unsigned n) {
+  // Restores the nodes above node n, whose value is x, from the siblings along its path.
+  void walk(unsigned n, Order x) {
     Node* const node = node_.data();
-    Order x = order_of(node[n]);
     for (; n > 1; n >>= 1) {
       x = earlier(x, order_of(node[n ^ 1]));
       node[n >> 1] = node_of(x);
     }
+  }
+  void walk(unsigned n) { walk(n, order_of(node_[n])); }
+  // The leaves of a collision (two or three adjacent ones): the walks from both ends go up side
+  // by side until they meet, and one walk goes on from there. No sibling read lies on the other
+  // walk (below the meeting point the walks are never siblings, and the middle leaf is a leaf),
+  // so neither walk waits for the other's stores.
+  void settle_near(int lo, int hi) {
+    Node* const node = node_.data();
+    unsigned a = leaves_ + lo, b = leaves_ + hi;
+    Order xa = order_of(node[a]), xb = order_of(node[b]);
+    while ((a >> 1) != (b >> 1)) {
+      xa = earlier(xa, order_of(node[a ^ 1]));
+      xb = earlier(xb, order_of(node[b ^ 1]));
+      a >>= 1;
+      b >>= 1;
+      node[a] = node_of(xa);
+      node[b] = node_of(xb);
+    }
+    const Order x = earlier(xa, xb);
+    node[a >> 1] = node_of(x);
+    walk(a >> 1, x);
   }
   static std::uint64_t key_of(double t) { return std::bit_cast<std::uint64_t>(t); }
   static double time_of(std::uint64_t k) { return std::bit_cast<double>(k); }
