@@ -32,7 +32,7 @@ class EventTree {
   // Sets a leaf without restoring the tree; call settle() for the range afterwards.
   void set(int slot, double t) { node_[leaves_ + slot].key = key_of(t); }
   // Restores the tree above the leaves lo..hi (inclusive).
-  void settle(int lo, int hi) {
+  [[gnu::always_inline]] void settle(int lo, int hi) {
     if (hi > lo && hi - lo <= 2) {
       settle_near(lo, hi);
       return;
