@@ -12,6 +12,7 @@
 #include <string>
 
 #include "block_queue.h"
+#include "plain_tree.h"
 #include "engine/chain.h"
 #include "engine/event_tree.h"
 #include "event_floor.h"
@@ -80,10 +81,10 @@ double engine_ns(const Case& c, Part part, double seconds, double* per_t0 = null
   return cpu / n * 1e9;
 }
 
-// ns per event of the floor with today's tree and with the replayed (perfect) queue, the best
-// of `rounds` alternated rounds of `events` events after a transient of 2000 t0.
+// ns per event of the floor with each queue, the best of `rounds` alternated rounds of `events`
+// events after a transient of 2000 t0.
 struct Floor {
-  double tree, queue, waiting, perfect;
+  double plain, tree, blocks, waiting, perfect;
 };
 Floor floor_ns(const Case& c, std::uint64_t events, int rounds) {
   const engine::System sys = system_of(c);
@@ -96,36 +97,26 @@ Floor floor_ns(const Case& c, std::uint64_t events, int rounds) {
   TreeChain recorder(c.N, c.e, 1, engine::EventTree(c.N + 1));
   recorder.copy_state(warm);
   recorder.run(events, &order);
-  Floor best{1e300, 1e300, 1e300, 1e300};
-  for (int r = 0; r < rounds; ++r) {
-    TreeChain tree(c.N, c.e, 1, engine::EventTree(c.N + 1));
-    tree.copy_state(warm);
-    double t0 = cpu_seconds();
-    tree.run(events);
-    best.tree = std::min(best.tree, (cpu_seconds() - t0) / events * 1e9);
-    bench::FloorChain<bench::BlockQueue> queue(c.N, c.e, 1, bench::BlockQueue(c.N + 1));
-    queue.copy_state(warm);
-    t0 = cpu_seconds();
-    queue.run(events);
-    best.queue = std::min(best.queue, (cpu_seconds() - t0) / events * 1e9);
-    bench::FloorChain<bench::WaitingReplayQueue> waiting(c.N, c.e, 1,
-                                                         bench::WaitingReplayQueue(c.N + 1, order));
-    waiting.copy_state(warm);
-    t0 = cpu_seconds();
-    waiting.run(events);
-    best.waiting = std::min(best.waiting, (cpu_seconds() - t0) / events * 1e9);
-    bench::FloorChain<bench::ReplayQueue> replay(c.N, c.e, 1, bench::ReplayQueue(c.N + 1, order));
-    replay.copy_state(warm);
-    t0 = cpu_seconds();
-    replay.run(events);
-    best.perfect = std::min(best.perfect, (cpu_seconds() - t0) / events * 1e9);
-    // The replay must have been the same dynamics, else its time means nothing.
-    if (replay.now() != tree.now() || replay.velocity(c.N - 1) != tree.velocity(c.N - 1) ||
-        queue.now() != tree.now() || queue.velocity(c.N - 1) != tree.velocity(c.N - 1) ||
-        waiting.now() != tree.now()) {
-      std::fprintf(stderr, "floor: the replayed run left the recorded one (N = %d)\n", c.N);
+  // Runs the recorded events with `queue`; every queue must give the same dynamics, bit for bit,
+  // else its time means nothing.
+  const auto time_with = [&](auto queue, double& best) {
+    bench::FloorChain<decltype(queue)> chain(c.N, c.e, 1, std::move(queue));
+    chain.copy_state(warm);
+    const double t0 = cpu_seconds();
+    chain.run(events);
+    best = std::min(best, (cpu_seconds() - t0) / events * 1e9);
+    if (chain.now() != recorder.now() || chain.velocity(c.N - 1) != recorder.velocity(c.N - 1)) {
+      std::fprintf(stderr, "floor: a queue left the recorded run (N = %d)\n", c.N);
       std::exit(1);
     }
+  };
+  Floor best{1e300, 1e300, 1e300, 1e300, 1e300};
+  for (int r = 0; r < rounds; ++r) {
+    time_with(bench::PlainTree(c.N + 1), best.plain);
+    time_with(engine::EventTree(c.N + 1), best.tree);
+    time_with(bench::BlockQueue(c.N + 1), best.blocks);
+    time_with(bench::WaitingReplayQueue(c.N + 1, order), best.waiting);
+    time_with(bench::ReplayQueue(c.N + 1, order), best.perfect);
   }
   return best;
 }
@@ -146,17 +137,18 @@ int main(int argc, char** argv) {
   std::printf(
       "engine speed, one core, CPU time; every observable on, cluster start (%.1f s each)\n"
       "floor (ns per event: three gap updates and finding the next one, no observer), with the\n"
-      "engine's tree, with blocks of 16 (bench/block_queue.h), with the next slot known once the\n"
-      "new times are made (waiting), and known at once (perfect)\n",
+      "tournament tree as it was (bench/plain_tree.h), with the engine's tree, with blocks of 16\n"
+      "(bench/block_queue.h), with the next slot known once the new times are made (waiting),\n"
+      "and known at once (perfect)\n",
       seconds);
-  std::printf("%5s %-7s %9s %8s | %6s %7s %8s %8s %7s\n", "N", "e", "Mcoll/s", "ns/coll", "tree",
-              "blocks", "waiting", "perfect", "per t0");
+  std::printf("%5s %-7s %9s %8s | %6s %6s %7s %8s %8s %7s\n", "N", "e", "Mcoll/s", "ns/coll",
+              "plain", "tree", "blocks", "waiting", "perfect", "per t0");
   for (const Case& c : {Case{20, 0.99}, Case{187, 0.9999}, Case{567, 0.9999}}) {
     double per_t0 = 0;
     const double ns = engine_ns(c, Part::All, seconds, &per_t0);
     const Floor f = floor_ns(c, static_cast<std::uint64_t>(seconds * 1e7), 3);
-    std::printf("%5d %-7g %9.2f %8.1f | %6.1f %7.1f %8.1f %8.1f %7.0f\n", c.N, c.e, 1e3 / ns, ns,
-                f.tree, f.queue, f.waiting, f.perfect, per_t0);
+    std::printf("%5d %-7g %9.2f %8.1f | %6.1f %6.1f %7.1f %8.1f %8.1f %7.0f\n", c.N, c.e, 1e3 / ns,
+                ns, f.plain, f.tree, f.blocks, f.waiting, f.perfect, per_t0);
     if (!parts) continue;
     const struct {
       Part part;
