@@ -3,9 +3,26 @@
 #include <gsl/gsl_cdf.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace knudsen::observers {
+
+namespace {
+
+// The 99% quantile of chi^2 with k degrees of freedom, k < 64 (a series has fewer than 2^64
+// values). Every bin's blocking test asks for it at every level, thousands of times per run, and
+// GSL inverts the distribution function anew at each call.
+double chisq_99(int k) {
+  static const std::array<double, 64> quantile = [] {
+    std::array<double, 64> q{};
+    for (int j = 1; j < 64; ++j) q[j] = gsl_cdf_chisq_Pinv(0.99, j);
+    return q;
+  }();
+  return quantile[k];
+}
+
+}  // namespace
 
 BlockingResult blocking_error(const std::vector<double>& series) {
   BlockingResult r;
@@ -49,7 +66,7 @@ BlockingResult blocking_error(const std::vector<double>& series) {
     double M = 0;
     for (int k = j; k < d; ++k)
       if (s2[k] > 0) M += nk[k] * (gamma[k] / s2[k]) * (gamma[k] / s2[k]);
-    if (M < gsl_cdf_chisq_Pinv(0.99, d - j)) {
+    if (M < chisq_99(d - j)) {
       chosen = j;
       break;
     }
