@@ -12,11 +12,11 @@
 #include <string>
 
 #include "block_queue.h"
-#include "plain_tree.h"
 #include "engine/chain.h"
 #include "engine/event_tree.h"
 #include "event_floor.h"
 #include "observers/recorder.h"
+#include "plain_tree.h"
 
 namespace {
 

@@ -15,7 +15,7 @@ struct Estimate {
   // false when the run's own summary says the error is not established (runs/summaries.h);
   // `why` then says why
   bool converged = true;
-  std::string why;
+  std::string why = {};
 };
 
 // The run's summary of an observable (runs/summaries.h: "dilute_n" in 1/d, "plateau_T" in T0,

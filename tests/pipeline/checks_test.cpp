@@ -2,12 +2,12 @@
 // of passing or failing.
 #include "pipeline/checks.h"
 
-#include <unistd.h>
-
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "approx.h"
+#include "cli.h"
 #include "common/output.h"
 #include "runs/ensemble.h"
 #include "runs/md_output.h"
@@ -29,7 +29,7 @@ void write_run(const std::string& dir, const std::string& stem, int replicas) {
 
 TEST_CASE("A check on a quantity that is not converged is neither passed nor failed",
           "[pipeline]") {
-  const std::string dir = "checks_test_" + std::to_string(getpid());
+  const std::string dir = test::scratch("checks_test");
   REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
   write_run(dir, "one", 1);
   const nlohmann::json plan = {

@@ -1,15 +1,15 @@
 // One collision of two rods run by the engine (Fig. 2): the worldlines obey the paper's rule.
 #include "runs/two_rods.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <tuple>
 
 #include "approx.h"
+#include "cli.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "pipeline/checks.h"
@@ -61,11 +61,12 @@ TEST_CASE("The figure-data check of Fig. 2 fails worldlines that break the rule"
   auto check = [&](const runs::Worldlines& lines, double e) {
     nlohmann::json j = runs::worldlines_to_json(lines);
     j["meta"]["params"] = {{"e", e}, {"d", 1.0}};
-    const std::string stem = std::to_string(::getpid()) + "_collision_check";
-    std::ofstream(stem + ".json") << j.dump();
+    const std::string dir = test::scratch("collision_check");
+    REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
+    std::ofstream(dir + "/worldlines.json") << j.dump();
     const auto r = pipeline::run_check(
-        {{"figure", "fig2"}, {"kind", "collision-rule"}, {"collision", stem}}, {".", ""});
-    std::remove((stem + ".json").c_str());
+        {{"figure", "fig2"}, {"kind", "collision-rule"}, {"collision", "worldlines"}}, {dir, ""});
+    std::remove((dir + "/worldlines.json").c_str());
     REQUIRE(r.size() == 3);
     for (const auto& c : r) INFO(pipeline::describe(c));
     return r;
