@@ -1,8 +1,9 @@
 #pragma once
 // A candidate for the engine's event queue, measured against its tournament tree by the floor
-// benchmark (bench/md_engine.cpp) and not adopted: over the same events it is no faster on
-// baseline x86-64 (SSE2), faster only with AVX-512 (NATIVE=1), and slower at N = 20. Kept so
-// that the comparison can be rerun.
+// benchmark (bench/md_engine.cpp) and not adopted. It beat the tree's first form with AVX-512
+// only (NATIVE=1); since the tree's walks carry the updated node in registers it is slower in
+// both builds (floor at N = 187: 42-60 against 31-35 ns portable, 49 against 39 ns with
+// -march=native). Kept so that the comparison can be rerun.
 //
 // A fixed set of event slots, each holding the time of its next event
 // (+inf for none), and the earliest of them, the lowest slot among equal times. In the chain
