@@ -24,8 +24,8 @@ double ExactProfile::bin_size(int k) const {
 }
 
 void ExactProfile::add_crossing(double x_a, double x_b, double dt, double v) {
-  double lo = x_a, hi = x_b;
-  if (hi < lo) std::swap(lo, hi);
+  // Ordered without a branch: the direction of a flight is a coin toss.
+  const double lo = std::min(x_a, x_b), hi = std::max(x_a, x_b);
   const int ia = bin_of(lo), ib = bin_of(hi);
   const double inv = 1.0 / (v < 0 ? -v : v);
   add(current_[ia], ((ia + 1) * w_ - lo) * inv, v, dt);
