@@ -1,7 +1,7 @@
 #include "observers/exact_profile.h"
 
+#include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace knudsen::observers {
 
