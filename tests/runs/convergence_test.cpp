@@ -11,6 +11,30 @@
 using namespace knudsen;
 using knudsen::test::approx;
 
+namespace {
+// `replicas` synthetic records of `batches` batches of length 1 whose window density, window
+// temperature and S all follow x_b = value(b), called replica after replica, batch after batch.
+template <class Value>
+std::vector<runs::ReplicaRecord> synthetic_records(int replicas, int batches, Value value) {
+  std::vector<runs::ReplicaRecord> records(static_cast<std::size_t>(replicas));
+  for (auto& r : records) {
+    r.batches = batches;
+    r.batch_length = 1.0;
+    r.averaged_time = batches;
+    r.totals.resize(1000);
+    for (int b = 0; b < r.batches; ++b) {
+      const double x = value(b);
+      r.series.window_time.push_back(x);
+      r.series.window_vel.push_back(0);
+      r.series.window_vel2.push_back(x);
+      r.series.spread.push_back(x);
+      r.series.exch_peak.push_back(0);
+    }
+  }
+  return records;
+}
+}  // namespace
+
 TEST_CASE("The prefix of every batch gives the whole run's summaries", "[runs]") {
   runs::EnsembleConfig e;
   e.md.system = {20, 1000.0, 1.0, 0.99, 1.0};
@@ -47,22 +71,12 @@ TEST_CASE("The errors of an AR(1) series' prefixes fall as one over the root of 
   const double bin = 1.0;
   std::mt19937_64 rng(11);
   std::normal_distribution<double> g(0.0, 0.01);
-  std::vector<runs::ReplicaRecord> records(32);
-  for (auto& r : records) {
-    r.batches = 1024;
-    r.batch_length = 1.0;
-    r.averaged_time = 1024;
-    r.totals.resize(1000);
-    double x = 1;
-    for (int b = 0; b < r.batches; ++b) {
-      x = 1 + 0.3 * (x - 1) + g(rng);
-      r.series.window_time.push_back(x);
-      r.series.window_vel.push_back(0);
-      r.series.window_vel2.push_back(x);
-      r.series.spread.push_back(x);
-      r.series.exch_peak.push_back(0);
-    }
-  }
+  double x = 1;
+  const auto records = synthetic_records(32, 1024, [&](int b) {
+    if (b == 0) x = 1;
+    x = 1 + 0.3 * (x - 1) + g(rng);
+    return x;
+  });
   const auto rows = runs::prefix_summaries(records, sys, bin);
   // Tolerances: the blocking error of 32 replicas is known to a few per cent at each prefix;
   // the replica error (31 degrees of freedom) to 13%, about 0.1 in a slope over a factor 16.
@@ -107,21 +121,8 @@ TEST_CASE("A run whose replicas all drift alike is not converged, however well t
   const engine::System sys{10, 1000.0, 1.0, 0.9, 1.0};
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0.0, 0.01);
-  std::vector<runs::ReplicaRecord> records(8);
-  for (auto& r : records) {
-    r.batches = 256;
-    r.batch_length = 1.0;
-    r.averaged_time = 256;
-    r.totals.resize(1000);
-    for (int b = 0; b < r.batches; ++b) {
-      const double x = 1 + 0.01 * b / r.batches + g(rng);
-      r.series.window_time.push_back(x);
-      r.series.window_vel.push_back(0);
-      r.series.window_vel2.push_back(x);
-      r.series.spread.push_back(x);
-      r.series.exch_peak.push_back(0);
-    }
-  }
+  const auto records =
+      synthetic_records(8, 256, [&](int b) { return 1 + 0.01 * b / 256 + g(rng); });
   const auto s = runs::observable_summary(records, sys, 1.0, "spread_S", 256);
   CAPTURE(s.drift, s.reason, s.F, s.F_hi);
   CHECK_FALSE(s.converged);
