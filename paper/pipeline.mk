@@ -156,6 +156,31 @@ FIGURES      += convergence expansions
 FIG_DATA_convergence := $(CONV_DATA:.json=.dat)
 FIG_DATA_expansions  := $(foreach s,$(RARE_SCENES),$(foreach k,depth duration waiting shares,$(call d,$(s)-exp-$(k)).dat))
 
+# The relaxation from the start (knudsen relaxation, runs/relaxation.h): each scene of
+# RELAX_SCENES run again with no transient from its packed start and from the paper's homogeneous
+# one, RELAX_REPLICAS independent replicas of RELAX_DURATION_<scene> t0 each (seeds of their own,
+# RELAX_SEED_<start>), at least ten times the slowest relaxation time measured there; quick runs
+# 1/20 of that, too short to resolve the slow relaxations (their transient checks then say "not
+# converged"). Paper fidelity measures them as default does: they are not averages. A scene's
+# transient is set from its measured relaxation (make check: kind "transient").
+RELAX_SCENES   := fig1 fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+RELAX_STARTS   := cluster homogeneous
+RELAX_REPLICAS := 8
+RELAX_SEED_cluster     := 1001
+RELAX_SEED_homogeneous := 2001
+RELAX_DURATION_fig1         := 2e4
+RELAX_DURATION_fig4-e0.999  := 1e5
+RELAX_DURATION_fig4-e0.9995 := 1e5
+RELAX_DURATION_fig5-N187    := 1e5
+RELAX_DURATION_fig5-N567    := 1e5
+RELAX_SCALE := $(if $(filter quick,$(FIDELITY)),--duration-scale $(QUICK_SCALE))
+RELAX_DATA := $(foreach s,$(RELAX_SCENES),$(foreach k,$(RELAX_STARTS),$(call d,$(s)-relaxation-$(k)).json))
+CHECK_DATA += $(RELAX_DATA)
+ALL_DATA   += $(RELAX_DATA)
+FIGURES    += relaxation
+RELAX_FIG_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+FIG_DATA_relaxation := $(foreach s,$(RELAX_FIG_SCENES),$(foreach k,$(RELAX_STARTS),$(call d,$(s)-relax-$(k)).dat))
+
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 
@@ -297,6 +322,21 @@ data/%-convergence$(SFX).json: data/%$(SFX).json | $(KNUDSEN)
 CONV_COLUMNS := t_t0,batches,dilute_n/value_over_final,dilute_n/error_blocking_over_final,dilute_n/error_replicas_over_final,dilute_n/converged,plateau_T/value_over_final,plateau_T/error_blocking_over_final,plateau_T/error_replicas_over_final,plateau_T/converged,spread_S/value_over_final,spread_S/error_blocking_over_final,spread_S/error_replicas_over_final,spread_S/converged
 data/%-convergence$(SFX).dat: data/%-convergence$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --rows /rows --columns $(CONV_COLUMNS) --out $@
+
+# The relaxation runs and their analysis ($(1) the start).
+define relax_rule
+data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json | $(KNUDSEN)
+	$(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
+	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) --quiet --out $$@
+data/%-relaxation-$(1)$(SFX).json: data/%-relax-$(1)$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) relaxation --in $$< --out $$@
+# Per window: its bounds, then for S and x_CM the fraction of the fitted amplitude left, its
+# error and the fit's.
+data/%-relax-$(1)$(SFX).dat: data/%-relaxation-$(1)$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $$< --columns $(RELAX_COLUMNS) --out $$@
+endef
+RELAX_COLUMNS := /observables/spread_S/windows/t_lo,/observables/spread_S/windows/t_hi,/observables/spread_S/windows/scaled,/observables/spread_S/windows/scaled_error,/observables/spread_S/windows/scaled_model,/observables/x_cm/windows/scaled,/observables/x_cm/windows/scaled_error,/observables/x_cm/windows/scaled_model
+$(foreach k,$(RELAX_STARTS),$(eval $(call relax_rule,$(k))))
 
 data/%-expansion-stats$(SFX).json: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) expansions --in $< --out $@

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <ctime>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands/scene_specs.h"
 #include "common/command.h"
@@ -13,12 +15,49 @@
 #include "models/fit_c.h"
 #include "models/profile_sampling.h"
 #include "models/shooting_solver.h"
+#include "runs/jackknife.h"
 #include "runs/md_result.h"
 
 namespace knudsen::commands {
 namespace {
 
 using models::ProfilePoint;
+
+// C's one error, meta.fit.C_err: the jackknife over the MD run's replicas (runs/jackknife.h),
+// each left out in turn and the fit made again. The fit's own error from its weights (for the
+// uniform fit, from the residuals) stays beside it as C_err_fit. C is converged only when that
+// error exists and the profile it was fitted on is settled: its S (meta.observables.spread_S),
+// the observable that measures the cluster's shape, converged and stationary.
+void replica_error_of_C(nlohmann::json& fit_json, const models::FitResult& fit,
+                        const models::HydroProblem& scene, const runs::MdResult& md,
+                        models::FitWeights weights) {
+  const auto records = runs::read_md_result(md.path, runs::MdContent::Records).records;
+  const auto C_without = records.size() < 2
+                             ? std::vector<double>{}
+                             : runs::leave_one_out(md, records, [&](const std::vector<double>& n) {
+                                 return models::fit_C(scene, {md.x, n, md.n_err}, weights).C;
+                               });
+  fit_json["C_err"] = number_or_null(runs::jackknife_error(C_without));
+  fit_json["C_err_definition"] =
+      "jackknife over the MD replicas: sqrt((R-1)/R sum_j (C_j - mean)^2), C_j fitted with "
+      "replica j left out; C_err_fit is the fit's own error from its weights";
+  fit_json["C_leave_one_out"] = C_without;
+  std::vector<std::string> why;
+  if (records.size() < 2) why.push_back("one replica: no jackknife error");
+  if (fit.at_bound) why.push_back("the fit ran to its bound");
+  const nlohmann::json S = md.meta.contains("observables")
+                               ? md.meta.at("observables").value("spread_S", nlohmann::json())
+                               : nlohmann::json();
+  if (!S.is_object())
+    why.push_back("the MD run has no summary of S");
+  else if (!S.value("converged", false))
+    why.push_back("the profile's S is not converged (" +
+                  S.value("not_converged_because", std::string("?")) + ")");
+  fit_json["converged"] = why.empty();
+  std::string reason;
+  for (const auto& w : why) reason += (reason.empty() ? "" : "; ") + w;
+  if (!why.empty()) fit_json["not_converged_because"] = reason;
+}
 
 nlohmann::json profile_json(const std::vector<ProfilePoint>& pts,
                             std::vector<std::vector<double>>& cols) {
@@ -73,16 +112,17 @@ int run_hydro(int argc, char** argv) {
     scene.L = md->sys.L_over_d();
     scene.epsilon = models::epsilon_of(md->sys.e);
     models::FitResult fit;
+    const auto weights = params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform
+                                                                 : models::FitWeights::Errors;
     try {
-      fit = models::fit_C(scene, {md->x, md->n, md->n_err},
-                          params.text("fit-weights") == "uniform" ? models::FitWeights::Uniform
-                                                                  : models::FitWeights::Errors);
+      fit = models::fit_C(scene, {md->x, md->n, md->n_err}, weights);
+      meta["fit"] = models::to_json(fit);
+      replica_error_of_C(meta["fit"], fit, scene, *md, weights);
     } catch (const std::invalid_argument& e) {
       throw UsageError("parameter fit must be a `knudsen md` JSON with a density profile: " +
                        md->path + ": " + e.what());
     }
     pb.C = fit.C;
-    meta["fit"] = models::to_json(fit);
     if (fit.at_bound)
       std::fprintf(stderr,
                    "hydro: the fit of C ran to the bound C = %.3g of its bracket [%g, %g]: no C "

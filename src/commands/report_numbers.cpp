@@ -8,6 +8,7 @@
 #include "common/params.h"
 #include "pipeline/claims.h"
 #include "pipeline/convergence_numbers.h"
+#include "pipeline/relaxation_numbers.h"
 #include "pipeline/figure_numbers.h"
 #include "pipeline/run_data.h"
 
@@ -21,6 +22,7 @@ int run_report_numbers(const Params& p, int, char**) {
   auto r = pipeline::collect_report_numbers(plan, where);
   pipeline::figure_numbers(r.numbers, plan, where);
   pipeline::convergence_numbers(r.numbers, plan, where);
+  pipeline::relaxation_numbers(r.numbers, plan, where);
   pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
   r.numbers.set("build", "fidelity", p.text("fidelity"));
   r.numbers.set("build", "suffix", p.text("suffix"));

@@ -152,7 +152,7 @@ nlohmann::json to_json(const FitResult& f) {
   return {{"C", f.C},
           {"at_bound", f.at_bound},
           {"C_bracket", {f.C_lo, f.C_hi}},
-          {"C_err", number_or_null(f.C_err)},
+          {"C_err_fit", number_or_null(f.C_err)},
           {"C_err_scaled", number_or_null(f.C_err_scaled)},
           {"weights", f.weights == FitWeights::Uniform ? "uniform" : "errors"},
           {"chi2", f.chi2},

@@ -83,6 +83,29 @@ std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLoc
                  kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
 }
 
+// The md run's transient against what its scene's measured relaxation asks for (runs/relaxation.h:
+// kTransientTaus times the slowest observable's tau), from the relaxation run of the same start
+// (data <md stem>-relaxation-<init>). A relaxation not resolved within its own run cannot say.
+std::vector<CheckResult> transient_check(const nlohmann::json& c, const DataLocation& w) {
+  const MdResult m = load_md(w.path(field(c, "md")));
+  const auto& params = m.meta.at("params");
+  const std::string init = params.value("init", std::string("cluster"));
+  const std::string file = w.path(field(c, "md") + "-relaxation-" + init);
+  const nlohmann::json r = read_json_file(file, "relaxation result");
+  const auto& needed = r.at("transient_needed_t0");
+  CheckResult out = compare(kAtLeast,
+                            "transient (t0) against the relaxation from the " + init +
+                                " start (slowest: " + r.value("slowest", std::string("?")) + ")",
+                            m.path, params.value("transient", NAN),
+                            needed.is_number() ? needed.get<double>() : INFINITY, 0.0);
+  if (!needed.is_number() || !std::isfinite(needed.get<double>())) {
+    out.converged = false;
+    out.why = file + ": the " + r.value("slowest", std::string("?")) +
+              " relaxation is not resolved within the relaxation run (make it longer)";
+  }
+  return {out};
+}
+
 // A check on a quantity whose error is not established says so instead of passing or failing.
 CheckResult judged(CheckResult r, const Estimate& e) {
   r.converged = e.converged;
@@ -248,6 +271,7 @@ const std::map<std::string, Runner>& runners() {
       {"hydro-widening", widening_check},
       {"shooting-vs-exact", shooting_check},
       {"collision-rule", collision_rule_check},
+      {"transient", transient_check},
   };
   return r;
 }

@@ -240,14 +240,7 @@ Claim vanishing_claim(const ModelData& h, const std::string& stem) {
 // Sec. III: one C serves every scene: C fitted on each scene alone, the same within 10 %.
 Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
                   const std::string& sb) {
-  auto C = [](const ModelData& m) {
-    const double c = m.meta.value("C", NAN);
-    const auto& f = m.meta.contains("fit") ? m.meta.at("fit") : nlohmann::json::object();
-    // The standard error from the scatter of the residuals (the weights carry no scale).
-    const double err = f.value("C_err", NAN) * std::sqrt(f.value("chi2_reduced", NAN));
-    return Estimate{c, err};
-  };
-  const Estimate ca = C(a), cb = C(b);
+  const Estimate ca = fitted_C(a), cb = fitted_C(b);
   const double tol = 0.1 * ca.value;
   return interval_claim("one constant $C$ serves every scene (Sec.~III)",
                         "$C$ fitted on " + scene(sb) + " minus on " + scene(sa),
@@ -255,11 +248,16 @@ Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
                         {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
 }
 
-// A claim on a model whose C ran to its fit's bound is not settled, and says why.
-Claim unless_fit_at_bound(Claim c, const ModelData& h) {
-  if (fit_at_bound(h).empty()) return c;
-  c.converged = false;
-  c.measured += " (not settled: the fit of $C$ ran to its bound, no $C$ fits the MD profile)";
+// A claim that uses the fitted C is not settled while that C is not (its fit ran to the bound,
+// or the profile it was fitted on is not converged or not stationary), and says why.
+Claim unless_c_settled(Claim c, const ModelData& fit) {
+  if (!fit_at_bound(fit).empty()) {
+    c.converged = false;
+    c.measured += " (not settled: the fit of $C$ ran to its bound, no $C$ fits the MD profile)";
+  } else if (const Estimate C = fitted_C(fit); !C.converged) {
+    c.converged = false;
+    c.measured += " (not settled: $C$ is not, " + latex_text(C.why) + ")";
+  }
   return c;
 }
 
@@ -316,7 +314,11 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   out.push_back(x_cm_bound_claim(tr, traces));
   if (tr.size() < 2) throw UsageError("check plan: \"claims\".\"traces\" needs two scenes");
   out.push_back(x_cm_closer_claim(tr[0], tr[1], traces[0], traces[1]));
-  for (auto& c : width_claims(widths)) out.push_back(std::move(c));
+  const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
+  const ModelData ca = load_model(where.path(c0)), cb = load_model(where.path(c1));
+  auto widths_claims = width_claims(widths);
+  out.push_back(std::move(widths_claims.at(0)));
+  out.push_back(unless_c_settled(std::move(widths_claims.at(1)), ca));  // the hydro spread
   const std::string ex = stem_at(cl, "exchange");
   const MdResult exr = load_md(where.path(ex));
   out.push_back(exchange_zero_claim(exr, ex));
@@ -324,15 +326,12 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
   const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
   const ModelData hydro_t = load_model(where.path(th));
   for (auto& c : temperature_shape_claims(load_md(where.path(tm)), hydro_t, tm, th))
-    out.push_back(unless_fit_at_bound(std::move(c), hydro_t));
+    out.push_back(unless_c_settled(std::move(c), ca));
   out.push_back(
       hybrid_density_claim(load_md(where.path(stem_at(cl, "hybrid"))), stem_at(cl, "hybrid")));
   const ModelData vanishing = load_model(where.path(stem_at(cl, "vanishing")));
-  out.push_back(
-      unless_fit_at_bound(vanishing_claim(vanishing, stem_at(cl, "vanishing")), vanishing));
-  const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
-  const ModelData ca = load_model(where.path(c0)), cb = load_model(where.path(c1));
-  out.push_back(unless_fit_at_bound(unless_fit_at_bound(one_c_claim(ca, cb, c0, c1), ca), cb));
+  out.push_back(unless_c_settled(vanishing_claim(vanishing, stem_at(cl, "vanishing")), ca));
+  out.push_back(unless_c_settled(unless_c_settled(one_c_claim(ca, cb, c0, c1), ca), cb));
   return out;
 }
 

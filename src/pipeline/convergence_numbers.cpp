@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "common/error.h"
 #include "common/json_file.h"
@@ -18,15 +19,19 @@ constexpr Quantity kQuantities[] = {{"dilute_n", "$\\tilde n$", "dilute"},
                                     {"plateau_T", "$\\tilde T$", "plateau"},
                                     {"spread_S", "$S$", "spread"}};
 
-// The reason of runs/summaries.h in a few words.
+// The reasons of runs/summaries.h (joined by "; "), each in a few words.
 std::string short_reason(const std::string& why) {
-  if (why.find("one replica") != std::string::npos) return "one replica";
-  if (why.find("plateau") != std::string::npos) return "blocking plateau not reached";
-  if (why.find("scatter more") != std::string::npos) return "replicas scatter beyond blocking";
-  if (why.find("expansions reached") != std::string::npos) return "too few deep expansions";
-  if (why.find("blocking error is zero") != std::string::npos) return "no blocking error";
-  if (why.find("drifts") != std::string::npos) return "drifts: not stationary";
-  return why.empty() ? "no summary" : why;
+  static const std::pair<const char*, const char*> kShort[] = {
+      {"one replica", "one replica"},
+      {"plateau", "blocking plateau not reached"},
+      {"scatter more", "replicas scatter beyond blocking"},
+      {"expansions reached", "too few deep expansions"},
+      {"blocking error is zero", "no blocking error"},
+      {"drifts", "drifts: not stationary"}};
+  std::string out;
+  for (const auto& [key, words] : kShort)
+    if (why.find(key) != std::string::npos) out += (out.empty() ? "" : "; ") + std::string(words);
+  return !out.empty() ? out : why.empty() ? "no summary" : why;
 }
 
 std::string verdict(const Estimate& e) {

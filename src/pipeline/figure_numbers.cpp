@@ -35,6 +35,7 @@ struct CFit {
   std::string stem;
   int N = 0;
   double C = 0, C_err = 0, rms = 0, xhalf_model = 0, xhalf_md = 0;
+  bool C_converged = false;
 };
 
 CFit c_fit(const std::string& stem, const DataLocation& where) {
@@ -44,8 +45,10 @@ CFit c_fit(const std::string& stem, const DataLocation& where) {
   CFit c;
   c.stem = stem;
   c.N = h.sys.N;
-  c.C = h.meta.value("C", NAN);
-  c.C_err = f.value("C_err", NAN) * std::sqrt(f.value("chi2_reduced", NAN));
+  const Estimate C = fitted_C(h);
+  c.C = C.value;
+  c.C_err = C.err;
+  c.C_converged = C.converged;
   c.rms = f.value("rms_residual", NAN);
   c.xhalf_model = first_reaching(h.x, h.n, 0.5).value_or(NAN);
   c.xhalf_md = first_reaching(md.x, md.n, 0.5).value_or(NAN);
@@ -136,7 +139,7 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
   for (const auto& f : fits) {
     head += " & \\texttt{" + latex_text(f.stem) + "}";
     rows[0] += " & " + std::to_string(f.N);
-    rows[1] += " & $" + latex_pm(f.C, f.C_err) + "$";
+    rows[1] += " & $" + latex_pm(f.C, f.C_err) + "$" + (f.C_converged ? "" : "\\,(n.c.)");
     rows[2] += " & $" + latex_number(f.rms, 2) + "$";
     rows[3] += " & $" + latex_number(f.xhalf_model, 4) + "$";
     rows[4] += " & $" + latex_number(f.xhalf_md, 4) + "$";

@@ -142,4 +142,21 @@ Estimate md_summary(const runs::MdResult& m, const std::string& name) {
   return e;
 }
 
+Estimate fitted_C(const ModelData& h) {
+  Estimate e;
+  e.value = h.meta.value("C", NAN);
+  const auto* f =
+      h.meta.contains("fit") && h.meta.at("fit").is_object() ? &h.meta.at("fit") : nullptr;
+  if (!f) {
+    e.err = NAN;
+    e.converged = false;
+    e.why = h.path + " has no fit of C";
+    return e;
+  }
+  e.err = f->contains("C_err") && f->at("C_err").is_number() ? f->at("C_err").get<double>() : NAN;
+  e.converged = f->value("converged", false);
+  e.why = f->value("not_converged_because", std::string(e.converged ? "" : "no verdict on C"));
+  return e;
+}
+
 }  // namespace knudsen::pipeline

@@ -25,6 +25,12 @@ struct Estimate {
 // not converged.
 Estimate md_summary(const runs::MdResult& m, const std::string& name);
 
+// The fitted C of a `hydro --fit` result, its one error (meta.fit.C_err: the jackknife over the
+// MD replicas, commands/hydro.cpp) and whether it is settled (meta.fit.converged: the profile's
+// S converged and the fit inside its bracket). A model whose C was given has no fit: NaN error,
+// not converged.
+Estimate fitted_C(const ModelData& h);
+
 // The Knudsen-gas predictions for the region next to the hot wall: one rod spread over the free
 // length, ñ = 1/(L/d - (N - 1)) (Eq. (17)), and footnote 27's temperature
 // [1 - (1 - e)/2]^{2(N-1)}, with its leading-order ambiguity |a - (1 + a²)/2| (a returning speed

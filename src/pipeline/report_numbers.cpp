@@ -159,13 +159,15 @@ void model_numbers(LatexNumbers& out, const std::string& stem, const ModelData& 
   if (m.meta.contains("fit") && m.meta.at("fit").is_object()) {
     const auto& f = m.meta.at("fit");
     out.number(stem, "fitrms", meta_number(f, "rms_residual"), 2);
-    out.number(stem, "Cerr", meta_number(f, "C_err"), 2);
+    // C's one error (the jackknife over the MD replicas) and, labelled as such in the text, the
+    // fit's own error from its weights (for the uniform fit, from the residuals) and its Birge
+    // scaling.
+    const Estimate C = fitted_C(m);
+    out.number(stem, "Cerr", C.err, 2);
+    out.set(stem, "Cconverged", C.converged ? "converged" : "not converged");
+    out.number(stem, "Cerrfit", meta_number(f, "C_err_fit"), 2);
     out.number(stem, "Cerrscaled", meta_number(f, "C_err_scaled"), 2);
     out.number(stem, "chired", meta_number(f, "chi2_reduced"), 2);
-    // The error of C from the scatter of the residuals themselves (C_err sqrt(χ²_red), whatever
-    // the weights; for the uniform fit the weights σ = 1 carry no information about the scatter).
-    out.number(stem, "Cerrres", meta_number(f, "C_err") * std::sqrt(meta_number(f, "chi2_reduced")),
-               2);
     out.set(stem, "fitweights", f.value("weights", std::string("?")));
   }
 }

@@ -184,7 +184,7 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
   est.value = s.value;
   est.error = density ? s.error / s.value : s.error;
   est.converged = s.converged;
-  est.reason = s.reason;
+  est.reason = s.reason();
   return est;
 }
 

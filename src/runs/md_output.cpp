@@ -125,9 +125,13 @@ nlohmann::json summary_json(const Summary& s, double t0) {
                       {"variance_ratio", number_or_null(s.F)},
                       {"variance_ratio_accepted", {number_or_null(s.F_lo), number_or_null(s.F_hi)}},
                       {"drift_first_tenth_to_second_half", number_or_null(s.drift)},
+                      {"concentration",
+                       {{"G", number_or_null(s.G)},
+                        {"limit", number_or_null(s.G_limit)},
+                        {"furthest_replica", s.furthest}}},
                       {"needed_time_t0", number_or_null(s.needed_time / t0)},
                       {"time_for_1pct_t0", number_or_null(s.time_for_1pct / t0)}};
-  if (!s.converged) j["not_converged_because"] = s.reason;
+  if (!s.converged) j["not_converged_because"] = s.reason();
   return j;
 }
 
@@ -172,7 +176,8 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
             {"window_vel", r.series.window_vel},
             {"window_vel2", r.series.window_vel2},
             {"spread", r.series.spread},
-            {"exch_peak", r.series.exch_peak}}},
+            {"exch_peak", r.series.exch_peak},
+            {"x_cm", r.series.x_cm}}},
           {"expansions",
            {{"depth_time", r.depth_time},
             {"launches", r.launches},
@@ -233,8 +238,9 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.series.window_vel2 = ser.at("window_vel2").get<std::vector<double>>();
     r.series.spread = ser.at("spread").get<std::vector<double>>();
     r.series.exch_peak = ser.at("exch_peak").get<std::vector<double>>();
-    for (const auto* v :
-         {&r.series.window_vel, &r.series.window_vel2, &r.series.spread, &r.series.exch_peak})
+    r.series.x_cm = ser.at("x_cm").get<std::vector<double>>();
+    for (const auto* v : {&r.series.window_vel, &r.series.window_vel2, &r.series.spread,
+                          &r.series.exch_peak, &r.series.x_cm})
       if (v->size() != r.series.window_time.size())
         throw UsageError(source + ": replica " + std::to_string(r.index) +
                          " has batch series of different lengths");

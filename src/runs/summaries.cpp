@@ -37,8 +37,8 @@ double f_quantile(double p, double d1, double d2) {
 }  // namespace
 
 const std::vector<std::string>& summary_names() {
-  static const std::vector<std::string> names = {"dilute_n", "plateau_T", "spread_S",
-                                                 "exch_peak_x"};
+  static const std::vector<std::string> names = {"dilute_n", "plateau_T", "spread_S", "exch_peak_x",
+                                                 "x_cm"};
   return names;
 }
 
@@ -63,7 +63,7 @@ ObservableSeries observable_series(const observers::ExactProfile& p, const engin
   const double x1 = s.L - (s.N - 1) * s.d, n_k = 1.0 / x1;
   const double unit = s.d > 0 ? s.d : s.L / 1000;
   for (int b = 0; b < B; ++b) {
-    double t = 0, v = 0, v2 = 0, S = 0, best = -std::numeric_limits<double>::infinity();
+    double t = 0, v = 0, v2 = 0, S = 0, moment = 0, best = -std::numeric_limits<double>::infinity();
     int peak = 0;
     for (int k = win.first; k < win.last; ++k) {
       const auto& x = p.batch(b, k);
@@ -75,6 +75,7 @@ ObservableSeries observable_series(const observers::ExactProfile& p, const engin
       const auto& x = p.batch(b, k);
       const double w = p.bin_size(k), lo = p.bin_lo(k), hi = std::min(lo + w, x1);
       if (hi > lo) S += (x.time / (tb * w) - n_k) * (hi - lo);
+      moment += x.time * (lo + 0.5 * w);
       const double E = x.exchange / (tb * w);
       if (E > best) best = E, peak = k;
     }
@@ -83,6 +84,7 @@ ObservableSeries observable_series(const observers::ExactProfile& p, const engin
     o.window_vel2.push_back(v2);
     o.spread.push_back(S);
     o.exch_peak.push_back((p.bin_lo(peak) + 0.5 * p.bin_size(peak)) / unit);
+    o.x_cm.push_back(moment / (tb * s.N) / unit);
   }
   return o;
 }
@@ -94,7 +96,7 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
   if (R == 0) {
     s.value = s.error = s.error_blocking = s.error_replicas =
         std::numeric_limits<double>::quiet_NaN();
-    s.reason = "no replicas";
+    s.refuse("no replicas");
     return s;
   }
   double W = 0;
@@ -111,10 +113,13 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
     plateau = plateau && r.plateau;
   }
   s.error_blocking = std::sqrt(var_blk);
+  s.converged = true;
+  if (!plateau)
+    s.refuse("a replica's blocking estimate did not reach its plateau (or it has none)");
   if (R < 2) {
     s.error_replicas = std::numeric_limits<double>::quiet_NaN();
     s.error = s.error_blocking;
-    s.reason = "one replica: no scatter to compare the blocking error with";
+    s.refuse("one replica: no scatter to compare the blocking error with");
     return s;
   }
   // Weighted scatter of the replica values: for equal weights s^2 / R, s^2 the sample variance.
@@ -124,33 +129,54 @@ Summary summarise(const std::vector<ReplicaValue>& reps) {
   // The larger of the two; the replica error alone where there is no blocking estimate.
   s.error = s.error_blocking >= s.error_replicas ? s.error_blocking : s.error_replicas;
   const double nu = var_blk > 0 ? var_blk * var_blk / nu_den : 0;
-  if (!plateau) {
-    s.reason = "a replica's blocking estimate did not reach its plateau (or it has none)";
-  } else if (var_blk == 0 && s.error_replicas == 0) {
-    s.converged = true;  // a constant quantity: both errors exactly zero
-  } else if (var_blk == 0 || !(nu > 0)) {
-    s.reason = "the blocking error is zero while the replicas scatter";
-  } else {
-    s.F = s.error_replicas * s.error_replicas / var_blk;
-    s.F_lo = f_quantile(0.005, R - 1, nu);
-    s.F_hi = f_quantile(0.995, R - 1, nu);
-    // One-sided: replicas scattering less than blocking allows (F < F_lo) come from batch
-    // series that are anticorrelated, where blocking bounds the error from above and the
-    // larger, blocking, error is reported.
-    if (s.F > s.F_hi)
-      s.reason = "the replicas scatter more than blocking allows (rare slow events)";
-    else
-      s.converged = true;
+  if (var_blk == 0 && s.error_replicas == 0) return s;  // a constant: both errors exactly zero
+  if (var_blk == 0 || !(nu > 0)) {
+    s.refuse("the blocking error is zero while the replicas scatter");
+    return s;
   }
+  s.F = s.error_replicas * s.error_replicas / var_blk;
+  s.F_lo = f_quantile(0.005, R - 1, nu);
+  s.F_hi = f_quantile(0.995, R - 1, nu);
+  // One-sided: replicas scattering less than blocking allows (F < F_lo) come from batch
+  // series that are anticorrelated, where blocking bounds the error from above and the
+  // larger, blocking, error is reported.
+  if (s.F > s.F_hi) s.refuse("the replicas scatter more than blocking allows (rare slow events)");
   return s;
+}
+
+std::string Summary::reason() const {
+  std::string out;
+  for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r;
+  return out;
+}
+
+// Grubbs' test over the replicas (summaries.h); unweighted, the replicas of a run being of one
+// length.
+void require_no_concentration(Summary& s, const std::vector<ReplicaValue>& reps) {
+  const int R = static_cast<int>(reps.size());
+  if (R < 4 || (s.error_replicas == 0 && s.error_blocking == 0)) return;
+  double sum = 0, sum2 = 0;
+  for (const auto& r : reps) sum += r.value, sum2 += r.value * r.value;
+  s.G = 0;
+  for (int i = 0; i < R; ++i) {
+    const double x = reps[i].value, m = (sum - x) / (R - 1);
+    const double var = std::max(0.0, (sum2 - x * x - (R - 1) * m * m) / (R - 2));
+    const double d = std::abs(x - m);
+    const double G = d == 0 ? 0 : d / std::sqrt(var * (1 + 1.0 / (R - 1)));
+    if (!(G <= s.G)) s.G = G, s.furthest = reps[i].index >= 0 ? reps[i].index : i;
+  }
+  s.G_limit = gsl_cdf_tdist_Qinv(kConcentrationP / (2 * R), R - 2);
+  if (s.G > s.G_limit)
+    s.refuse("replica " + std::to_string(s.furthest) + " carries the scatter: it lies " +
+             (std::isinf(s.G) ? std::string("infinitely many") : std::to_string(s.G).substr(0, 5)) +
+             " of the others' deviations from their mean (limit " +
+             std::to_string(s.G_limit).substr(0, 4) + "), a state the other replicas did not meet");
 }
 
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
                                          const std::string& name, int batches, int first) {
   const bool prefix = batches != kAllBatches;
-  if (prefix && name == "exch_peak_x")
-    throw UsageError("the E_exch peak has no prefix estimate (its batches do not add up)");
   std::vector<ReplicaValue> out;
   const double x1 = s.L - (s.N - 1) * s.d, unit = s.d > 0 ? s.d : s.L / 1000;
   for (const auto& r : records) {
@@ -177,6 +203,7 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       window += observers::BinSums{ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
     ReplicaValue v;
     v.weight = T;
+    v.index = r.index;
     // The blocking estimate from the batch series (results without them: none, no plateau).
     const bool has_series = B > 0;
     v.error = std::numeric_limits<double>::quiet_NaN();
@@ -206,11 +233,19 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
         from(observers::velocity_moments(sums).T_err);
         v.error /= s.T0;
       }
+    } else if (name == "x_cm") {
+      if (has_series) from(observers::blocking_error(head(ser.x_cm)));
+      double moment = 0;
+      for (int k = 0; k < K && !prefix; ++k)
+        moment += r.totals[k].time * (k * bin + 0.5 * std::min(bin, s.L - k * bin));
+      v.value = moment / (r.averaged_time * s.N) / unit;
+      for (int b = b0; prefix && b < b0 + nb; ++b) v.value += ser.x_cm[b] / nb;
     } else if (name == "spread_S" || name == "exch_peak_x") {
       const bool S = name == "spread_S";
       if (has_series) from(observers::blocking_error(head(S ? ser.spread : ser.exch_peak)));
       // The value from the replica's whole profile (for S the same as the batch mean); a
-      // prefix's S is the mean of its batches'.
+      // prefix's is the mean of its batches' (for the peak, whose batches do not add up to the
+      // whole run's, an estimate of the batch peak's mean, which the drift test compares).
       double acc = 0, best = -std::numeric_limits<double>::infinity();
       for (int k = 0; k < K && !prefix; ++k) {
         const double w = std::min(bin, s.L - k * bin), lo = k * bin, hi = std::min(lo + w, x1);
@@ -219,8 +254,10 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
         const double E = t.exchange / (r.averaged_time * w);
         if (!S && E > best) best = E, acc = (lo + 0.5 * w) / unit;
       }
-      for (int b = b0; prefix && b < b0 + nb; ++b) acc += ser.spread[b] / nb;
+      for (int b = b0; prefix && b < b0 + nb; ++b) acc += (S ? ser.spread : ser.exch_peak)[b] / nb;
       v.value = acc;
+    } else {
+      throw UsageError("no observable summary \"" + name + "\"");
     }
     out.push_back(v);
   }
@@ -229,24 +266,27 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
 
 Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
                            double bin, const std::string& name, int batches) {
-  Summary sum = summarise(replica_values(records, s, bin, name, batches));
-  if (name == "exch_peak_x") return sum;
-  require_deep_expansions(sum, deep_expansions(records, batches));
+  const auto values = replica_values(records, s, bin, name, batches);
+  Summary sum = summarise(values);
+  // The peak's position moves by whole bins, and one replica a bin off is no rare state.
+  if (name != "exch_peak_x") {
+    require_no_concentration(sum, values);
+    require_deep_expansions(sum, deep_expansions(records, batches));
+  }
   // Stationarity (Geweke's comparison): the first tenth of the (prefix of the) run against its
-  // second half.
+  // second half. Computed whatever else failed: a drift can sit behind any other reason.
   std::size_t B = records.empty() ? 0 : records.front().series.window_time.size();
   for (const auto& r : records) B = std::min(B, r.series.window_time.size());
   const int nb = batches == kAllBatches ? static_cast<int>(B) : batches;
-  if (!sum.converged || nb / 10 < observers::kMinBlocks) return sum;
+  if (nb / 10 < 2) return sum;
   const Summary a = summarise(replica_values(records, s, bin, name, nb / 10, 0));
   const Summary b = summarise(replica_values(records, s, bin, name, nb, nb / 2));
-  sum.drift = std::abs(b.value - a.value) / std::hypot(a.error, b.error);
-  if (sum.drift > kDriftLimit) {
-    sum.converged = false;
-    sum.reason = "the estimate drifts: the run's first tenth differs from its second half by " +
-                 std::to_string(sum.drift).substr(0, 4) +
-                 " of their errors (not yet stationary, e.g. a transient too short)";
-  }
+  const double diff = std::abs(b.value - a.value);
+  sum.drift = diff == 0 ? 0 : diff / std::hypot(a.error, b.error);  // 0: a constant quantity
+  if (nb / 10 >= observers::kMinBlocks && sum.drift > kDriftLimit)
+    sum.refuse("the estimate drifts: the run's first tenth differs from its second half by " +
+               std::to_string(sum.drift).substr(0, 4) +
+               " of their errors (not yet stationary, e.g. a transient too short)");
   return sum;
 }
 
@@ -280,13 +320,12 @@ void require_deep_expansions(Summary& s, const DeepExpansions& d) {
   s.needed_time = d.needed_time;
   const double r = std::abs(s.error / s.value);
   s.time_for_1pct = std::max(d.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));
-  if (s.converged && d.needed_time > d.averaged_time) {
-    s.converged = false;
-    s.reason = "expansions reached depth " + std::to_string(d.deepest).substr(0, 4) +
-               " of the free length but only " + std::to_string(d.deep) +
-               " passed 0.5: the rate of the deep ones, which this error depends on, is not "
-               "established (" +
-               std::to_string(kDeep) + " needed)";
+  if (d.needed_time > d.averaged_time) {
+    s.refuse("expansions reached depth " + std::to_string(d.deepest).substr(0, 4) +
+             " of the free length but only " + std::to_string(d.deep) +
+             " passed 0.5: the rate of the deep ones, which this error depends on, is not "
+             "established (" +
+             std::to_string(kDeep) + " needed)");
   }
 }
 

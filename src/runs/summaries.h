@@ -6,23 +6,33 @@
 //   spread_S     S = integral over [0, x1] of (n - 1/x1) dx, rods beyond the commuter's share
 //                left of the packed boundary x1 = L - (N - 1) d
 //   exch_peak_x  where E_exch is largest (in d)
+//   x_cm         the mean centre of all N rods, the commuter included (in d), from the binned
+//                profile (bin centres); the paper's x_CM of rods 2..N is the trace's
+//                (observers/recorder.h), kept for one replica only
 // error_blocking: the replicas' within-run estimates (blocking of each replica's batch series),
 // combined as independent; error_replicas: the scatter of the R replica values (R - 1 degrees
 // of freedom); error: the larger.
 //
-// converged is false when any of these holds (`reason` says which):
+// converged is false when any of these holds (`reasons` lists every one that does):
 //   - fewer than two replicas (no second estimate to compare with);
 //   - a replica's blocking estimate did not reach its plateau;
 //   - the two variances disagree beyond sampling: with blocking taken as the reference, the
 //     ratio F = error_replicas^2 / error_blocking^2 is compared with the two-sided 99% interval
 //     of Fisher's F(R - 1, nu), nu the effective (Welch-Satterthwaite) degrees of freedom of the
 //     combined blocking variance, each replica contributing its blocks - 1;
+//   - one replica carries the scatter (a rare state met by one replica only): the replica
+//     furthest from the others, G = |x_i - mean_-i| / (s_-i sqrt(1 + 1/(R - 1))) with the mean
+//     and sample deviation of the other R - 1, exceeds the two-sided kConcentrationP quantile of
+//     Student's t(R - 2), shared among the R replicas (Grubbs' test with Bonferroni's bound; from
+//     4 replicas on);
 //   - the run is shorter than the averaging time its expansion statistics ask for the error it
 //     reports (DeepExpansions below);
 //   - the estimate drifts: the summaries of the first tenth and of the second half of every
 //     replica's batches (Geweke's comparison) differ by more than kDriftLimit times the root of
 //     the sum of their squared errors: a run not yet stationary, whose replicas may all drift
-//     alike and so agree with blocking (tested with 10 kMinBlocks batches or more).
+//     alike and so agree with blocking (tested with 10 kMinBlocks batches or more; the drift
+//     itself is computed and written whenever the first tenth holds two batches, whatever else
+//     failed, since a drift can hide behind another reason).
 #include <limits>
 #include <string>
 #include <vector>
@@ -32,9 +42,10 @@
 
 namespace knudsen::runs {
 
-// One value per batch of a replica: the window's summed bin sums, S and the E_exch peak.
+// One value per batch of a replica: the window's summed bin sums, S, the E_exch peak and the
+// rods' mean centre.
 struct ObservableSeries {
-  std::vector<double> window_time, window_vel, window_vel2, spread, exch_peak;
+  std::vector<double> window_time, window_vel, window_vel2, spread, exch_peak, x_cm;
 };
 
 // The bins whose centres lie in the dilute window (runs/observables.h), as [first, last); the
@@ -52,22 +63,37 @@ struct ReplicaValue {
   double weight = 0;            // averaging time (n, S, peak) or occupation (T)
   int blocks = 0;
   bool plateau = false;
+  int index = -1;  // the replica's index in its run (for the reasons)
 };
 
 struct Summary {
   double value = 0, error = 0, error_blocking = 0, error_replicas = 0;
   bool converged = false;
-  std::string reason;  // why not converged ("" when converged)
+  std::vector<std::string> reasons;  // every reason it is not converged (empty when converged)
+  std::string reason() const;        // the reasons joined by "; "
+  void refuse(std::string why) {     // one more reason: not converged
+    converged = false;
+    reasons.push_back(std::move(why));
+  }
   int replicas = 0;
   double F = 0, F_lo = 0, F_hi = 0;  // the variance ratio and its accepted interval
-  double drift = 0;  // |second half - first tenth| / their combined error (0: not tested)
+  // The concentration test: G of the furthest replica, the limit, and that replica's index
+  // (NaN, -1: fewer than 4 replicas).
+  double G = std::numeric_limits<double>::quiet_NaN(), G_limit = G;
+  int furthest = -1;
+  // |second half - first tenth| / their combined error (NaN: fewer than 20 batches)
+  double drift = std::numeric_limits<double>::quiet_NaN();
   // The averaging time (summed over replicas, time units) the run's expansion statistics ask
   // for the error it reports, and for a 1% error (see Intrusions).
   double needed_time = 0, time_for_1pct = 0, averaged_time = 0;
 };
 
-// Combines the replicas' values; the expansion requirement is applied by the caller.
+// Combines the replicas' values; the concentration test and the expansion requirement are
+// applied by the caller.
 Summary summarise(const std::vector<ReplicaValue>& replicas);
+// The concentration test (above) on the summary of these values.
+constexpr double kConcentrationP = 0.01;
+void require_no_concentration(Summary& s, const std::vector<ReplicaValue>& replicas);
 
 struct ReplicaRecord;
 
@@ -102,8 +128,8 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records,
 void require_deep_expansions(Summary& s, const DeepExpansions& deep);
 // Each replica's value of the observable `name` (one of summary_names()) from its record. With
 // `batches` (not kAllBatches) from its batches [first, batches) alone, value and
-// blocking error both: a prefix of the run, as if it had stopped there (dilute_n, plateau_T and
-// spread_S only; the E_exch peak of a prefix is not a sum of its batches').
+// blocking error both: a prefix of the run, as if it had stopped there (for exch_peak_x the mean
+// of its batches' peaks, which is not the peak of their sum: fit for the drift test only).
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
                                          const std::string& name, int batches = kAllBatches,

@@ -7,33 +7,10 @@
 
 #include "approx.h"
 #include "runs/ensemble.h"
+#include "runs/synthetic_records.h"
 
 using namespace knudsen;
 using knudsen::test::approx;
-
-namespace {
-// `replicas` synthetic records of `batches` batches of length 1 whose window density, window
-// temperature and S all follow x_b = value(b), called replica after replica, batch after batch.
-template <class Value>
-std::vector<runs::ReplicaRecord> synthetic_records(int replicas, int batches, Value value) {
-  std::vector<runs::ReplicaRecord> records(static_cast<std::size_t>(replicas));
-  for (auto& r : records) {
-    r.batches = batches;
-    r.batch_length = 1.0;
-    r.averaged_time = batches;
-    r.totals.resize(1000);
-    for (int b = 0; b < r.batches; ++b) {
-      const double x = value(b);
-      r.series.window_time.push_back(x);
-      r.series.window_vel.push_back(0);
-      r.series.window_vel2.push_back(x);
-      r.series.spread.push_back(x);
-      r.series.exch_peak.push_back(0);
-    }
-  }
-  return records;
-}
-}  // namespace
 
 TEST_CASE("The prefix of every batch gives the whole run's summaries", "[runs]") {
   runs::EnsembleConfig e;
@@ -72,7 +49,7 @@ TEST_CASE("The errors of an AR(1) series' prefixes fall as one over the root of 
   std::mt19937_64 rng(11);
   std::normal_distribution<double> g(0.0, 0.01);
   double x = 1;
-  const auto records = synthetic_records(32, 1024, [&](int b) {
+  const auto records = test::synthetic_records(32, 1024, [&](int b) {
     if (b == 0) x = 1;
     x = 1 + 0.3 * (x - 1) + g(rng);
     return x;
@@ -122,10 +99,10 @@ TEST_CASE("A run whose replicas all drift alike is not converged, however well t
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0.0, 0.01);
   const auto records =
-      synthetic_records(8, 256, [&](int b) { return 1 + 0.01 * b / 256 + g(rng); });
+      test::synthetic_records(8, 256, [&](int b) { return 1 + 0.01 * b / 256 + g(rng); });
   const auto s = runs::observable_summary(records, sys, 1.0, "spread_S", 256);
-  CAPTURE(s.drift, s.reason, s.F, s.F_hi);
+  CAPTURE(s.drift, s.reason(), s.F, s.F_hi);
   CHECK_FALSE(s.converged);
   CHECK(s.drift == approx(9, 0.5));
-  CHECK(s.reason.find("drifts") != std::string::npos);
+  CHECK(s.reason().find("drifts") != std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include "approx.h"
 #include "observers/exact_profile.h"
 #include "runs/ensemble.h"
+#include "runs/synthetic_records.h"
 
 using namespace knudsen;
 using knudsen::test::approx;
@@ -55,7 +56,7 @@ TEST_CASE("One replica, or a blocking plateau not reached, is never converged", 
   CHECK(one.error == approx(0.1));
   const auto plateau = runs::summarise({{1.0, 0.1, 1.0, 64, true}, {1.05, 0.1, 1.0, 8, false}});
   CHECK_FALSE(plateau.converged);
-  CHECK(plateau.reason.find("plateau") != std::string::npos);
+  CHECK(plateau.reason().find("plateau") != std::string::npos);
 }
 
 namespace {
@@ -136,5 +137,75 @@ TEST_CASE("S counts the rods beyond the commuter found left of the packed bounda
     for (int over : {1, 10, 100})
       for (double S : runs::observable_series(cluster_profile(s, 1, over), s).spread)
         CHECK(S == approx(1, 1e-9));
+  }
+}
+
+TEST_CASE("The drift is computed, and every reason listed, when another test already failed",
+          "[runs]") {
+  // One replica (no scatter to compare with) rising from 1 to 1.03 over 256 batches under noise
+  // of 0.01 a batch: its first tenth and second half differ by about 0.02, some ten of their
+  // blocking errors.
+  const engine::System sys{10, 1000.0, 1.0, 0.9, 1.0};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.01);
+  const auto records =
+      test::synthetic_records(1, 256, [&](int b) { return 1 + 0.03 * b / 256 + g(rng); });
+  const auto s = runs::observable_summary(records, sys, 1.0, "spread_S", 256);
+  CAPTURE(s.drift, s.reason());
+  CHECK_FALSE(s.converged);
+  CHECK(s.reason().find("one replica") != std::string::npos);
+  CHECK(s.reason().find("drifts") != std::string::npos);
+  CHECK(s.reasons.size() >= 2);
+  CHECK(s.drift > runs::kDriftLimit);
+}
+
+TEST_CASE("Every summary carries its drift, the E_exch peak and the centre of mass included",
+          "[runs]") {
+  const engine::System sys{10, 1000.0, 1.0, 0.9, 1.0};
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> g(0.0, 0.01);
+  const auto records = test::synthetic_records(4, 256, [&](int) { return 1.0 + g(rng); });
+  for (const auto& name : runs::summary_names()) {
+    const auto s = runs::observable_summary(records, sys, 1.0, name, 256);
+    CAPTURE(name, s.drift, s.reason());
+    CHECK(std::isfinite(s.drift));
+  }
+}
+
+TEST_CASE("One replica that carries the jump is caught by the concentration test", "[runs]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 0.01);
+  auto replicas = [&](double jump) {
+    std::vector<runs::ReplicaValue> v;
+    for (int i = 0; i < 8; ++i)
+      v.push_back({1 + g(rng) + (i == 3 ? jump : 0), 0.01, 1.0, 64, true, i});
+    return v;
+  };
+  SECTION("Normal replicas pass it about as often as its 1% level says") {
+    int caught = 0;
+    for (int t = 0; t < 400; ++t) {
+      const auto v = replicas(0);
+      auto s = runs::summarise(v);
+      runs::require_no_concentration(s, v);
+      caught += s.G > s.G_limit;
+    }
+    CAPTURE(caught);
+    CHECK(caught <= 12);
+  }
+  SECTION("A jump of ten deviations in replica 3 is named") {
+    const auto v = replicas(0.1);
+    auto s = runs::summarise(v);
+    runs::require_no_concentration(s, v);
+    CAPTURE(s.G, s.G_limit, s.reason());
+    CHECK_FALSE(s.converged);
+    CHECK(s.furthest == 3);
+    CHECK(s.reason().find("replica 3 carries the scatter") != std::string::npos);
+  }
+  SECTION("Three replicas are too few to test") {
+    std::vector<runs::ReplicaValue> v = {
+        {1, 0.1, 1, 64, true, 0}, {1, 0.1, 1, 64, true, 1}, {9, 0.1, 1, 64, true, 2}};
+    auto s = runs::summarise(v);
+    runs::require_no_concentration(s, v);
+    CHECK(std::isnan(s.G));
   }
 }
