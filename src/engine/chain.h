@@ -77,7 +77,8 @@ class Chain {
   void init_state(const std::vector<double>& centres, const std::vector<double>& velocities);
 
   // Runs until the total simulated time reaches t_end, calling the observer's hooks; at each of
-  // the observer's scheduled stops all rods are flushed into it first.
+  // the observer's scheduled stops all rods are flushed into it first, unless it has a
+  // flush_at_stop() that says this stop reads nothing a flush would bring up to date.
   template <class Observer>
   void run_until(double t_end, Observer& obs);
   // Runs at most `events` further events (or until t_end); returns the number run. Throws
@@ -200,7 +201,11 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       if (stop <= next && stop <= end) {  // an observer's scheduled stop comes first
         now_ = stop > now_ ? stop : now_;
         dissipated.flush();
-        flush(obs);
+        if constexpr (requires { obs.flush_at_stop(); }) {
+          if (obs.flush_at_stop()) flush(obs);
+        } else {
+          flush(obs);
+        }
         obs.stop(*this);
         horizon = horizon_now();
         continue;

@@ -1,7 +1,8 @@
 #pragma once
 // The observer of a production run: binned profiles in batches, the centre of mass of rods
-// 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval, and the cluster's
-// expansions (observers/expansions.h).
+// 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval, the cluster's
+// expansions (observers/expansions.h) and the number of rods in the gas (observers/gas_count.h),
+// sampled at its own interval.
 //
 // The profiles are exact time averages over every free flight, or, with a snapshot interval
 // (the paper's protocol, kept for comparison), the rods' positions and velocities sampled at
@@ -15,6 +16,7 @@
 #include "common/state_io.h"
 #include "observers/exact_profile.h"
 #include "observers/expansions.h"
+#include "observers/gas_count.h"
 
 namespace knudsen::observers {
 
@@ -26,9 +28,11 @@ class Recorder {
  public:
   // Times are total simulated times; the first batch and trace sample start at `start`.
   Recorder(double length, double bin_width, double batch_length, double trace_every, double start,
-           double snapshot_every = 0, ExpansionRecorder expansion_recorder = {})
+           double snapshot_every = 0, ExpansionRecorder expansion_recorder = {},
+           GasCount gas_count = {})
       : profile(length, bin_width, batch_length),
         expansions(std::move(expansion_recorder)),
+        gas(std::move(gas_count)),
         start_(start),
         trace_every_(trace_every),
         snapshot_every_(snapshot_every),
@@ -39,9 +43,16 @@ class Recorder {
 
   ExactProfile profile;
   ExpansionRecorder expansions;
+  GasCount gas;
   std::vector<double> trace_t, trace_x_cm;
 
   double next_stop() const { return next_stop_; }
+  // A stop that is only a gas sample reads the gaps, which are always current: it needs no flush
+  // of the rods' flights, so the profile's segments, and its bits, are those of a run without the
+  // gas count, and a sample costs a scan of the gaps only.
+  bool flush_at_stop() const {
+    return std::min(next_batch_, std::min(next_trace_, next_snapshot_)) <= next_stop_;
+  }
   // The total time at which batch b (counted from 1) of the current batch length ends.
   double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
   void segment(int i, double x_a, double x_b, double dt, double v) {
@@ -61,6 +72,7 @@ class Recorder {
   void save(StateWriter& out) const {
     profile.save(out);
     expansions.save(out);
+    gas.save(out);
     out.f64s(trace_t);
     out.f64s(trace_x_cm);
     out.f64(next_trace_);
@@ -73,6 +85,7 @@ class Recorder {
   void load(StateReader& in) {
     profile.load(in);
     expansions.load(in);
+    gas.load(in);
     trace_t = in.f64s(StateReader::npos);
     trace_x_cm = in.f64s(trace_t.size());
     next_trace_ = in.f64();
@@ -90,6 +103,7 @@ class Recorder {
   struct Observing {
     Recorder& rec;
     double next_stop() const { return rec.next_stop(); }
+    bool flush_at_stop() const { return rec.flush_at_stop(); }
     template <class Chain>
     void stop(const Chain& chain) {
       rec.stop(chain);
@@ -120,6 +134,7 @@ class Recorder {
       ++trace_count_;
       next_trace_ = start_ + trace_count_ * trace_every_;
     }
+    if (now >= next_gas()) gas.sample(chain);
     schedule();
   }
 
@@ -128,7 +143,11 @@ class Recorder {
   void schedule() {
     // Batch ends are counted from the start so that they do not drift by round-off.
     next_batch_ = batch_end(profile.batch_count() + 1);
-    next_stop_ = std::min(next_batch_, std::min(next_trace_, next_snapshot_));
+    next_stop_ = std::min(std::min(next_batch_, next_gas()), std::min(next_trace_, next_snapshot_));
+  }
+  // Sample times are counted from the start, like the batch ends.
+  double next_gas() const {
+    return gas.enabled() ? start_ + (gas.samples() + 1) * gas.interval() : kNone;
   }
   double start_, trace_every_, snapshot_every_;
   double next_trace_, next_snapshot_;

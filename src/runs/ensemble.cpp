@@ -52,6 +52,7 @@ ReplicaRecord make_record(const Replica& r) {
   rec.arrival_sum = x.arrival_sum;
   rec.arrival_max = x.arrival_max;
   rec.expansions = x.expansions;
+  rec.gas = r.recorder.gas.record(p.averaged_time());
   if (r.index == 0) {
     rec.trace_t = r.recorder.trace_t;
     rec.trace_x_cm = r.recorder.trace_x_cm;

@@ -17,6 +17,7 @@
 
 #include "observers/exact_profile.h"
 #include "observers/expansions.h"
+#include "observers/gas_count.h"
 #include "runs/checkpoint.h"
 #include "runs/replica.h"
 #include "runs/summaries.h"
@@ -41,6 +42,8 @@ struct ReplicaRecord {
   // The cluster's expansions (observers/expansions.h): histograms and the list.
   std::vector<double> depth_time, launches, arrivals, arrival_sum, arrival_max;
   std::vector<observers::Expansion> expansions;
+  // The rods in the gas (observers/gas_count.h), times in t0; empty in results of builds before.
+  observers::GasRecord gas;
 };
 
 ReplicaRecord make_record(const Replica& replica);

@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "observers/exact_profile.h"
+#include "runs/gas_statistics.h"
 #include "runs/observables.h"
 
 namespace knudsen::runs {
@@ -55,6 +56,83 @@ std::vector<observers::Expansion> expansions_from_json(const nlohmann::json& j,
   for (std::size_t i = 0; i < start.size(); ++i)
     xs.push_back({start[i], duration[i], depth[i], area[i], speed[i], when[i]});
   return xs;
+}
+
+// A replica's gas count; episodes as columns, an open one with duration null.
+nlohmann::json gas_to_json(const observers::GasRecord& g) {
+  std::vector<double> start, duration;
+  std::vector<int> k_max;
+  nlohmann::json time_at_k = nlohmann::json::array();
+  for (const auto& e : g.episodes) {
+    start.push_back(e.start);
+    duration.push_back(e.duration);
+    k_max.push_back(e.k_max);
+    time_at_k.push_back(e.time_at_k);
+  }
+  return {{"time_t0", g.time},
+          {"time_at_k_t0", g.time_at_k},
+          {"episodes_dropped", g.episodes_dropped},
+          {"episodes",
+           {{"start_t0", start},
+            {"duration_t0", numbers_or_null(duration)},
+            {"k_max", k_max},
+            {"time_at_k_t0", time_at_k}}}};
+}
+
+observers::GasRecord gas_from_json(const nlohmann::json& j, const std::string& source) {
+  observers::GasRecord g;
+  g.time = j.at("time_t0").get<double>();
+  g.time_at_k = j.at("time_at_k_t0").get<std::vector<double>>();
+  g.episodes_dropped = j.at("episodes_dropped").get<std::uint64_t>();
+  const auto& e = j.at("episodes");
+  const auto start = e.at("start_t0").get<std::vector<double>>();
+  const auto duration = numbers_or_nan(e.at("duration_t0"));
+  const auto k_max = e.at("k_max").get<std::vector<int>>();
+  const auto& times = e.at("time_at_k_t0");
+  if (g.time_at_k.size() != observers::GasCount::kMaxK + 1)
+    throw UsageError(source + ": gas time_at_k_t0 must have " +
+                     std::to_string(observers::GasCount::kMaxK + 1) + " entries");
+  if (duration.size() != start.size() || k_max.size() != start.size() ||
+      times.size() != start.size())
+    throw UsageError(source + ": the gas episode columns have different lengths");
+  for (std::size_t i = 0; i < start.size(); ++i)
+    g.episodes.push_back({start[i], duration[i], k_max[i], times.at(i).get<std::vector<double>>()});
+  return g;
+}
+
+// The gas counts of all replicas together (each replica's own are in its record).
+nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engine::System& sys) {
+  using G = observers::GasCount;
+  const GasStatistics s = gas_statistics(records);
+  std::vector<int> k;
+  for (int i = 1; i <= G::kMaxK + 1; ++i) k.push_back(i);
+  return {{"definition",
+           "rods 0..k-1 are in the gas (rod 0 the commuter): k - 1 is the largest rod i >= 1 "
+           "whose free gap to rod i + 1 (rod N - 1: to the right wall) exceeded gap_fraction x1, "
+           "x1 = L - (N - 1) d, at some sample within the last hold_t0, else k = 1; sampled every "
+           "sample_t0, each sample standing for the interval before it; the last bin of k holds "
+           "every k > max_k; an episode runs from the sample where k first reaches 2 to the "
+           "first where it is 1 again (only the first max_episodes_per_replica of a replica are "
+           "listed, in its record)"},
+          {"gap_fraction", G::kGapFraction},
+          {"x1", sys.L - (sys.N - 1) * sys.d},
+          {"sample_t0", G::kSample},
+          {"hold_t0", G::kHold},
+          {"max_k", G::kMaxK},
+          {"max_episodes_per_replica", G::kMaxEpisodes},
+          {"replicas", s.replicas},
+          {"averaged_time_t0", s.time},
+          {"k", k},
+          {"time_at_k_t0", s.time_at_k},
+          {"time_fraction", numbers_or_null(s.fraction)},
+          {"episodes",
+           {{"count", s.episodes.size() + s.episodes_dropped},
+            {"listed", s.episodes.size()},
+            {"dropped", s.episodes_dropped},
+            {"open_at_end", s.open},
+            {"longest_closed_t0", s.longest},
+            {"replica", s.replica_index},
+            {"per_replica", s.episodes_per_replica}}}};
 }
 
 nlohmann::json observables_json(const std::vector<ReplicaRecord>& records,
@@ -139,47 +217,49 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
     t2.push_back(s.vel2);
     ex.push_back(s.exchange);
   }
-  return {{"index", r.index},
-          {"seed", r.seed},
-          {"averaged_time", r.averaged_time},
-          {"simulated_time", r.simulated_time},
-          {"cpu_seconds", r.cpu_seconds},
-          {"collisions", r.collisions},
-          {"hot_wall_hits", r.hot_wall_hits},
-          {"collisions_total", r.collisions_total},
-          {"elastic_by_tc", r.elastic_by_tc},
-          {"energy",
-           {{"injected", r.energy_injected},
-            {"dissipated", r.energy_dissipated},
-            {"kinetic_now", r.kinetic_energy}}},
-          {"batches", r.batches},
-          {"batch_length", r.batch_length},
-          {"sums", {{"time", t0}, {"vel", t1}, {"vel2", t2}, {"exchange", ex}}},
-          {"errors",
-           {{"n", r.n_err},
-            {"u", numbers_or_null(r.u_err)},
-            {"T", numbers_or_null(r.T_err)},
-            {"E_exch", r.E_err}}},
-          {"plateau_reached",
-           {{"bins_visited", r.bins_visited},
-            {"n", r.n_converged},
-            {"T", r.T_converged},
-            {"E_exch", r.E_converged}}},
-          {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}},
-          {"snapshots", configurations_to_json(r.configurations, 1.0)},
-          {"series",
-           {{"window_time", r.series.window_time},
-            {"window_vel", r.series.window_vel},
-            {"window_vel2", r.series.window_vel2},
-            {"spread", r.series.spread},
-            {"exch_peak", r.series.exch_peak}}},
-          {"expansions",
-           {{"depth_time", r.depth_time},
-            {"launches", r.launches},
-            {"arrivals", r.arrivals},
-            {"arrival_depth_sum", r.arrival_sum},
-            {"arrival_depth_max", r.arrival_max},
-            {"list", expansions_to_json(r.expansions)}}}};
+  nlohmann::json j = {{"index", r.index},
+                      {"seed", r.seed},
+                      {"averaged_time", r.averaged_time},
+                      {"simulated_time", r.simulated_time},
+                      {"cpu_seconds", r.cpu_seconds},
+                      {"collisions", r.collisions},
+                      {"hot_wall_hits", r.hot_wall_hits},
+                      {"collisions_total", r.collisions_total},
+                      {"elastic_by_tc", r.elastic_by_tc},
+                      {"energy",
+                       {{"injected", r.energy_injected},
+                        {"dissipated", r.energy_dissipated},
+                        {"kinetic_now", r.kinetic_energy}}},
+                      {"batches", r.batches},
+                      {"batch_length", r.batch_length},
+                      {"sums", {{"time", t0}, {"vel", t1}, {"vel2", t2}, {"exchange", ex}}},
+                      {"errors",
+                       {{"n", r.n_err},
+                        {"u", numbers_or_null(r.u_err)},
+                        {"T", numbers_or_null(r.T_err)},
+                        {"E_exch", r.E_err}}},
+                      {"plateau_reached",
+                       {{"bins_visited", r.bins_visited},
+                        {"n", r.n_converged},
+                        {"T", r.T_converged},
+                        {"E_exch", r.E_converged}}},
+                      {"trace", {{"t", r.trace_t}, {"x_cm", r.trace_x_cm}}},
+                      {"snapshots", configurations_to_json(r.configurations, 1.0)},
+                      {"series",
+                       {{"window_time", r.series.window_time},
+                        {"window_vel", r.series.window_vel},
+                        {"window_vel2", r.series.window_vel2},
+                        {"spread", r.series.spread},
+                        {"exch_peak", r.series.exch_peak}}},
+                      {"expansions",
+                       {{"depth_time", r.depth_time},
+                        {"launches", r.launches},
+                        {"arrivals", r.arrivals},
+                        {"arrival_depth_sum", r.arrival_sum},
+                        {"arrival_depth_max", r.arrival_max},
+                        {"list", expansions_to_json(r.expansions)}}}};
+  if (!r.gas.time_at_k.empty()) j["gas"] = gas_to_json(r.gas);  // absent when merged from old
+  return j;
 }
 
 ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source) {
@@ -245,6 +325,8 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.arrival_sum = x.at("arrival_depth_sum").get<std::vector<double>>();
     r.arrival_max = x.at("arrival_depth_max").get<std::vector<double>>();
     r.expansions = expansions_from_json(x.at("list"), source);
+    // Results of builds before the gas was counted lack it.
+    if (j.contains("gas")) r.gas = gas_from_json(j.at("gas"), source);
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(source + ": not a knudsen md result (" + e.what() + ")");
@@ -304,6 +386,7 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["averaged_time_t0"] = c.averaged_time / t0;
   m["observables"] = observables_json(records, sys, bin);
   m["expansions"] = expansions_summary(records, sys);
+  m["gas"] = gas_summary(records, sys);
   const bool all = c.n_converged == c.bins_visited && c.T_converged == c.bins_visited;
   m["errors"] = {
       {"method", "batch means of " + std::to_string(observers::ExactProfile::kMaxBatches) +

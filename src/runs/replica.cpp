@@ -28,7 +28,8 @@ Replica::Replica(const MdConfig& c, int i)
       chain(c.system, seed),
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches,
                (c.observe & observers::kTrace) ? c.trace_every : 0, c.transient, c.snapshot_every,
-               observers::ExpansionRecorder(c.system.N, c.system.L, c.system.d, c.system.T0)),
+               observers::ExpansionRecorder(c.system.N, c.system.L, c.system.d, c.system.T0),
+               observers::GasCount(c.system.N, c.system.L, c.system.d, c.system.T0)),
       transient_(c.transient),
       snapshot_at_(c.snapshot_at),
       observe_(c.observe) {

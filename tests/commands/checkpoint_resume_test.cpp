@@ -1,6 +1,6 @@
 // Checkpoint and resume from the outside: a run killed with SIGKILL at random moments and
-// resumed from its checkpoint each time writes the same profiles and trace, bit for bit, as the
-// run that was never interrupted.
+// resumed from its checkpoint each time writes the same profiles, trace and gas counts, bit for
+// bit, as the run that was never interrupted.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -59,9 +59,13 @@ bool run_or_kill(const std::vector<std::string>& args, double delay) {
 nlohmann::json results(const std::string& path) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
+  nlohmann::json gas = nlohmann::json::array();
+  for (const auto& r : j.at("replicas")) gas.push_back(r.at("gas"));
   return {{"profile", j.at("profile")},
           {"trace", j.at("trace")},
-          {"collisions", j.at("meta").at("collisions")}};
+          {"collisions", j.at("meta").at("collisions")},
+          {"gas", j.at("meta").at("gas")},
+          {"replica_gas", gas}};
 }
 
 }  // namespace

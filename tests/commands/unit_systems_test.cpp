@@ -74,6 +74,21 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
     }
   }
 
+  SECTION("the gas counts are the same, in t0, with x1 in the run's own length unit") {
+    const auto ga = read_json(a)["meta"]["gas"], gb = read_json(b)["meta"]["gas"];
+    INFO(ga.dump() << "\n" << gb.dump());
+    CHECK(gb["averaged_time_t0"].get<double>() == approx(ga["averaged_time_t0"].get<double>()));
+    CHECK(ga["averaged_time_t0"].get<double>() == approx(3000.0));
+    const auto ta = ga["time_at_k_t0"].get<std::vector<double>>(),
+               tb = gb["time_at_k_t0"].get<std::vector<double>>();
+    REQUIRE(tb.size() == ta.size());
+    for (std::size_t k = 0; k < ta.size(); ++k) CHECK(tb[k] == approx(ta[k]));
+    CHECK(gb["episodes"] == ga["episodes"]);
+    CHECK(gb["x1"].get<double>() == approx(0.5 * ga["x1"].get<double>()));
+    const auto ra = read_json(a)["replicas"][0]["gas"], rb = read_json(b)["replicas"][0]["gas"];
+    CHECK(rb["episodes"] == ra["episodes"]);
+  }
+
   const nlohmann::json plan = {
       {"checks",
        {{{"figure", "f"}, {"kind", "mass"}, {"md", "run"}},

@@ -1,4 +1,5 @@
-// A chain and its recorder saved mid-run and loaded into fresh objects continue bit-identically.
+// A chain and its recorder (expansions and gas count included) saved mid-run and loaded into fresh
+// objects continue bit-identically.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -17,7 +18,10 @@ struct Run {
   engine::Chain chain;
   observers::Recorder rec;
   Run(const engine::System& sys, std::uint64_t seed, double tc)
-      : chain(sys, seed), rec(sys.L, sys.d, 50 * sys.t0() / 1024, 50 * sys.t0() / 4096, 0.0) {
+      : chain(sys, seed),
+        rec(sys.L, sys.d, 50 * sys.t0() / 1024, 50 * sys.t0() / 4096, 0.0, 0.0,
+            observers::ExpansionRecorder(sys.N, sys.L, sys.d, sys.T0),
+            observers::GasCount(sys.N, sys.L, sys.d, sys.T0)) {
     chain.set_tc(tc);
   }
   std::string state() const {

@@ -22,6 +22,7 @@ TEST_CASE("Replicas give the same result on any number of threads", "[runs]") {
   const auto two = runs::run_ensemble(small_run(4, 2));
   CHECK(results(one.records)["profile"] == results(two.records)["profile"]);
   CHECK(results(one.records)["trace"] == results(two.records)["trace"]);
+  CHECK(results(one.records)["meta"]["gas"] == results(two.records)["meta"]["gas"]);
 }
 
 TEST_CASE("Shards merged from their JSON records equal one run of all replicas", "[runs]") {
@@ -36,6 +37,8 @@ TEST_CASE("Shards merged from their JSON records equal one run of all replicas",
   std::sort(merged.begin(), merged.end(),
             [](const auto& a, const auto& b) { return a.index < b.index; });
   CHECK(results(merged)["profile"] == results(all.records)["profile"]);
+  CHECK(results(merged)["meta"]["gas"] == results(all.records)["meta"]["gas"]);
+  CHECK(results(merged)["meta"]["gas"]["replicas"] == 4);
 }
 
 TEST_CASE("Four replicas halve the error of one", "[runs][physics]") {
