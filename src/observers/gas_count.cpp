@@ -10,6 +10,8 @@ GasCount::GasCount(int N, double L, double d, double T0)
     : enabled_(N >= 2),
       rods_(N),
       gap_(kGapFraction * (L - (N - 1) * d)),
+      free_length_(L - N * d),
+      margin_(1e-9 * L),
       interval_(kSample * L / std::sqrt(T0)),
       inv_t0_(std::sqrt(T0) / L),
       recent_(kHoldSamples),

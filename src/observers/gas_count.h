@@ -72,14 +72,18 @@ class GasCount {
 
   // One sample of `chain` (anything with size() and gap(k), the free gap left of rod k in the
   // engine's reduced frame: gap(i + 1) lies between rods i and i + 1, gap(N) at the right wall).
+  // The gaps add up to the free length L - N d, so the scan from the hot wall ends once what is
+  // left of it cannot hold a gap beyond g: after two or three gaps in the one-commuter state,
+  // whose cluster holds a few percent of x1 (the margin covers the round-off of the sum).
   template <class Chain>
   void sample(const Chain& chain) {
     int separated = 0;
-    for (int i = chain.size() - 1; i >= 1; --i)
-      if (chain.gap(i + 1) > gap_) {
-        separated = i;
-        break;
-      }
+    double left = free_length_ - chain.gap(0) - chain.gap(1);
+    for (int i = 1; i < chain.size() && left > gap_ - margin_; ++i) {
+      const double g = chain.gap(i + 1);
+      if (g > gap_) separated = i;
+      left -= g;
+    }
     add_sample(separated);
   }
   // One sample whose largest separated rod is `separated` (0: none).
@@ -96,7 +100,7 @@ class GasCount {
 
   bool enabled_ = false;
   int rods_ = 0;
-  double gap_ = 0, interval_ = 0, inv_t0_ = 0;
+  double gap_ = 0, free_length_ = 0, margin_ = 0, interval_ = 0, inv_t0_ = 0;
   std::int64_t samples_ = 0;
   std::vector<std::int64_t> recent_;  // the separated index of the last kHoldSamples samples
   int k_ = 1;

@@ -24,12 +24,11 @@ const Units kUnitD{scratch("units_d1"), "--N 187 --L 1000 --d 1 --T0 1"};
 const Units kHalfD{scratch("units_d05"), "--N 187 --L 500 --d 0.5 --T0 1"};
 
 // The md run of the issue's example, in one unit system, as DIR/run.json.
-std::string md_run(const Units& u) {
+std::string md_run(const Units& u,
+                   const std::string& run = "--e 0.9999 --duration 3000 --transient 500 --seed 5") {
   std::system(("mkdir -p " + u.dir).c_str());
   const std::string out = u.dir + "/run.json";
-  const CliRun r =
-      run_cli("md " + u.system +
-              " --e 0.9999 --duration 3000 --transient 500 --seed 5 --quiet --out " + out);
+  const CliRun r = run_cli("md " + u.system + " " + run + " --quiet --out " + out);
   INFO(r.err);
   REQUIRE(r.status == 0);
   return out;
@@ -74,21 +73,6 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
     }
   }
 
-  SECTION("the gas counts are the same, in t0, with x1 in the run's own length unit") {
-    const auto ga = read_json(a)["meta"]["gas"], gb = read_json(b)["meta"]["gas"];
-    INFO(ga.dump() << "\n" << gb.dump());
-    CHECK(gb["averaged_time_t0"].get<double>() == approx(ga["averaged_time_t0"].get<double>()));
-    CHECK(ga["averaged_time_t0"].get<double>() == approx(3000.0));
-    const auto ta = ga["time_at_k_t0"].get<std::vector<double>>(),
-               tb = gb["time_at_k_t0"].get<std::vector<double>>();
-    REQUIRE(tb.size() == ta.size());
-    for (std::size_t k = 0; k < ta.size(); ++k) CHECK(tb[k] == approx(ta[k]));
-    CHECK(gb["episodes"] == ga["episodes"]);
-    CHECK(gb["x1"].get<double>() == approx(0.5 * ga["x1"].get<double>()));
-    const auto ra = read_json(a)["replicas"][0]["gas"], rb = read_json(b)["replicas"][0]["gas"];
-    CHECK(rb["episodes"] == ra["episodes"]);
-  }
-
   const nlohmann::json plan = {
       {"checks",
        {{{"figure", "f"}, {"kind", "mass"}, {"md", "run"}},
@@ -121,4 +105,26 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
     CHECK(ta == tb);
   }
   std::system(("rm -rf " + kUnitD.dir + " " + kHalfD.dir).c_str());
+}
+
+TEST_CASE("The rods in the gas are counted alike in two unit systems", "[cli][units][gas]") {
+  // N = 20 at e = 0.99: rods leave the cluster often, so there are episodes to compare.
+  const Units d1{scratch("gas_units_d1"), "--N 20 --L 1000 --d 1 --T0 1"},
+      d05{scratch("gas_units_d05"), "--N 20 --L 500 --d 0.5 --T0 1"};
+  const std::string run = "--e 0.99 --duration 20000 --transient 500 --seed 5";
+  const auto a = read_json(md_run(d1, run + " --bin 10")),
+             b = read_json(md_run(d05, run + " --bin 5"));
+  const auto &ga = a["meta"]["gas"], &gb = b["meta"]["gas"];
+  INFO(ga.dump() << "\n" << gb.dump());
+  REQUIRE(ga["episodes"]["count"].get<int>() >= 10);
+  CHECK(gb["averaged_time_t0"].get<double>() == approx(ga["averaged_time_t0"].get<double>()));
+  const auto ta = ga["time_at_k_t0"].get<std::vector<double>>(),
+             tb = gb["time_at_k_t0"].get<std::vector<double>>();
+  REQUIRE(tb.size() == ta.size());
+  for (std::size_t k = 0; k < ta.size(); ++k) CHECK(tb[k] == approx(ta[k]));
+  CHECK(gb["episodes"] == ga["episodes"]);
+  CHECK(gb["x1"].get<double>() == approx(0.5 * ga["x1"].get<double>()));
+  // Sample times are exact in t0, so the episodes are the same bits.
+  CHECK(b["replicas"][0]["gas"]["episodes"] == a["replicas"][0]["gas"]["episodes"]);
+  std::system(("rm -rf " + d1.dir + " " + d05.dir).c_str());
 }
