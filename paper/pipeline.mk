@@ -157,15 +157,19 @@ FIG_DATA_convergence := $(CONV_DATA:.json=.dat)
 FIG_DATA_expansions  := $(foreach s,$(RARE_SCENES),$(foreach k,depth duration waiting shares,$(call d,$(s)-exp-$(k)).dat))
 
 # The relaxation from the start (knudsen relaxation, runs/relaxation.h): each scene of
-# RELAX_SCENES run again with no transient from its packed start and from the paper's homogeneous
-# one, RELAX_REPLICAS independent replicas of RELAX_DURATION_<scene> t0 each (seeds of their own,
-# RELAX_SEED_<start>), at least ten times the slowest relaxation time measured there; quick runs
-# 1/20 of that, too short to resolve the slow relaxations (their transient checks then say "not
-# converged"). Paper fidelity measures them as default does: they are not averages. A scene's
-# transient is set from its measured relaxation (make check: kind "transient").
-RELAX_SCENES   := fig1 fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-RELAX_STARTS   := cluster homogeneous
-RELAX_REPLICAS := 8
+# RELAX_SCENES run again with no transient from its packed start (those of RELAX_HOMOGENEOUS
+# also from the paper's homogeneous one), RELAX_REPLICAS independent replicas of
+# RELAX_DURATION_<scene> t0 each with seeds of their own (RELAX_SEED_<start>), several times the
+# slowest relaxation measured there; quick runs 1/20 of that, too short to resolve the slow
+# relaxations (their transient checks then say "not converged"), and paper fidelity the same as
+# default: they are no averages. A scene's transient is set from its measured relaxation (make
+# check: kind "transient"). The homogeneous start of N = 187 costs some 50 times more per t0
+# while the gas is hot (every rod moving, 2e4 collisions per t0 against 400) and is still far
+# from the steady S after 2e3 t0, so only N = 20 is run from it here; the lists are those of
+# paper/checks.json, report.relaxation.
+RELAX_SCENES      := fig1 fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
+RELAX_HOMOGENEOUS := fig1
+RELAX_REPLICAS    := 8
 RELAX_SEED_cluster     := 1001
 RELAX_SEED_homogeneous := 2001
 RELAX_DURATION_fig1         := 2e4
@@ -174,12 +178,13 @@ RELAX_DURATION_fig4-e0.9995 := 1e5
 RELAX_DURATION_fig5-N187    := 1e5
 RELAX_DURATION_fig5-N567    := 1e5
 RELAX_SCALE := $(if $(filter quick,$(FIDELITY)),--duration-scale $(QUICK_SCALE))
-RELAX_DATA := $(foreach s,$(RELAX_SCENES),$(foreach k,$(RELAX_STARTS),$(call d,$(s)-relaxation-$(k)).json))
+RELAX_DATA := $(foreach s,$(RELAX_SCENES),$(call d,$(s)-relaxation-cluster).json) \
+              $(foreach s,$(RELAX_HOMOGENEOUS),$(call d,$(s)-relaxation-homogeneous).json)
 CHECK_DATA += $(RELAX_DATA)
 ALL_DATA   += $(RELAX_DATA)
 FIGURES    += relaxation
-RELAX_FIG_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
-FIG_DATA_relaxation := $(foreach s,$(RELAX_FIG_SCENES),$(foreach k,$(RELAX_STARTS),$(call d,$(s)-relax-$(k)).dat))
+FIG_DATA_relaxation := $(foreach s,$(RELAX_SCENES),$(call d,$(s)-relax-cluster).dat) \
+                       $(foreach s,$(RELAX_HOMOGENEOUS),$(call d,$(s)-relax-homogeneous).dat)
 
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
@@ -336,7 +341,7 @@ data/%-relax-$(1)$(SFX).dat: data/%-relaxation-$(1)$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $$< --columns $(RELAX_COLUMNS) --out $$@
 endef
 RELAX_COLUMNS := /observables/spread_S/windows/t_lo,/observables/spread_S/windows/t_hi,/observables/spread_S/windows/scaled,/observables/spread_S/windows/scaled_error,/observables/spread_S/windows/scaled_model,/observables/x_cm/windows/scaled,/observables/x_cm/windows/scaled_error,/observables/x_cm/windows/scaled_model
-$(foreach k,$(RELAX_STARTS),$(eval $(call relax_rule,$(k))))
+$(foreach k,cluster homogeneous,$(eval $(call relax_rule,$(k))))
 
 data/%-expansion-stats$(SFX).json: data/%$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) expansions --in $< --out $@

@@ -8,8 +8,8 @@
 #include "common/params.h"
 #include "pipeline/claims.h"
 #include "pipeline/convergence_numbers.h"
-#include "pipeline/relaxation_numbers.h"
 #include "pipeline/figure_numbers.h"
+#include "pipeline/relaxation_numbers.h"
 #include "pipeline/run_data.h"
 
 namespace knudsen {

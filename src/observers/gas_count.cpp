@@ -36,8 +36,9 @@ void GasCount::add_sample(int separated) {
     current_.k_max = std::max(current_.k_max, k_);
     current_.time_at_k.resize(std::max<std::size_t>(current_.time_at_k.size(), bin(k_)));
     current_.time_at_k[bin(k_) - 1] += kSample;
-  } else if (open_) {
-    current_.duration = interval_start - current_.start;
+    last_high_end_ = interval_start + kSample;
+  } else if (open_ && interval_start + kSample - last_high_end_ > kMerge) {
+    current_.duration = last_high_end_ - current_.start;
     if (episodes_.size() < kMaxEpisodes)
       episodes_.push_back(current_);
     else
@@ -52,8 +53,13 @@ GasRecord GasCount::record(double averaged) const {
   const double tail = std::max(0.0, r.time - samples_ * kSample);
   r.time_at_k[bin(k_)] += tail;
   if (open_) {
+    // At the end an episode whose last rod has rejoined (k = 1 since last_high_end_) has ended,
+    // unless a return within kMerge would have continued it; one still at k >= 2 is open.
     GasEpisode e = current_;
-    e.time_at_k[bin(k_) - 1] += tail;
+    if (k_ >= 2)
+      e.time_at_k[bin(k_) - 1] += tail;
+    else
+      e.duration = last_high_end_ - e.start;
     if (r.episodes.size() < kMaxEpisodes)
       r.episodes.push_back(e);
     else
@@ -77,6 +83,7 @@ void GasCount::save(StateWriter& out) const {
   for (const auto& e : episodes_) episode(e);
   if (open_) episode(current_);
   out.u64(open_);
+  out.f64(last_high_end_);
   out.u64(dropped_);
 }
 
@@ -102,6 +109,7 @@ void GasCount::load(StateReader& in) {
     all.push_back(std::move(e));
   }
   open_ = in.u64() != 0;
+  last_high_end_ = in.f64();
   dropped_ = in.u64();
   if (open_ && all.empty()) throw CorruptState("an open gas episode that was never begun");
   if (open_) {
@@ -111,7 +119,8 @@ void GasCount::load(StateReader& in) {
   if (all.size() > kMaxEpisodes) throw CorruptState("more gas episodes than are kept");
   episodes_ = std::move(all);
   k_ = held_k();
-  if (open_ != (k_ >= 2) || (open_ && k_ > current_.k_max))
+  if ((k_ >= 2 && !open_) || (open_ && k_ > current_.k_max) ||
+      !(last_high_end_ >= 0 && last_high_end_ <= samples_ * kSample))
     throw CorruptState("the stored gas episode does not fit the held samples");
 }
 

@@ -10,8 +10,12 @@
 //   k(t)         the number of gas rods: rods 0..k-1 are in the gas, where k - 1 is the largest
 //                index i >= 1 separated at some sample within the last kHold t0 (this sample
 //                included), or k = 1 (the commuter alone) if none was.
-//   episode      a stretch with k >= 2: it starts at the sample where k first reaches 2 and ends
-//                at the first sample where k is 1 again.
+//   episode      a stretch with k >= 2, as one independent event: it starts at the sample
+//                where k first reaches 2 and ends where k fell back to 1 for good, i.e. for
+//                longer than kMerge; its duration runs to the end of its last interval at k >= 2.
+//                A second rod lingers within g of the cluster for 1e2-1e3 t0 and a burst sheds
+//                its rods one by one, so returns to k = 1 shorter than the cluster's own
+//                relaxation (kMerge) belong to the same event.
 // Samples are taken every kSample t0 from the start of averaging; sample j (j = 1, 2, ...) stands
 // for the interval ((j - 1) kSample, j kSample], and the time since the last sample counts with
 // the last sample's k. An episode starts at the beginning of its first interval and ends at the
@@ -54,6 +58,10 @@ class GasCount {
   // is far again within a round trip or two; several round trips (20 samples) keep such a
   // touch from ending its stay. A rod that stays within g of the cluster for longer has joined it.
   static constexpr double kHold = 10;
+  // Returns to k = 1 shorter than this join one episode: the relaxation time of the cluster's
+  // shape from the packed start, measured at N = 187 (runs/relaxation.h: 1e3-6e3 t0), is the
+  // time over which its state, and so the chance of another burst, stays correlated.
+  static constexpr double kMerge = 1e4;
   static constexpr int kMaxK = 16;          // k > kMaxK shares the overflow bin
   static constexpr int kMaxEpisodes = 256;  // listed per replica; later ones are only counted
   static constexpr int kHoldSamples = static_cast<int>(kHold / kSample);
@@ -108,6 +116,7 @@ class GasCount {
   std::vector<GasEpisode> episodes_;
   std::uint64_t dropped_ = 0;
   bool open_ = false;
+  double last_high_end_ = 0;  // t0: the end of the last interval with k >= 2
   GasEpisode current_;
 };
 

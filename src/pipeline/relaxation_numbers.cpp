@@ -25,7 +25,7 @@ std::string key_of(const std::string& s) {
   return out;
 }
 
-// One observable's tau as the table shows it: "tau [lo, hi]" when resolved, the first window's
+// One observable's tau as the table shows it: "tau [lo, hi]", beta, when resolved, the first window's
 // bound when it relaxed at once, the relaxation run's bound when it did not relax.
 std::string tau_cell(const nlohmann::json& fit, double first_window, double run) {
   const std::string state = fit.value("state", std::string("?"));
@@ -33,42 +33,52 @@ std::string tau_cell(const nlohmann::json& fit, double first_window, double run)
   if (state == "not relaxed") return "$>" + latex_number(run, 2) + "$";
   return "$" + latex_number(number_at(fit, "/tau_t0"), 2) + "$\\,[" +
          latex_number(number_at(fit, "/tau_lo_t0"), 2) + ", " +
-         latex_number(number_at(fit, "/tau_hi_t0"), 2) + "]";
+         latex_number(number_at(fit, "/tau_hi_t0"), 2) + "], $\\beta=" +
+         latex_number(number_at(fit, "/beta"), 2) + "$";
+}
+
+// An observable's name in the text.
+std::string latex_name(const std::string& name) {
+  if (name == "dilute_n") return "the window's $\\tilde n$";
+  if (name == "plateau_T") return "the window's $\\tilde T$";
+  if (name == "spread_S") return "$S$";
+  if (name == "exch_peak_x") return "the position of the $E_{\\mathrm{exch}}$ peak";
+  if (name == "x_cm") return "$x_{\\mathrm{CM}}$";
+  return latex_text(name);
 }
 
 }  // namespace
 
 void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
   const auto report = plan.value("report", nlohmann::json::object());
-  if (!report.contains("relaxation") || !report.at("relaxation").is_array())
-    throw UsageError("check plan: report.relaxation must be a list of md stems");
+  const auto* starts = report.contains("relaxation") ? &report.at("relaxation") : nullptr;
+  if (!starts || !starts->is_object())
+    throw UsageError("check plan: report.relaxation must map each start to a list of md stems");
   std::string table;
-  for (const auto& s : report.at("relaxation")) {
-    const std::string stem = s.get<std::string>();
-    const MdResult m = load_md(where.path(stem));
-    for (const std::string start : {"cluster", "homogeneous"}) {
+  for (const auto& [start, stems] : starts->items()) {
+    for (const auto& s : stems) {
+      const std::string stem = s.get<std::string>();
+      const MdResult m = load_md(where.path(stem));
       const nlohmann::json r =
           read_json_file(where.path(stem + "-relaxation-" + start), "relaxation result");
-      table += (start == "cluster" ? "\\texttt{" + latex_text(stem) + "}" : std::string()) + " & " +
-               start;
-      const double first = number_at(r, "/observables/spread_S/windows/t_hi/0");
-      const auto& t_hi = r.at(nlohmann::json::json_pointer("/observables/spread_S/windows/t_hi"));
+      const auto& t_hi =
+          r.at(nlohmann::json::json_pointer("/observables/spread_S/windows/t_hi"));
+      const double first = t_hi.empty() ? NAN : t_hi.front().get<double>();
       const double run = t_hi.empty() ? NAN : t_hi.back().get<double>();
+      table += "\\texttt{" + latex_text(stem) + "} & " + start;
       for (const auto& name : runs::summary_names())
         table += " & " + tau_cell(r.at("observables").at(name).at("fit"), first, run);
       const double needed = number_at(r, "/transient_needed_t0");
       table += " & " + (std::isfinite(needed) ? "$" + latex_number(needed, 2) + "$"
                                               : std::string("not resolved"));
-      table += start == "cluster"
-                   ? " & $" + latex_number(m.meta.at("params").value("transient", NAN), 2) + "$"
-                   : std::string(" & ");
-      table += "\\\\\n";
+      table += " & $" + latex_number(m.meta.at("params").value("transient", NAN), 2) + "$\\\\\n";
       const std::string k = key_of(stem) + start;
       const std::string slowest = r.value("slowest", std::string());
-      out.number(
-          "relax", k + "tau",
-          slowest.empty() ? NAN : number_at(r.at("observables").at(slowest), "/fit/tau_hi_t0"), 2);
+      const auto& fit = slowest.empty() ? nlohmann::json() : r.at("observables").at(slowest).at("fit");
+      out.number("relax", k + "tau", fit.is_object() ? number_at(fit, "/tau_t0") : NAN, 2);
+      out.number("relax", k + "beta", fit.is_object() ? number_at(fit, "/beta") : NAN, 2);
       out.number("relax", k + "needed", needed, 2);
+      out.set("relax", k + "slowest", latex_name(slowest));
     }
   }
   out.set("relax", "table", table);

@@ -1,11 +1,12 @@
 #pragma once
-// The report's relaxation table, from the relaxation runs (knudsen relaxation) of every scene of
-// "report"."relaxation" (md stems; data <stem>-relaxation-cluster and -homogeneous):
-//   \kn{relax}{table}   per scene and start, tau of each observable in t0 (with its interval),
-//                       the transient the slowest asks for, and the scene's own transient;
+// The report's relaxation table, from the relaxation runs (knudsen relaxation) of
+// "report"."relaxation", a list of md stems per start ({"cluster": [...], "homogeneous": [...]};
+// data <stem>-relaxation-<start>):
+//   \kn{relax}{table}   per scene and start, tau of each observable in t0 (with its interval and
+//                       beta), the transient the slowest asks for, and the scene's own transient;
 //   \kn{relax}{taus}    kTransientTaus, the multiple of tau the rule asks for;
-//   \kn{relax}{STEMSTART...}  the slowest observable's tau and the needed transient one by one
-//                       (\kn{relax}{fig5N187clustertau}, \kn{relax}{fig5N187clusterneeded}).
+//   \kn{relax}{STEMSTART...}  the slowest observable (slowest), its tau and beta and the needed
+//                       transient (\kn{relax}{fig5N187clustertau}, ...clusterneeded).
 #include <nlohmann/json.hpp>
 
 #include "pipeline/checks.h"

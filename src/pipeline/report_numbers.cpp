@@ -75,6 +75,7 @@ struct MdCost {
   double averaged_t0 = NAN, per_replica_t0 = NAN, collisions = NAN, cpu = NAN, per_t0 = NAN,
          per_cpu_second = NAN;
   double paper_cpu = NAN;  // CPU seconds for kPaperT0 of averaging at this run's rates
+  double transient_t0 = 0;  // simulated and discarded, summed over the replicas
 };
 constexpr double kPaperT0 = 5e7;
 
@@ -93,7 +94,8 @@ MdCost md_cost(const MdResult& m) {
   double transient = 0;
   if (m.meta.contains("params") && m.meta.at("params").contains("transient"))
     transient = m.meta.at("params").at("transient").get<double>();
-  c.per_t0 = c.collisions / (c.averaged_t0 + replicas * transient);
+  c.transient_t0 = replicas * transient;
+  c.per_t0 = c.collisions / (c.averaged_t0 + c.transient_t0);
   c.paper_cpu = kPaperT0 * c.per_t0 / c.per_cpu_second;
   return c;
 }
@@ -107,7 +109,8 @@ std::string plateau_text(const nlohmann::json& meta, const char* q) {
          std::to_string(e->at("bins_visited").get<long long>());
 }
 
-// One row of the cost table: scene & N & e & averaged t0 & collisions & CPU s & rel. err. n &
+// One row of the cost table: scene & N & e & averaged t0 & transient t0 (all replicas) &
+// collisions & CPU s & rel. err. n &
 // rel. err. T & plateau n & plateau T & CPU hours for 5e7 t0.
 std::string cost_row(const std::string& stem, const MdResult& m) {
   const MdCost c = md_cost(m);
@@ -116,7 +119,8 @@ std::string cost_row(const std::string& stem, const MdResult& m) {
   const Estimate T = window_mean(m.x, m.T, m.T_err, w);
   auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
   return "\\texttt{" + latex_text(stem) + "} & " + std::to_string(m.sys.N) + " & $" +
-         latex_number(m.sys.e, 6) + "$ & " + num(c.averaged_t0) + " & " + num(c.collisions) +
+         latex_number(m.sys.e, 6) + "$ & " + num(c.averaged_t0) + " & " + num(c.transient_t0) +
+         " & " + num(c.collisions) +
          " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " + num(T.err / T.value) + " & " +
          plateau_text(m.meta, "n") + " & " + plateau_text(m.meta, "T") + " & " +
          num(c.paper_cpu / 3600) + "\\\\\n";

@@ -111,13 +111,15 @@ nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engi
            "whose free gap to rod i + 1 (rod N - 1: to the right wall) exceeded gap_fraction x1, "
            "x1 = L - (N - 1) d, at some sample within the last hold_t0, else k = 1; sampled every "
            "sample_t0, each sample standing for the interval before it; the last bin of k holds "
-           "every k > max_k; an episode runs from the sample where k first reaches 2 to the "
-           "first where it is 1 again (only the first max_episodes_per_replica of a replica are "
+           "every k > max_k; an episode, one independent event, runs from the sample where k "
+           "first reaches 2 to the end of its last interval at k >= 2 before k stays 1 for "
+           "longer than merge_t0 (only the first max_episodes_per_replica of a replica are "
            "listed, in its record)"},
           {"gap_fraction", G::kGapFraction},
           {"x1", sys.L - (sys.N - 1) * sys.d},
           {"sample_t0", G::kSample},
           {"hold_t0", G::kHold},
+          {"merge_t0", G::kMerge},
           {"max_k", G::kMaxK},
           {"max_episodes_per_replica", G::kMaxEpisodes},
           {"replicas", s.replicas},
@@ -166,7 +168,7 @@ nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
     count += r.expansions.size();
     time += r.averaged_time;
   }
-  const DeepExpansions deep = deep_expansions(records);
+  const DeepExpansions deep = deep_expansions(records, sys.t0());
   return {{"definition",
            "depth D: the cluster's left edge left of x1 = L - (N - 1) d, as a fraction of x1; an "
            "expansion starts when D exceeds the threshold and ends when D falls below half of "
@@ -185,6 +187,8 @@ nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
           {"deep",
            {{"depth", kDeepDepth},
             {"count", deep.deep},
+            {"independent_episodes", deep.deep_episodes},
+            {"merge_t0", observers::GasCount::kMerge},
             {"into_window", deep.into_window},
             {"deepest", deep.deepest},
             {"time_fraction", deep.time_fraction},

@@ -112,11 +112,12 @@ RelaxationFit fit_relaxation(const std::vector<RelaxationWindow>& all, double ba
   if (f.dof < 1)
     throw UsageError("relaxation: " + std::to_string(w.size()) +
                      " windows with an error; the fit of y_inf, A, tau and beta needs at least 5");
-  // The grid: tau log-spaced from a tenth of a batch to ten run lengths, beta from 1/4 to 4.
-  constexpr int kTaus = 200, kBetas = 25;
+  // The grid: tau log-spaced from a tenth of a batch to ten run lengths, beta from 1/2 to 4
+  // (below 1/2 the time to exp(-5) runs to hundreds of tau on no evidence but a flat chi^2).
+  constexpr int kTaus = 200, kBetas = 19;
   const double lo = std::log(0.1 * batch), hi = std::log(10 * run);
   auto tau_at = [&](int k) { return std::exp(lo + (hi - lo) * k / (kTaus - 1)); };
-  auto beta_at = [](int m) { return std::pow(16.0, static_cast<double>(m) / (kBetas - 1)) / 4; };
+  auto beta_at = [](int m) { return std::pow(8.0, static_cast<double>(m) / (kBetas - 1)) / 2; };
   std::vector<double> chi2(kTaus * kBetas);
   int best = 0;
   for (int m = 0; m < kBetas; ++m)
@@ -126,7 +127,7 @@ RelaxationFit fit_relaxation(const std::vector<RelaxationWindow>& all, double ba
     }
   // A finer grid around the best point (a tenth of the coarse steps) resolves narrow intervals.
   const int bk = best % kTaus, bm = best / kTaus;
-  const double step_tau = (hi - lo) / (kTaus - 1), step_beta = std::log(16.0) / (kBetas - 1);
+  const double step_tau = (hi - lo) / (kTaus - 1), step_beta = std::log(8.0) / (kBetas - 1);
   constexpr int kFine = 21;
   std::vector<std::array<double, 3>> fine;  // tau, beta, chi2
   double best_chi2 = chi2[best], best_tau = tau_at(bk), best_beta = beta_at(bm);

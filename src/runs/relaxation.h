@@ -13,7 +13,7 @@
 //            average over it, weighted by its error: beta = 1 is a plain exponential, beta > 1
 //            a relaxation that waits before it starts (the packed cluster must first loosen),
 //            beta < 1 one with a long tail. For each (tau, beta) of a grid (tau log-spaced from
-//            a tenth of a batch to ten run lengths, beta from 1/4 to 4) y_inf and A follow by
+//            a tenth of a batch to ten run lengths, beta from 1/2 to 4) y_inf and A follow by
 //            linear least squares; the best point minimises chi^2, and the accepted region is
 //            where chi^2 stays within chi^2_min + kRegionChi2 max(1, chi^2_red) (two standard
 //            errors, Birge-scaled: a relaxation that no such curve follows widens it). tau is the

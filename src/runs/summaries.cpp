@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "common/error.h"
 #include "observers/blocking.h"
+#include "observers/gas_count.h"
 #include "observers/profile_statistics.h"
 #include "runs/ensemble.h"
 #include "runs/observables.h"
@@ -271,7 +273,7 @@ Summary observable_summary(const std::vector<ReplicaRecord>& records, const engi
   // The peak's position moves by whole bins, and one replica a bin off is no rare state.
   if (name != "exch_peak_x") {
     require_no_concentration(sum, values);
-    require_deep_expansions(sum, deep_expansions(records, batches));
+    require_deep_expansions(sum, deep_expansions(records, s.t0(), batches));
   }
   // Stationarity (Geweke's comparison): the first tenth of the (prefix of the) run against its
   // second half. Computed whatever else failed: a drift can sit behind any other reason.
@@ -290,19 +292,31 @@ Summary observable_summary(const std::vector<ReplicaRecord>& records, const engi
   return sum;
 }
 
-DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, int batches) {
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double t0, int batches) {
   using X = observers::ExpansionRecorder;
+  const double merge = observers::GasCount::kMerge * t0;
   DeepExpansions d;
   double total = 0, deep_time = 0;
   for (const auto& r : records) {
     const double until = batches == kAllBatches ? r.averaged_time : batches * r.batch_length;
     d.averaged_time += until;
+    std::vector<std::pair<double, double>> deep;  // start, end
     for (const auto& x : r.expansions) {
       if (x.start >= until) continue;
-      d.deep += x.depth >= kDeepDepth;
       d.into_window += x.depth >= 0.9;
       d.deepest = std::max(d.deepest, x.depth);
+      if (x.depth >= kDeepDepth)
+        deep.push_back({x.start, std::isnan(x.duration) ? until : x.start + x.duration});
     }
+    d.deep += static_cast<int>(deep.size());
+    std::sort(deep.begin(), deep.end());
+    double last_end = -std::numeric_limits<double>::infinity();
+    for (const auto& [start, end] : deep) {
+      d.deep_episodes += start > last_end + merge;
+      last_end = std::max(last_end, end);
+    }
+    for (const auto& e : r.gas.episodes) d.gas_episodes += e.start * t0 < until;
+    if (batches == kAllBatches) d.gas_episodes += static_cast<int>(r.gas.episodes_dropped);
     for (std::size_t k = 0; k < r.depth_time.size(); ++k) {
       total += r.depth_time[k];
       if (X::depth_bin_lo(static_cast<int>(k)) >= kDeepDepth * (1 - 1e-12))
@@ -310,8 +324,11 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, int ba
     }
   }
   d.time_fraction = total > 0 ? deep_time / total : 0;
-  if (d.deepest >= kReachDepth && d.deep < kDeep)
-    d.needed_time = kDeep * d.averaged_time / std::max(d.deep, 1);
+  if (d.deepest >= kReachDepth && d.deep_episodes < kDeep)
+    d.needed_for_deep = kDeep * d.averaged_time / std::max(d.deep_episodes, 1);
+  if (d.gas_episodes >= 1 && d.gas_episodes < kDeep)
+    d.needed_for_gas = kDeep * d.averaged_time / d.gas_episodes;
+  d.needed_time = std::max(d.needed_for_deep, d.needed_for_gas);
   return d;
 }
 
@@ -320,13 +337,18 @@ void require_deep_expansions(Summary& s, const DeepExpansions& d) {
   s.needed_time = d.needed_time;
   const double r = std::abs(s.error / s.value);
   s.time_for_1pct = std::max(d.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));
-  if (d.needed_time > d.averaged_time) {
+  if (d.needed_for_deep > d.averaged_time)
     s.refuse("expansions reached depth " + std::to_string(d.deepest).substr(0, 4) +
-             " of the free length but only " + std::to_string(d.deep) +
-             " passed 0.5: the rate of the deep ones, which this error depends on, is not "
-             "established (" +
+             " of the free length but only " + std::to_string(d.deep_episodes) +
+             " independent episodes (of " + std::to_string(d.deep) +
+             " expansions) passed 0.5: the rate of the deep ones, which this error depends on, is "
+             "not established (" +
              std::to_string(kDeep) + " needed)");
-  }
+  if (d.needed_for_gas > d.averaged_time)
+    s.refuse("the gas held more than the commuter in " + std::to_string(d.gas_episodes) +
+             " independent episodes: the rate of these multi-commuter states, which this error "
+             "depends on, is not established (" +
+             std::to_string(kDeep) + " needed)");
 }
 
 }  // namespace knudsen::runs

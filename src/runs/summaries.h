@@ -97,32 +97,41 @@ void require_no_concentration(Summary& s, const std::vector<ReplicaValue>& repli
 
 struct ReplicaRecord;
 
+// Rare events: the slow states behind the error bars, counted as independent events.
 // Deep expansions: the cluster's edge more than kDeepDepth = 0.5 of the free length left of its
-// packed place (observers/expansions.h). These are the rare slow events behind the error bars:
-// in their course the edge can reach the dilute window (D >= 0.9), and then more than the
-// commuter is there, and the window's density and temperature and S move by many times their
-// ordinary error. A run whose expansions reach kReachDepth = 0.25 (half way to deep) has a
-// depth distribution whose tail makes them possible; it can then claim an error only after
-// kDeep of them (so their frequency is known to about 1/sqrt(kDeep) = 30%):
-//   needed_time   kDeep T / max(deep, 1) when the deepest expansion reached kReachDepth, else 0
-//                 (T the averaging time summed over replicas);
+// packed place (observers/expansions.h). In their course the edge can reach the dilute window
+// (D >= 0.9), and then more than the commuter is there, and the window's density and
+// temperature and S move by many times their ordinary error. Deep expansions of one replica that
+// start within GasCount::kMerge of the previous one's end are one episode: a second rod in the
+// gas makes the edge's depth jump at every pass, hundreds of thousands of times in one stay, and
+// those are one event, not many. A run whose expansions reach kReachDepth = 0.25 (half way to
+// deep) has a depth distribution whose tail makes them possible; it can then claim an error only
+// after kDeep deep episodes (so their frequency is known to about 1/sqrt(kDeep) = 30%).
+// Multi-commuter episodes (observers/gas_count.h, already one per independent event): once a
+// run has seen one, it can claim an error only after kDeep of them.
+//   needed_time   the larger of kDeep T / max(deep episodes, 1) (when the deepest expansion
+//                 reached kReachDepth) and kDeep T / gas episodes (when there is one), else 0 (T
+//                 the averaging time summed over replicas);
 //   time_for_1pct the larger of needed_time and T (error / (1% of the value))^2, the time for a
 //                 1% error if it falls as 1/sqrt(t).
 constexpr double kDeepDepth = 0.5, kReachDepth = 0.25;
 constexpr int kDeep = 10;
 struct DeepExpansions {
   int deep = 0;              // expansions deeper than kDeepDepth
-  int into_window = 0;       // of these, those that reached the dilute window (D >= 0.9)
+  int deep_episodes = 0;     // of these, the independent episodes
+  int gas_episodes = 0;      // multi-commuter episodes (listed and dropped)
+  int into_window = 0;       // of the deep ones, those that reached the dilute window (D >= 0.9)
   double deepest = 0;        // the largest depth of any expansion
   double time_fraction = 0;  // of the averaging time with D >= kDeepDepth
   double averaged_time = 0;  // summed over replicas, time units
-  double needed_time = 0;
+  double needed_time = 0, needed_for_deep = 0, needed_for_gas = 0;
 };
 // `batches`: only the expansions that began within each replica's first `batches` batches, and
 // only that much averaging time (kAllBatches: the whole run). Their depths are the full ones, and
 // time_fraction is always that of the whole run.
 constexpr int kAllBatches = -1;
-DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records,
+// t0: the time unit of the records (GasCount::kMerge and the gas episodes are in t0).
+DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double t0,
                                int batches = kAllBatches);
 // Applies the requirement to a summary (needed_time, time_for_1pct, converged).
 void require_deep_expansions(Summary& s, const DeepExpansions& deep);

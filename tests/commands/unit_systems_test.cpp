@@ -108,7 +108,7 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
 }
 
 TEST_CASE("The rods in the gas are counted alike in two unit systems", "[cli][units][gas]") {
-  // N = 20 at e = 0.99: rods leave the cluster often, so there are episodes to compare.
+  // N = 20 at e = 0.99: rods leave the cluster often, so there is time at k >= 2 to compare.
   const Units d1{scratch("gas_units_d1"), "--N 20 --L 1000 --d 1 --T0 1"},
       d05{scratch("gas_units_d05"), "--N 20 --L 500 --d 0.5 --T0 1"};
   const std::string run = "--e 0.99 --duration 20000 --transient 500 --seed 5";
@@ -116,7 +116,8 @@ TEST_CASE("The rods in the gas are counted alike in two unit systems", "[cli][un
              b = read_json(md_run(d05, run + " --bin 5"));
   const auto &ga = a["meta"]["gas"], &gb = b["meta"]["gas"];
   INFO(ga.dump() << "\n" << gb.dump());
-  REQUIRE(ga["episodes"]["count"].get<int>() >= 10);
+  REQUIRE(ga["episodes"]["count"].get<int>() >= 1);
+  REQUIRE(ga["time_fraction"][1].get<double>() > 0.01);
   CHECK(gb["averaged_time_t0"].get<double>() == approx(ga["averaged_time_t0"].get<double>()));
   const auto ta = ga["time_at_k_t0"].get<std::vector<double>>(),
              tb = gb["time_at_k_t0"].get<std::vector<double>>();

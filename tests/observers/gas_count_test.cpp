@@ -45,6 +45,11 @@ double sum(const std::vector<double>& v) {
 
 }  // namespace
 
+namespace {
+// Samples at k = 1 that separate two episodes: longer than kMerge once the hold has run out.
+constexpr int kApart = static_cast<int>(G::kMerge / G::kSample) + G::kHoldSamples + 1;
+}  // namespace
+
 TEST_CASE("The gas rods are those left of the last gap wider than a tenth of x1",
           "[observers][gas]") {
   // With rods 0 and 1 placed, the cluster's leftmost rod (rod 2) has its centre at
@@ -114,16 +119,38 @@ TEST_CASE("A rod that touches the cluster for less than the hold stays counted",
   CHECK(r.time_at_k[G::bin(1)] == r.time - e.duration);
 }
 
+TEST_CASE("Returns to k = 1 shorter than kMerge are one episode, longer ones two",
+          "[observers][gas]") {
+  G count(kN, kL, kD, 1.0);
+  const int half = static_cast<int>(G::kMerge / G::kSample) / 2;
+  auto stay = [&](int samples) {
+    for (int j = 0; j < samples; ++j) count.add_sample(1);
+  };
+  auto away = [&](int samples) {
+    for (int j = 0; j < samples; ++j) count.add_sample(0);
+  };
+  stay(10), away(half), stay(10), away(kApart), stay(10), away(kApart);
+  const auto r = count.record(count.samples() * G::kSample * kL);
+  REQUIRE(r.episodes.size() == 2);
+  // The first spans both stays and the return between them; each ends kHold after its last
+  // separated sample, where k fell to 1.
+  CHECK(r.episodes[0].start == 0);
+  CHECK(r.episodes[0].duration == (10 + half + 10) * G::kSample + G::kHold - G::kSample);
+  CHECK(sum(r.episodes[0].time_at_k) == 2 * (10 * G::kSample + G::kHold - G::kSample));
+  CHECK(r.episodes[1].duration == 10 * G::kSample + G::kHold - G::kSample);
+}
+
 TEST_CASE("The times at each k add up to the averaged time, and an episode's to its duration",
           "[observers][gas]") {
   G count(kN, kL, kD, 1.0);
-  // A burst to k = 5 stepping down 5 -> 4 -> 3 -> 2 -> 1, a short episode, and one still open.
+  // A burst to k = 5 stepping down 5 -> 4 -> 3 -> 2 -> 1, a short episode, and one still open,
+  // each after a return to k = 1 longer than kMerge.
   std::vector<int> series(7, 0);
   for (int top = 4; top >= 1; --top)
     for (int j = 0; j < 2 * G::kHoldSamples; ++j) series.push_back(top);
-  for (int j = 0; j < 2 * G::kHoldSamples; ++j) series.push_back(0);
+  for (int j = 0; j < kApart; ++j) series.push_back(0);
   series.push_back(2);
-  for (int j = 0; j < 2 * G::kHoldSamples; ++j) series.push_back(0);
+  for (int j = 0; j < kApart; ++j) series.push_back(0);
   for (int j = 0; j < 5; ++j) series.push_back(1);
   for (int s : series) count.add_sample(s);
   // The run ended 0.3 t0 after the last sample (t0 = L = 100 time units).
@@ -161,11 +188,11 @@ TEST_CASE("k beyond kMaxK shares one bin, and episodes beyond the list are count
   G count(N, 1000, 1, 1.0);
   count.add_sample(G::kMaxK + 3);
   CHECK(count.k() == G::kMaxK + 4);
-  for (int j = 0; j < G::kHoldSamples; ++j) count.add_sample(0);
+  for (int j = 0; j < kApart; ++j) count.add_sample(0);
   // kMaxEpisodes + 5 more episodes of one sample each.
   for (int e = 0; e < G::kMaxEpisodes + 5; ++e) {
     count.add_sample(1);
-    for (int j = 0; j < G::kHoldSamples; ++j) count.add_sample(0);
+    for (int j = 0; j < kApart; ++j) count.add_sample(0);
   }
   const auto r = count.record(count.samples() * G::kSample * 1000);
   CHECK(r.time_at_k[G::kMaxK] == G::kHold);  // the overflow bin

@@ -60,11 +60,14 @@ TEST_CASE("One replica, or a blocking plateau not reached, is never converged", 
 }
 
 namespace {
-// Records of replicas whose expansions reached the given depths.
-std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& depths) {
+// Records of two replicas whose expansions reached the given depths, `apart` time units from
+// one start to the next (t0 = 1).
+std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& depths,
+                                                 double apart = 1e5) {
   runs::ReplicaRecord r;
   r.averaged_time = 1e6;
-  for (double d : depths) r.expansions.push_back({0.0, 10.0, d, 1.0, 0.5, 0.0});
+  for (std::size_t i = 0; i < depths.size(); ++i)
+    r.expansions.push_back({i * apart, 10.0, depths[i], 1.0, 0.5, 0.0});
   return {r, r};
 }
 }  // namespace
@@ -76,7 +79,8 @@ TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[
   ok.converged = true;
   SECTION("A cluster that never left a quarter of the free length asks nothing") {
     auto s = ok;
-    runs::require_deep_expansions(s, runs::deep_expansions(with_expansions({0.12, 0.2, 0.24})));
+    runs::require_deep_expansions(s,
+                                  runs::deep_expansions(with_expansions({0.12, 0.2, 0.24}), 1.0));
     CHECK(s.converged);
     CHECK(s.needed_time == 0);
     // A 1% error from 1% at 2e6: the same time.
@@ -84,7 +88,7 @@ TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[
   }
   SECTION("Reaching 0.3 with no deep expansion asks for ten times the run") {
     auto s = ok;
-    const auto d = runs::deep_expansions(with_expansions({0.3}));
+    const auto d = runs::deep_expansions(with_expansions({0.3}), 1.0);
     CHECK(d.deep == 0);
     runs::require_deep_expansions(s, d);
     CHECK_FALSE(s.converged);
@@ -92,14 +96,51 @@ TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[
   }
   SECTION("Four deep ones in each of two replicas are not yet enough, five are") {
     auto s = ok;
-    runs::require_deep_expansions(s, runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95})));
+    runs::require_deep_expansions(
+        s, runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95}), 1.0));
     CHECK_FALSE(s.converged);
     CHECK(s.needed_time == approx(10 * 2e6 / 8));
     auto t = ok;
-    const auto d = runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95, 0.5}));
+    const auto d = runs::deep_expansions(with_expansions({0.6, 0.7, 0.8, 0.95, 0.5}), 1.0);
     CHECK(d.into_window == 2);
     runs::require_deep_expansions(t, d);
     CHECK(t.converged);
+  }
+}
+
+TEST_CASE("Rare events count as independent episodes, not one by one", "[runs]") {
+  runs::Summary ok;
+  ok.value = 1.0;
+  ok.error = 0.01;
+  ok.converged = true;
+  SECTION("Twenty deep expansions a few t0 apart in each replica are two episodes, too few") {
+    // As in a multi-commuter stay: the edge's depth jumps at every pass of the second rod.
+    const auto d = runs::deep_expansions(with_expansions(std::vector<double>(20, 0.6), 3.0), 1.0);
+    CAPTURE(d.deep, d.deep_episodes, d.needed_time);
+    CHECK(d.deep == 40);
+    CHECK(d.deep_episodes == 2);
+    auto s = ok;
+    runs::require_deep_expansions(s, d);
+    CHECK_FALSE(s.converged);
+    CHECK(s.reason().find("2 independent episodes (of 40 expansions)") != std::string::npos);
+  }
+  SECTION("The same expansions spread over the run are forty episodes, enough") {
+    const auto d = runs::deep_expansions(with_expansions(std::vector<double>(20, 0.6), 4e4), 1.0);
+    CHECK(d.deep_episodes == 40);
+    auto s = ok;
+    runs::require_deep_expansions(s, d);
+    CHECK(s.converged);
+  }
+  SECTION("One multi-commuter episode asks for ten") {
+    auto records = with_expansions({});
+    records[0].gas.episodes.push_back({1e5, 6.4e5, 2, {6.4e5}});
+    const auto d = runs::deep_expansions(records, 1.0);
+    CHECK(d.gas_episodes == 1);
+    CHECK(d.needed_time == approx(10 * 2e6));
+    auto s = ok;
+    runs::require_deep_expansions(s, d);
+    CHECK_FALSE(s.converged);
+    CHECK(s.reason().find("multi-commuter") != std::string::npos);
   }
 }
 
