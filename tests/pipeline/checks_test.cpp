@@ -51,3 +51,32 @@ TEST_CASE("A check on a quantity that is not converged is neither passed nor fai
   CHECK(results[2].passed);
   REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
 }
+
+TEST_CASE("A scene's transient passes, fails or is not settled by its measured relaxation",
+          "[pipeline]") {
+  const std::string dir = test::scratch("checks_transient_test");
+  REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
+  write_run(dir, "scene", 2);
+  // A transient of 300 t0 against relaxations that ask for 200 t0, for 500 t0, and one that did
+  // not relax within its own run.
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/scene.json"));
+  j["meta"]["params"]["transient"] = 300.0;
+  j["meta"]["params"]["init"] = "cluster";
+  std::ofstream(dir + "/scene.json") << dump_json(j);
+  const nlohmann::json plan = {
+      {"checks", {{{"figure", "t"}, {"kind", "transient"}, {"md", "scene"}}}}};
+  auto with_needed = [&](const nlohmann::json& needed) {
+    std::ofstream(dir + "/scene-relaxation-cluster.json")
+        << dump_json({{"transient_needed_t0", needed}, {"slowest", "spread_S"}});
+    const auto r = pipeline::run_plan(plan, {dir, ""});
+    REQUIRE(r.size() == 1);
+    return r.front();
+  };
+  const auto shorter = with_needed(200.0), longer = with_needed(500.0),
+             unknown = with_needed(nullptr);
+  CAPTURE(pipeline::describe(shorter), pipeline::describe(longer), pipeline::describe(unknown));
+  CHECK((shorter.passed && shorter.converged));
+  CHECK((!longer.passed && longer.converged));
+  CHECK_FALSE(unknown.converged);
+  CHECK(unknown.why.find("not resolved") != std::string::npos);
+}
