@@ -21,7 +21,7 @@ set autoscale x
 set format x tex('$10^{%T}$', '10^{%T}')
 set xlabel tex('time since the start $t/t_0$', 'time since the start t/t0')
 set yrange [-0.4:1.4]
-set key at graph 0.03, 0.45 left samplen 1 notitle
+set key at graph 0.6, 0.98 left samplen 1 notitle
 do for [q=1:2] {
   set title word(quantities, q)
   set ylabel (q == 1 ? tex('$(y - y_\infty)/A$', '(y - y_∞)/A') : '')

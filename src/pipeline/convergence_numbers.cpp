@@ -27,7 +27,9 @@ std::string short_reason(const std::string& why) {
       {"scatter more", "replicas scatter beyond blocking"},
       {"expansions reached", "too few deep expansions"},
       {"blocking error is zero", "no blocking error"},
-      {"drifts", "drifts: not stationary"}};
+      {"drifts", "drifts: not stationary"},
+      {"carries the scatter", "one replica carries the scatter"},
+      {"the gas held more", "too few multi-commuter episodes"}};
   std::string out;
   for (const auto& [key, words] : kShort)
     if (why.find(key) != std::string::npos) out += (out.empty() ? "" : "; ") + std::string(words);
