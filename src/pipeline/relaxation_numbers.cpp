@@ -25,16 +25,16 @@ std::string key_of(const std::string& s) {
   return out;
 }
 
-// One observable's tau as the table shows it: "tau [lo, hi]", beta, when resolved, the first window's
-// bound when it relaxed at once, the relaxation run's bound when it did not relax.
+// One observable's tau as the table shows it: "tau [lo, hi]", beta, when resolved, the first
+// window's bound when it relaxed at once, the relaxation run's bound when it did not relax.
 std::string tau_cell(const nlohmann::json& fit, double first_window, double run) {
   const std::string state = fit.value("state", std::string("?"));
   if (state == "relaxed at once") return "$<" + latex_number(first_window, 2) + "$";
   if (state == "not relaxed") return "$>" + latex_number(run, 2) + "$";
   return "$" + latex_number(number_at(fit, "/tau_t0"), 2) + "$\\,[" +
          latex_number(number_at(fit, "/tau_lo_t0"), 2) + ", " +
-         latex_number(number_at(fit, "/tau_hi_t0"), 2) + "], $\\beta=" +
-         latex_number(number_at(fit, "/beta"), 2) + "$";
+         latex_number(number_at(fit, "/tau_hi_t0"), 2) +
+         "], $\\beta=" + latex_number(number_at(fit, "/beta"), 2) + "$";
 }
 
 // An observable's name in the text.
@@ -61,8 +61,7 @@ void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const Dat
       const MdResult m = load_md(where.path(stem));
       const nlohmann::json r =
           read_json_file(where.path(stem + "-relaxation-" + start), "relaxation result");
-      const auto& t_hi =
-          r.at(nlohmann::json::json_pointer("/observables/spread_S/windows/t_hi"));
+      const auto& t_hi = r.at(nlohmann::json::json_pointer("/observables/spread_S/windows/t_hi"));
       const double first = t_hi.empty() ? NAN : t_hi.front().get<double>();
       const double run = t_hi.empty() ? NAN : t_hi.back().get<double>();
       table += "\\texttt{" + latex_text(stem) + "} & " + start;
@@ -74,7 +73,8 @@ void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const Dat
       table += " & $" + latex_number(m.meta.at("params").value("transient", NAN), 2) + "$\\\\\n";
       const std::string k = key_of(stem) + start;
       const std::string slowest = r.value("slowest", std::string());
-      const auto& fit = slowest.empty() ? nlohmann::json() : r.at("observables").at(slowest).at("fit");
+      const auto& fit =
+          slowest.empty() ? nlohmann::json() : r.at("observables").at(slowest).at("fit");
       out.number("relax", k + "tau", fit.is_object() ? number_at(fit, "/tau_t0") : NAN, 2);
       out.number("relax", k + "beta", fit.is_object() ? number_at(fit, "/beta") : NAN, 2);
       out.number("relax", k + "needed", needed, 2);

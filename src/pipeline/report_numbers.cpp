@@ -74,7 +74,7 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
 struct MdCost {
   double averaged_t0 = NAN, per_replica_t0 = NAN, collisions = NAN, cpu = NAN, per_t0 = NAN,
          per_cpu_second = NAN;
-  double paper_cpu = NAN;  // CPU seconds for kPaperT0 of averaging at this run's rates
+  double paper_cpu = NAN;   // CPU seconds for kPaperT0 of averaging at this run's rates
   double transient_t0 = 0;  // simulated and discarded, summed over the replicas
 };
 constexpr double kPaperT0 = 5e7;
@@ -120,10 +120,9 @@ std::string cost_row(const std::string& stem, const MdResult& m) {
   auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
   return "\\texttt{" + latex_text(stem) + "} & " + std::to_string(m.sys.N) + " & $" +
          latex_number(m.sys.e, 6) + "$ & " + num(c.averaged_t0) + " & " + num(c.transient_t0) +
-         " & " + num(c.collisions) +
-         " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " + num(T.err / T.value) + " & " +
-         plateau_text(m.meta, "n") + " & " + plateau_text(m.meta, "T") + " & " +
-         num(c.paper_cpu / 3600) + "\\\\\n";
+         " & " + num(c.collisions) + " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " +
+         num(T.err / T.value) + " & " + plateau_text(m.meta, "n") + " & " +
+         plateau_text(m.meta, "T") + " & " + num(c.paper_cpu / 3600) + "\\\\\n";
 }
 
 // One row of the dilute-density table: scene & measured & 1/(L/d-(N-1)) & sigmas & 1/(L/d-N) &

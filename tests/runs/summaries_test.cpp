@@ -70,13 +70,19 @@ std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& dept
     r.expansions.push_back({i * apart, 10.0, depths[i], 1.0, 0.5, 0.0});
   return {r, r};
 }
+
+// A converged summary of 1 with a 1% error, before the rare-event requirement.
+runs::Summary converged_one_percent() {
+  runs::Summary s;
+  s.value = 1.0;
+  s.error = 0.01;
+  s.converged = true;
+  return s;
+}
 }  // namespace
 
 TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[runs]") {
-  runs::Summary ok;
-  ok.value = 1.0;
-  ok.error = 0.01;
-  ok.converged = true;
+  const runs::Summary ok = converged_one_percent();
   SECTION("A cluster that never left a quarter of the free length asks nothing") {
     auto s = ok;
     runs::require_deep_expansions(s,
@@ -109,10 +115,7 @@ TEST_CASE("Deep expansions: a run that reached half way needs ten deep ones", "[
 }
 
 TEST_CASE("Rare events count as independent episodes, not one by one", "[runs]") {
-  runs::Summary ok;
-  ok.value = 1.0;
-  ok.error = 0.01;
-  ok.converged = true;
+  const runs::Summary ok = converged_one_percent();
   SECTION("Twenty deep expansions a few t0 apart in each replica are two episodes, too few") {
     // As in a multi-commuter stay: the edge's depth jumps at every pass of the second rod.
     const auto d = runs::deep_expansions(with_expansions(std::vector<double>(20, 0.6), 3.0), 1.0);
