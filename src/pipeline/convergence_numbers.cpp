@@ -125,6 +125,31 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
     shares += "\\\\\n";
   }
   out.set("rare", "shares", shares);
+
+  // The multi-commuter states (meta.gas): the time at k >= 2, the independent episodes and
+  // their rate with its Poisson 95% interval (3 / T for none), the longest closed one.
+  std::string gas;
+  for (const auto& stem : stems_at(report, "expansions")) {
+    const MdResult& m = run(stem);
+    const auto* g = m.meta.contains("gas") ? &m.meta.at("gas") : nullptr;
+    if (!g) {
+      gas += "\\texttt{" + latex_text(stem) + "} & \\multicolumn{5}{l}{no gas count}\\\\\n";
+      continue;
+    }
+    const double T = number_at(*g, "/averaged_time_t0");
+    const auto fraction = g->at("time_fraction");
+    const double one =
+        fraction.empty() || !fraction.at(0).is_number() ? NAN : fraction.at(0).get<double>();
+    const long long episodes = std::lround(number_at(*g, "/episodes/count"));
+    const double rate = episodes > 0 ? episodes / T * 1e6 : NAN;
+    auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
+    gas += "\\texttt{" + latex_text(stem) + "} & " + num(T) + " & " + num(1 - one) + " & " +
+           std::to_string(episodes) + " & " +
+           (episodes > 0 ? num(rate) : "$<" + latex_number(3 / T * 1e6, 2) + "$") + " & " +
+           (episodes > 0 ? num(number_at(*g, "/episodes/longest_closed_t0")) : std::string("--")) +
+           "\\\\\n";
+  }
+  out.set("rare", "gas", gas);
 }
 
 }  // namespace knudsen::pipeline

@@ -12,7 +12,11 @@
 //   \kn{rare}{shares}      rows of the expansion table: per scene of "report"."expansions" (md
 //                          stems; data <stem>-expansion-stats, knudsen expansions) the count, the
 //                          mean waiting time, and the shares of time, ñ and S during expansions
-//                          beyond 0.1 and 0.5 of the free length.
+//                          beyond 0.1 and 0.5 of the free length;
+//   \kn{rare}{gas}         rows of the multi-commuter table: per scene of "report"."expansions"
+//                          its meta.gas: averaging time, the fraction of it with more than the
+//                          commuter in the gas, the independent episodes, their rate per 1e6 t0
+//                          (or its 95% bound 3/T when none was seen) and the longest.
 #include <nlohmann/json.hpp>
 
 #include "pipeline/checks.h"
