@@ -248,15 +248,24 @@ Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
                         {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
 }
 
+// The data stem of a model result's path (data/<stem>[-fidelity].json without the directory).
+std::string stem_of(const ModelData& m) {
+  const auto slash = m.path.find_last_of('/');
+  std::string s = m.path.substr(slash == std::string::npos ? 0 : slash + 1);
+  return s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0 ? s.substr(0, s.size() - 5) : s;
+}
+
 // A claim that uses the fitted C is not settled while that C is not (its fit ran to the bound,
 // or the profile it was fitted on is not converged or not stationary), and says why.
 Claim unless_c_settled(Claim c, const ModelData& fit) {
   if (!fit_at_bound(fit).empty()) {
     c.converged = false;
     c.measured += " (not settled: the fit of $C$ ran to its bound, no $C$ fits the MD profile)";
-  } else if (const Estimate C = fitted_C(fit); !C.converged) {
+  } else if (c.converged && !fitted_C(fit).converged) {
+    // Why the profile's S is not converged, the convergence table says.
     c.converged = false;
-    c.measured += " (not settled: $C$ is not, " + latex_text(C.why) + ")";
+    c.measured += " (not settled: $C$ of \\texttt{" + latex_text(stem_of(fit)) +
+                  "} is not converged, nor is the $S$ of the profile it was fitted on)";
   }
   return c;
 }
