@@ -29,6 +29,8 @@ wait $! 2>/dev/null
 head -c 2000 run.ckpt > damaged.ckpt
 printf '{"N": 20}' > not-a-checkpoint.ckpt
 rm -f run.ckpt.tmp.* ./*.probe.*
+# An md result that discarded a transient, which the relaxation analysis refuses.
+"$bin" md --N 20 --duration 10 --transient 1 --replicas 2 --quiet --out with-transient.json 2>/dev/null
 
 # One case a line: a description, then the arguments after `knudsen` (eval'ed, so quoting works).
 cases=(
@@ -71,6 +73,8 @@ cases=(
   "a negative snapshot time|md --duration 1 --out o.json --snapshot-at -1"
   "an unknown part in observe|md --duration 1 --out o.json --observe profile,density"
   "an output directory that does not exist|md --duration 1 --out /nonexistent/dir/o.json"
+  "relaxation: a run that discarded a transient|relaxation --in with-transient.json --out r.json"
+  "relaxation: an md result that does not exist|relaxation --in missing.json --out r.json"
   "collision: rods that do not approach|collision --e 0.9 --v1 -0.4 --v2 1 --out o.json"
   "collision: e outside (0, 1]|collision --e 1.2 --v1 1 --v2 -0.4 --out o.json"
   "collision: a velocity missing|collision --e 0.9 --v1 1 --out o.json"
