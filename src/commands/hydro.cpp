@@ -31,7 +31,12 @@ using models::ProfilePoint;
 void replica_error_of_C(nlohmann::json& fit_json, const models::FitResult& fit,
                         const models::HydroProblem& scene, const runs::MdResult& md,
                         models::FitWeights weights) {
-  const auto records = runs::read_md_result(md.path, runs::MdContent::Records).records;
+  // A result with a profile alone (no replica records, e.g. a synthetic one) has no jackknife.
+  std::vector<runs::ReplicaRecord> records;
+  try {
+    records = runs::read_md_result(md.path, runs::MdContent::Records).records;
+  } catch (const UsageError&) {
+  }
   const auto C_without = records.size() < 2
                              ? std::vector<double>{}
                              : runs::leave_one_out(md, records, [&](const std::vector<double>& n) {
@@ -43,7 +48,9 @@ void replica_error_of_C(nlohmann::json& fit_json, const models::FitResult& fit,
       "replica j left out; C_err_fit is the fit's own error from its weights";
   fit_json["C_leave_one_out"] = C_without;
   std::vector<std::string> why;
-  if (records.size() < 2) why.push_back("one replica: no jackknife error");
+  if (records.size() < 2)
+    why.push_back(records.empty() ? "the MD result has no replica records: no jackknife error"
+                                  : "one replica: no jackknife error");
   if (fit.at_bound) why.push_back("the fit ran to its bound");
   const nlohmann::json S = md.meta.contains("observables")
                                ? md.meta.at("observables").value("spread_S", nlohmann::json())

@@ -54,6 +54,11 @@ TEST_CASE("hydro --fit reads an md profile and records the fit", "[cli][hydro]")
   const auto j = read_json(kOut);
   CHECK(j["meta"]["fit"]["C"].get<double>() == approx(20.0, 0.02));
   CHECK(j["meta"]["C"] == j["meta"]["fit"]["C"]);
+  // A profile without replica records has no jackknife error, and its C is not converged.
+  CHECK(j["meta"]["fit"]["C_err"].is_null());
+  CHECK(j["meta"]["fit"]["converged"] == false);
+  CHECK(j["meta"]["fit"]["not_converged_because"].get<std::string>().find("no replica records") !=
+        std::string::npos);
   std::remove(kOut.c_str());
 }
 
