@@ -1,5 +1,6 @@
 #include "common/json_file.h"
 
+#include <cmath>
 #include <fstream>
 
 #include "common/error.h"
@@ -23,6 +24,11 @@ nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
   } catch (const nlohmann::json::exception&) {
     throw UsageError(path + ": has no value at " + pointer);
   }
+}
+
+double number_at(const nlohmann::json& j, const std::string& pointer) {
+  const auto p = nlohmann::json::json_pointer(pointer);
+  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : NAN;
 }
 
 }  // namespace knudsen

@@ -17,4 +17,7 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what,
 nlohmann::json value_at(const nlohmann::json& j, const std::string& pointer,
                         const std::string& path);
 
+// The number at a pointer, NaN where it is absent or not a number (null included).
+double number_at(const nlohmann::json& j, const std::string& pointer);
+
 }  // namespace knudsen

@@ -49,19 +49,6 @@ std::vector<std::string> stems_at(const nlohmann::json& report, const char* key)
   return v;
 }
 
-double number_at(const nlohmann::json& j, const std::string& pointer) {
-  const auto p = nlohmann::json::json_pointer(pointer);
-  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : NAN;
-}
-
-// A key without the characters LaTeX's \csname tolerates but \kn's users would mistype.
-std::string plain(std::string s) {
-  std::string out;
-  for (char c : s)
-    if (std::isalnum(static_cast<unsigned char>(c))) out += c;
-  return out;
-}
-
 }  // namespace
 
 void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
@@ -101,8 +88,8 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
       const Estimate e = md_summary(m, Q.name);
       const double blk = number_at(c, std::string("/slopes/") + Q.name + "/error_blocking");
       const double rep = number_at(c, std::string("/slopes/") + Q.name + "/error_replicas");
-      out.number("conv", plain(stem) + Q.key + "blk", blk, 2);
-      out.number("conv", plain(stem) + Q.key + "rep", rep, 2);
+      out.number("conv", latex_key(stem) + Q.key + "blk", blk, 2);
+      out.number("conv", latex_key(stem) + Q.key + "rep", rep, 2);
       table += (q ? std::string() : "\\texttt{" + latex_text(stem) + "}") + " & " + Q.latex +
                " & $" + latex_pm(e.value, e.err) + "$ & " + verdict(e) + " & $" +
                latex_number(blk, 2) + "$ & $" + latex_number(rep, 2) + "$\\\\\n";

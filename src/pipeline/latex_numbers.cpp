@@ -1,5 +1,6 @@
 #include "pipeline/latex_numbers.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -21,6 +22,13 @@ std::string latex_number(double v, int digits) {
   if (ex >= -3 && ex <= 5) return fixed(v, digits - 1 - ex);
   const double m = v / std::pow(10.0, ex);
   return fixed(m, digits - 1) + "\\times10^{" + std::to_string(ex) + "}";
+}
+
+std::string latex_key(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (std::isalnum(static_cast<unsigned char>(c))) out += c;
+  return out;
 }
 
 std::string latex_text(const std::string& s) {

@@ -12,6 +12,9 @@ namespace knudsen::pipeline {
 std::string latex_number(double v, int digits = 3);
 // Plain text made safe for LaTeX text mode (_ & % # | < > and "->").
 std::string latex_text(const std::string& s);
+// A key for \kn of a data stem: its letters and digits only (\csname tolerates the rest, but a
+// user of \kn would mistype it).
+std::string latex_key(const std::string& s);
 // v ± err, the error to two significant digits and v to the same decimal place.
 std::string latex_pm(double v, double err);
 

@@ -13,18 +13,6 @@
 namespace knudsen::pipeline {
 namespace {
 
-double number_at(const nlohmann::json& j, const std::string& pointer) {
-  const auto p = nlohmann::json::json_pointer(pointer);
-  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : NAN;
-}
-
-std::string key_of(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    if (std::isalnum(static_cast<unsigned char>(c))) out += c;
-  return out;
-}
-
 // One observable's tau as the table shows it: "tau [lo, hi]", beta, when resolved, the first
 // window's bound when it relaxed at once, the relaxation run's bound when it did not relax.
 std::string tau_cell(const nlohmann::json& fit, double first_window, double run) {
@@ -71,7 +59,7 @@ void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const Dat
       table += " & " + (std::isfinite(needed) ? "$" + latex_number(needed, 2) + "$"
                                               : std::string("not resolved"));
       table += " & $" + latex_number(m.meta.at("params").value("transient", NAN), 2) + "$\\\\\n";
-      const std::string k = key_of(stem) + start;
+      const std::string k = latex_key(stem) + start;
       const std::string slowest = r.value("slowest", std::string());
       const auto& fit =
           slowest.empty() ? nlohmann::json() : r.at("observables").at(slowest).at("fit");
