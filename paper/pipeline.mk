@@ -64,7 +64,7 @@ md_fidelity  = $(strip $(call md_averaging,$(1)) $(PLAN_FLAGS_$(1)_0))
 # Plans are used at FIDELITY=paper, under a scheduler and by `make plan`; otherwise the runs are
 # as they always were.
 SCHEDULER         ?=
-SHARD_HOURS       ?= 1
+SHARD_HOURS       ?= 0.25
 SHARD_RETRIES     ?= 2
 SHARD_TIME_MARGIN ?= 1.5
 SLURM_FLAGS       ?=
@@ -225,15 +225,15 @@ data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDS
 
 # The calibration of each scene, the plan of each run, and the rules of the runs split in shards.
 define calibration_rule
-data/calibration/$(1).json data/calibration/$(1)-transient.json &: $(SCENES)/$(1).json | $(KNUDSEN)
-	tools/shard-plan.sh calibrate $(KNUDSEN) $$< data/calibration/$(1)-transient.json data/calibration/$(1).json
+data/calibration/$(1).json: $(SCENES)/$(1).json | $(KNUDSEN)
+	tools/shard-plan.sh calibrate $(KNUDSEN) $$< $$@
 endef
 
 define plan_rule
 data/plan/$(1)$(SFX).mk: $(SCENES)/$(1).json data/calibration/$(1).json \
     tools/shard-plan.sh $(PLAN_SETTINGS) | $(KNUDSEN)
-	tools/shard-plan.sh plan $(KNUDSEN) $(1) $$< data/calibration/$(1)-transient.json \
-	  data/calibration/$(1).json $(call run_averaging,$(1)) $(SHARD_HOURS) $$@
+	tools/shard-plan.sh plan $(KNUDSEN) $(1) $$< data/calibration/$(1).json \
+	  $(call run_averaging,$(1)) $(SHARD_HOURS) $$@
 endef
 
 # $(1) the run.

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The shard plan of the pipeline's MD runs (paper/pipeline.mk; README, "On a cluster").
 #
-#   tools/shard-plan.sh calibrate KNUDSEN SCENE TRANSIENT.json AVERAGING.json
+#   tools/shard-plan.sh calibrate KNUDSEN SCENE CALIBRATION.json
 #     runs the calibration of a scene (below).
-#   tools/shard-plan.sh plan KNUDSEN STEM SCENE TRANSIENT.json AVERAGING.json MODE VALUE HOURS OUT.mk
+#   tools/shard-plan.sh plan KNUDSEN STEM SCENE CALIBRATION.json MODE VALUE HOURS OUT.mk
 #     writes the plan of one run as a makefile fragment. MODE scale: every replica averages the
 #     scene's duration times VALUE, with the scene's replicas. MODE cut, VALUE "S,K": the scene's
 #     total times S in at most K replicas, each longer by the scene's replicas over K where it has
@@ -14,13 +14,15 @@
 #   tools/shard-plan.sh report CORES PLAN.mk...
 #     prints every shard with its estimated CPU time, the total and the wall time on CORES cores.
 #
-# The CPU a replica needs comes from two short md runs of the scene, one replica with its seed, on
-# this machine and binary (the calibration): TRANSIENT.json, the transient and one t0, gives the
-# cost of starting a replica; AVERAGING.json, the same transient followed by 2% of the scene's
-# averaging time (longer where that is under 0.3 CPU seconds), gives the collisions per t0 of the
-# steady state and, from the difference of the two, the collisions per CPU second there. An
-# event-driven run costs about the same per collision, so a replica averaging D t0 needs
-# CPU(TRANSIENT) + D * (collisions per t0) / (collisions per CPU second).
+# The CPU a replica needs comes from one short md run of the scene, one replica with its seed, on
+# this machine and binary (the calibration): the scene's transient followed by 2% of its averaging
+# time, longer where that is under 2 CPU seconds (so that the fixed cost of the 1024 batches and
+# of the output is small beside the events). The run reports the CPU of its transient apart
+# (meta.cpu_seconds_transient), the cost of starting a replica, and the rest gives the collisions
+# per t0 and per CPU second of the steady state. (A difference of two runs, as before, carried
+# the scatter of two transients' CPU, which at N = 187 was larger than the averaging measured.)
+# An event-driven run costs about the same per collision, so a replica averaging D t0 needs
+# CPU(transient) + D * (collisions per t0) / (collisions per CPU second).
 set -euo pipefail
 
 die() {
@@ -29,28 +31,26 @@ die() {
 }
 
 calibrate() {
-  local kn=$1 scene=$2 start=$3 cal=$4
+  local kn=$1 scene=$2 cal=$3
   local md=("$kn" md --scene "$scene" --replicas 1 --quiet)
-  "${md[@]}" --duration 1 --out "$start"
-  local start_cpu duration
-  start_cpu=$("$kn" extract --in "$start" --key /meta/cpu_seconds)
+  local duration
   duration=$(awk -v d="$("$kn" extract --in "$scene" --key /duration)" 'BEGIN { printf "%.6g", 0.02 * d }')
   for _ in 1 2 3 4 5 6; do
     # One x_CM sample: a calibration at many times a scene's length would otherwise store a long
     # trace that the scene's own run does not.
     "${md[@]}" --duration "$duration" --trace-every "$duration" --out "$cal"
-    # Under a third of a CPU second of averaging the difference is mostly noise: average longer.
-    duration=$(awk -v d="$duration" -v a="$start_cpu" -v b="$("$kn" extract --in "$cal" --key /meta/cpu_seconds)" \
-      'BEGIN { w = b - a; if (w >= 0.3) exit 1; printf "%.6g", d * (w > 0.01 ? 0.5 / w : 50) }') || break
+    duration=$(awk -v d="$duration" -v a="$("$kn" extract --in "$cal" --key /meta/cpu_seconds_transient)" \
+      -v b="$("$kn" extract --in "$cal" --key /meta/cpu_seconds)" \
+      'BEGIN { w = b - a; if (w >= 2) exit 1; printf "%.6g", d * (w > 0.01 ? 3 / w : 300) }') || break
   done
 }
 
 plan() {
-  local kn=$1 stem=$2 scene=$3 start=$4 cal=$5 mode=$6 value=$7 hours=$8 out=$9
+  local kn=$1 stem=$2 scene=$3 cal=$4 mode=$5 value=$6 hours=$7 out=$8
   local replicas=1
   if grep -q '"replicas"' "$scene"; then replicas=$("$kn" extract --in "$scene" --key /replicas); fi
   local start_cpu cpu collisions averaged duration
-  start_cpu=$("$kn" extract --in "$start" --key /meta/cpu_seconds)
+  start_cpu=$("$kn" extract --in "$cal" --key /meta/cpu_seconds_transient)
   cpu=$("$kn" extract --in "$cal" --key /meta/cpu_seconds)
   collisions=$("$kn" extract --in "$cal" --key /meta/collisions)
   averaged=$("$kn" extract --in "$cal" --key /meta/averaged_time_t0)
@@ -154,14 +154,14 @@ report() {
 case "${1:-}" in
   calibrate)
     shift
-    [[ $# -eq 4 ]] || die "usage: tools/shard-plan.sh calibrate KNUDSEN SCENE TRANSIENT.json AVERAGING.json"
+    [[ $# -eq 3 ]] || die "usage: tools/shard-plan.sh calibrate KNUDSEN SCENE CALIBRATION.json"
     calibrate "$@"
     ;;
   plan)
     shift
-    [[ $# -eq 9 ]] || die "usage: tools/shard-plan.sh plan KNUDSEN STEM SCENE TRANSIENT.json AVERAGING.json MODE VALUE HOURS OUT.mk"
-    [[ $6 == scale || $6 == cut || $6 == total ]] || die "MODE must be scale, cut or total (got '$6')"
-    awk -v h="$8" 'BEGIN { exit !(h + 0 > 0) }' || die "SHARD_HOURS must be a number > 0 (got '$8')"
+    [[ $# -eq 8 ]] || die "usage: tools/shard-plan.sh plan KNUDSEN STEM SCENE CALIBRATION.json MODE VALUE HOURS OUT.mk"
+    [[ $5 == scale || $5 == cut || $5 == total ]] || die "MODE must be scale, cut or total (got '$5')"
+    awk -v h="$7" 'BEGIN { exit !(h + 0 > 0) }' || die "SHARD_HOURS must be a number > 0 (got '$7')"
     plan "$@"
     ;;
   report)

@@ -11,7 +11,7 @@
 namespace knudsen {
 namespace {
 constexpr std::string_view kMagic = "knudsen-checkpoint\n";
-constexpr std::uint64_t kFormat = 1;
+constexpr std::uint64_t kFormat = 2;  // 2: replicas store their transient fingerprint
 
 std::string hex(std::uint64_t v) {
   char b[32];

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/checkpoint_file.h"
 #include "common/error.h"
 
 namespace knudsen::engine {
@@ -166,6 +167,12 @@ void Chain::save(StateWriter& out) const {
   out.f64(tc_);
   out.f64(watch_.mark_time());
   out.u64(watch_.mark_collisions());
+}
+
+std::uint64_t Chain::fingerprint() const {
+  StateWriter w;
+  save(w);
+  return fnv1a(w.bytes());
 }
 
 void Chain::load(StateReader& in) {

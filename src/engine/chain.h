@@ -115,6 +115,9 @@ class Chain {
   // because ties go to the lowest slot whatever the order of updates.
   void save(StateWriter& out) const;
   void load(StateReader& in);
+  // The FNV-1a hash of save()'s bytes: two runs that agree on it are in the same state to the
+  // last bit (a published run's fingerprint lets a later binary show that it still makes it).
+  std::uint64_t fingerprint() const;
 
   // Flushes every rod's free flight up to now into the observer, without changing the dynamics.
   template <class Observer>

@@ -25,6 +25,9 @@ ReplicaRecord make_record(const Replica& r) {
   rec.averaged_time = p.averaged_time();
   rec.simulated_time = r.chain.time();
   rec.cpu_seconds = r.cpu_seconds;
+  rec.cpu_seconds_transient = r.cpu_seconds_transient;
+  rec.fingerprint_transient = r.fingerprint_transient;
+  rec.fingerprint_end = r.chain.fingerprint();
   rec.collisions = r.collisions();
   rec.hot_wall_hits = r.hot_wall_hits();
   rec.collisions_total = c.collisions;

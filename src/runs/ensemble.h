@@ -28,6 +28,10 @@ struct ReplicaRecord {
   int index = 0;
   std::uint64_t seed = 0;
   double averaged_time = 0, simulated_time = 0, cpu_seconds = 0;
+  double cpu_seconds_transient = 0;  // part of cpu_seconds (0 where resumed after the transient)
+  // Chain::fingerprint() at the transient's end and at the run's end; 0 in results of builds
+  // before fingerprints.
+  std::uint64_t fingerprint_transient = 0, fingerprint_end = 0;
   std::uint64_t collisions = 0, hot_wall_hits = 0, collisions_total = 0;
   std::uint64_t elastic_by_tc = 0;  // collisions the TC model made elastic while averaging
   double energy_injected = 0, energy_dissipated = 0, kinetic_energy = 0;

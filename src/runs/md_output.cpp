@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <utility>
 
 #include "common/error.h"
@@ -18,6 +20,27 @@ nlohmann::json configurations_to_json(const std::vector<Configuration>& cs, doub
   nlohmann::json a = nlohmann::json::array();
   for (const auto& c : cs) a.push_back({{"t", c.t / time_unit}, {"x", c.x}, {"v", c.v}});
   return a;
+}
+
+// A fingerprint as 16 hex digits: JSON numbers would lose the bits above 2^53 in many readers.
+std::string fingerprint_hex(std::uint64_t v) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
+
+std::uint64_t fingerprint_from_hex(const nlohmann::json& j, const std::string& source) {
+  const std::string s = j.get<std::string>();
+  std::size_t used = 0;
+  std::uint64_t v = 0;
+  try {
+    v = std::stoull(s, &used, 16);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (s.size() != 16 || used != s.size())
+    throw UsageError(source + ": a fingerprint must be 16 hex digits (got '" + s + "')");
+  return v;
 }
 
 std::vector<double> scaled(std::vector<double> v, double f) {
@@ -230,6 +253,7 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
                       {"averaged_time", r.averaged_time},
                       {"simulated_time", r.simulated_time},
                       {"cpu_seconds", r.cpu_seconds},
+                      {"cpu_seconds_transient", r.cpu_seconds_transient},
                       {"collisions", r.collisions},
                       {"hot_wall_hits", r.hot_wall_hits},
                       {"collisions_total", r.collisions_total},
@@ -267,6 +291,9 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
                         {"arrival_depth_sum", r.arrival_sum},
                         {"arrival_depth_max", r.arrival_max},
                         {"list", expansions_to_json(r.expansions)}}}};
+  if (r.fingerprint_transient != 0)
+    j["fingerprint"] = {{"transient_end", fingerprint_hex(r.fingerprint_transient)},
+                        {"end", fingerprint_hex(r.fingerprint_end)}};
   if (!r.gas.time_at_k.empty()) j["gas"] = gas_to_json(r.gas);  // absent when merged from old
   return j;
 }
@@ -279,6 +306,12 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.averaged_time = j.at("averaged_time").get<double>();
     r.simulated_time = j.at("simulated_time").get<double>();
     r.cpu_seconds = j.at("cpu_seconds").get<double>();
+    r.cpu_seconds_transient = j.value("cpu_seconds_transient", 0.0);
+    if (j.contains("fingerprint")) {
+      r.fingerprint_transient =
+          fingerprint_from_hex(j.at("fingerprint").at("transient_end"), source);
+      r.fingerprint_end = fingerprint_from_hex(j.at("fingerprint").at("end"), source);
+    }
     r.collisions = j.at("collisions").get<std::uint64_t>();
     r.hot_wall_hits = j.at("hot_wall_hits").get<std::uint64_t>();
     r.collisions_total = j.at("collisions_total").get<std::uint64_t>();
@@ -375,8 +408,9 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
     }
   j["replicas"] = nlohmann::json::array();
   std::uint64_t collisions = 0, hits = 0, elastic = 0;
-  double cpu = 0;
+  double cpu = 0, cpu_transient = 0;
   for (const auto& r : records) {
+    cpu_transient += r.cpu_seconds_transient;
     j["replicas"].push_back(record_to_json(r));
     collisions += r.collisions;
     hits += r.hot_wall_hits;
@@ -392,6 +426,7 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["wall_hits"] = hits;
   m["collisions_made_elastic_by_tc"] = elastic;
   m["cpu_seconds"] = cpu;
+  m["cpu_seconds_transient"] = cpu_transient;
   m["collisions_per_cpu_second"] = collisions / std::max(cpu, 1e-9);
   m["averaged_time_t0"] = c.averaged_time / t0;
   m["observables"] = observables_json(records, sys, bin);

@@ -52,7 +52,9 @@ void Replica::run_transient(const Progress& progress) {
   run_to(transient_, none);
   chain.flush(none);  // flights before this point are not averaged
   at_start = chain.counters();
+  fingerprint_transient = chain.fingerprint();
   transient_done = true;
+  cpu_seconds_transient += thread_cpu_seconds() - cpu0;
   cpu_seconds += thread_cpu_seconds() - cpu0;
 }
 
@@ -98,6 +100,7 @@ void Replica::advance_to(double averaging, const Progress& progress) {
 void Replica::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(index));
   out.u64(transient_done);
+  out.u64(fingerprint_transient);
   engine::save(out, at_start);
   chain.save(out);
   recorder.save(out);
@@ -113,6 +116,7 @@ void Replica::load(StateReader& in) {
   if (in.u64() != static_cast<std::uint64_t>(index))
     throw CorruptState("the replicas are stored in another order");
   transient_done = in.u64() != 0;
+  fingerprint_transient = in.u64();
   at_start = engine::load_counters(in);
   chain.load(in);
   recorder.load(in);

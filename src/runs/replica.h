@@ -58,7 +58,10 @@ class Replica {
   observers::Recorder recorder;
   engine::Counters at_start;                  // the counters when averaging began
   std::vector<Configuration> configurations;  // at MdConfig::snapshot_at, those passed so far
-  double cpu_seconds = 0;
+  double cpu_seconds = 0;                     // the transient's and the averaging's
+  double cpu_seconds_transient = 0;           // the transient's alone
+  // chain.fingerprint() when the transient ended, before any averaging.
+  std::uint64_t fingerprint_transient = 0;
 
   bool transient_done = false;  // run_transient() returns at once when set (a resumed replica)
 

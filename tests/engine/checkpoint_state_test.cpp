@@ -50,6 +50,7 @@ TEST_CASE("A saved and loaded run continues bit-identically", "[engine][checkpoi
     b.rec.load(r);
     CHECK(r.at_end());
     CHECK(b.state() == saved);
+    CHECK(b.chain.fingerprint() == a.chain.fingerprint());
 
     for (Run* x : {&a, &b}) x->chain.run_until(x->rec.batch_end(1024), x->rec);
     CHECK(a.chain.counters().collisions == b.chain.counters().collisions);

@@ -150,6 +150,27 @@ TEST_CASE("The same seed gives the same run bit for bit", "[runs]") {
   CHECK(other.chain.counters().collisions != a.chain.counters().collisions);
 }
 
+TEST_CASE("A replica's fingerprint at the transient's end names its state, whatever follows",
+          "[runs]") {
+  runs::MdConfig c = config(20, 1000.0, 1.0, 0.99, 100, 77);
+  c.transient = 30 * c.system.t0();
+  const runs::Replica a = runs::run_md(c);
+  SECTION("a run averaging ten times longer has the same fingerprint at the transient's end") {
+    runs::MdConfig longer = c;
+    longer.duration *= 10;
+    const runs::Replica b = runs::run_md(longer);
+    CHECK(a.fingerprint_transient == b.fingerprint_transient);
+    CHECK(a.chain.fingerprint() != b.chain.fingerprint());
+  }
+  SECTION("a transient one t0 longer, or another seed, has another") {
+    runs::MdConfig later = c, seeded = c;
+    later.transient += c.system.t0();
+    seeded.seed = 78;
+    CHECK(runs::run_md(later).fingerprint_transient != a.fingerprint_transient);
+    CHECK(runs::run_md(seeded).fingerprint_transient != a.fingerprint_transient);
+  }
+}
+
 TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error bars",
           "[runs][physics]") {
   // The paper's protocol, at e = 1 where the exact density is known. Snapshots draw no random
