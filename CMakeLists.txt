@@ -15,9 +15,12 @@ option(KNUDSEN_NATIVE "Compile for this machine's processor (-march=native; make
 if(KNUDSEN_NATIVE)
   add_compile_options(-march=native)
 endif()
-# GCC 12 at -O3 warns falsely about std::string appends in libstdc++ (GCC bug 105329).
+# GCC 12 at -O3 warns falsely about std::string appends in libstdc++ (GCC bug 105329); with the
+# precompiled headers below the same inlining also gives bogus -Wstringop-overflow, -overread and
+# -Warray-bounds inside char_traits.h (GCC bug 105651). Real out-of-bounds accesses are the
+# sanitizers' job (make sanitize).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-restrict)
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
 endif()
 
 option(KNUDSEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (clang; make sanitize)" OFF)
@@ -44,6 +47,10 @@ add_custom_target(knudsen_version
 file(GLOB_RECURSE KNUDSEN_CORE_SOURCES CONFIGURE_DEPENDS
      src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp src/runs/*.cpp src/pipeline/*.cpp)
 add_library(knudsen_core STATIC ${KNUDSEN_CORE_SOURCES})
+# Precompiled headers: nlohmann/json alone takes 5 s of every translation unit that includes it,
+# and most do; the tests add Catch2 (3 s). About a third of a fresh build.
+set(KNUDSEN_PCH <nlohmann/json.hpp> <algorithm> <cmath> <cstdint> <limits> <string> <vector>)
+target_precompile_headers(knudsen_core PRIVATE ${KNUDSEN_PCH})
 add_dependencies(knudsen_core knudsen_version)
 target_include_directories(knudsen_core PUBLIC src ${KNUDSEN_GENERATED})
 target_link_libraries(knudsen_core PUBLIC Eigen3::Eigen GSL::gsl nlohmann_json::nlohmann_json Threads::Threads)
@@ -52,6 +59,7 @@ target_link_libraries(knudsen_core PUBLIC Eigen3::Eigen GSL::gsl nlohmann_json::
 file(GLOB KNUDSEN_COMMAND_SOURCES CONFIGURE_DEPENDS src/commands/*.cpp)
 add_executable(knudsen src/main.cpp ${KNUDSEN_COMMAND_SOURCES})
 target_link_libraries(knudsen PRIVATE knudsen_core)
+target_precompile_headers(knudsen REUSE_FROM knudsen_core)
 
 # One benchmark executable per bench/NAME.cpp: build/knudsen-bench-NAME, run by `make bench`.
 file(GLOB KNUDSEN_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
@@ -59,6 +67,7 @@ foreach(src ${KNUDSEN_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(knudsen-bench-${name} ${src})
   target_link_libraries(knudsen-bench-${name} PRIVATE knudsen_core)
+  target_precompile_headers(knudsen-bench-${name} REUSE_FROM knudsen_core)
 endforeach()
 
 enable_testing()
@@ -68,6 +77,8 @@ file(GLOB_RECURSE KNUDSEN_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 list(FILTER KNUDSEN_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(knudsen-tests ${KNUDSEN_TEST_SOURCES})
 target_link_libraries(knudsen-tests PRIVATE knudsen_core Catch2::Catch2)
+target_precompile_headers(knudsen-tests PRIVATE ${KNUDSEN_PCH} <catch2/catch.hpp>)
+set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # CATCH_CONFIG_MAIN
 target_include_directories(knudsen-tests PRIVATE tests)
 target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:knudsen>"
                                                  KNUDSEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -216,11 +216,19 @@ $(KNUDSEN):
 $(shell mkdir -p data paper/generated)
 
 # --- data ---------------------------------------------------------------------------------
+# The rate of multi-commuter states is known from a longer run of a scene, when there is one: the
+# paper-fidelity release (results/paper/), else make reference's run. Below paper fidelity an MD run
+# passes it to md --rare-reference, so that a run too short to have met those states says so, and
+# it is remade when the reference changes.
+RELEASE := results/paper
+rare_reference_of = $(if $(filter paper,$(FIDELITY)),,$(firstword $(wildcard $(RELEASE)/data/$(1)-paper.json $(REF)/$(1)-long.json)))
+rare_reference_flag = $(if $(call rare_reference_of,$(1)),--rare-reference $(call rare_reference_of,$(1)))
+$(foreach s,$(MD_SCENES),$(if $(call rare_reference_of,$(s)),$(eval data/$(s)$(SFX).json: $(call rare_reference_of,$(s)))))
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
 # (A run that the shard plan splits into several shards has its own rules, below.)
 data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDSEN)
-	$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+	$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(call rare_reference_flag,$*) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
 	rm -f data/$*$(SFX).ckpt
 
 # The calibration of each scene, the plan of each run, and the rules of the runs split in shards.

@@ -73,6 +73,8 @@ cases=(
   "a negative snapshot time|md --duration 1 --out o.json --snapshot-at -1"
   "an unknown part in observe|md --duration 1 --out o.json --observe profile,density"
   "an output directory that does not exist|md --duration 1 --out /nonexistent/dir/o.json"
+  "a rare-state reference of another system|md --duration 1 --N 30 --out o.json --rare-reference with-transient.json"
+  "a rare-state reference that does not exist|md --duration 1 --out o.json --rare-reference missing.json"
   "relaxation: a run that discarded a transient|relaxation --in with-transient.json --out r.json"
   "relaxation: an md result that does not exist|relaxation --in missing.json --out r.json"
   "collision: rods that do not approach|collision --e 0.9 --v1 -0.4 --v2 1 --out o.json"

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "commands/scene_specs.h"
 #include "common/command.h"
@@ -13,6 +14,7 @@
 #include "common/output.h"
 #include "common/params.h"
 #include "runs/ensemble.h"
+#include "runs/gas_statistics.h"
 #include "runs/interruption.h"
 #include "runs/md_output.h"
 #include "runs/run_control.h"
@@ -140,6 +142,10 @@ int run_md_command(int argc, char** argv) {
   // A checkpoint belongs to the parameters the trajectories depend on, not to the run control.
   e.checkpoint.params = runs::trajectory_params(p.to_json()).dump();
 
+  // Read before the run, so that a bad reference fails at once, not after hours.
+  std::optional<runs::KnownGasRate> known;
+  if (p.has("rare-reference")) known = runs::known_gas_rate(p.text("rare-reference"), c.system);
+
   const std::string out = p.text("out");
   check_writable(out, "--out");
   if (p.has("csv")) check_writable(p.text("csv"), "--csv");
@@ -176,7 +182,7 @@ int run_md_command(int argc, char** argv) {
 
   nlohmann::json j;
   j["meta"] = provenance("md", p, argc, argv);
-  runs::write_results(j, res.records, c.system, bin);
+  runs::write_results(j, res.records, c.system, bin, known ? &*known : nullptr);
   auto& m = j["meta"];
   m["seed"] = c.seed;
   m["wall_seconds"] = wall;

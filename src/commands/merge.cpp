@@ -1,11 +1,13 @@
 // knudsen merge: combines shards of one md run (same parameters, disjoint replicas) into the
 // result one run of all their replicas gives.
 #include <algorithm>
+#include <optional>
 
 #include "common/command.h"
 #include "common/error.h"
 #include "common/output.h"
 #include "engine/system.h"
+#include "runs/gas_statistics.h"
 #include "runs/md_output.h"
 #include "runs/md_result.h"
 #include "runs/run_control.h"
@@ -23,18 +25,20 @@ std::string join_names() {
 
 int run_merge(int argc, char** argv) {
   std::vector<std::string> inputs;
-  std::string out, csv;
+  std::string out, csv, reference;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h")
       throw HelpRequested{
           "usage: knudsen merge SHARD.json [SHARD.json ...] --out F.json [--csv F.csv]\n"
+          "                     [--rare-reference LONGER.json]\n"
           "  Merges md results of one run with disjoint replicas (e.g. --first-replica).\n"};
-    if (a == "--out" || a == "--csv") {
+    if (a == "--out" || a == "--csv" || a == "--rare-reference") {
       if (i + 1 >= argc) throw UsageError("flag " + a + " needs a file name");
-      (a == "--out" ? out : csv) = argv[++i];
+      (a == "--out" ? out : a == "--csv" ? csv : reference) = argv[++i];
     } else if (a.rfind("--", 0) == 0) {
-      throw UsageError("unknown flag " + a + " for knudsen merge (known: out, csv)");
+      throw UsageError("unknown flag " + a +
+                       " for knudsen merge (known: out, csv, rare-reference)");
     } else {
       inputs.push_back(a);
     }
@@ -80,7 +84,9 @@ int run_merge(int argc, char** argv) {
   j["meta"]["merged_from"] = inputs;
   std::vector<std::string> args(argv, argv + argc);
   j["meta"]["merge_argv"] = args;
-  runs::write_results(j, records, sys, params.at("bin").get<double>());
+  std::optional<runs::KnownGasRate> known;
+  if (!reference.empty()) known = runs::known_gas_rate(reference, sys);
+  runs::write_results(j, records, sys, params.at("bin").get<double>(), known ? &*known : nullptr);
   if (!csv.empty()) write_file_atomically(csv, runs::profile_csv(j));
   write_file_atomically(out, dump_json(j));
   return 0;

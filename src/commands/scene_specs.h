@@ -143,6 +143,13 @@ inline std::vector<ParamSpec> md_specs() {
        {},
        true,
        false},
+      {"rare-reference",
+       K::Text,
+       nullptr,
+       "a longer md result of the same N, e and L/d whose multi-commuter rate the summaries use",
+       {},
+       true,
+       false},
   };
   specs.insert(specs.end(), own.begin(), own.end());
   return specs;

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "common/error.h"
+#include "runs/md_result.h"
 
 namespace knudsen::runs {
 
@@ -27,6 +31,35 @@ GasStatistics gas_statistics(const std::vector<ReplicaRecord>& records) {
   }
   for (double t : s.time_at_k) s.fraction.push_back(s.time > 0 ? t / s.time : NAN);
   return s;
+}
+
+KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys) {
+  const MdResult ref = [&] {
+    try {
+      return read_md_result(path, MdContent::Records);
+    } catch (const UsageError& e) {
+      throw UsageError(std::string("flag --rare-reference: ") + e.what());
+    }
+  }();
+  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); };
+  const auto describe = [](const engine::System& s) {
+    char b[96];
+    std::snprintf(b, sizeof b, "N = %d, e = %.10g, L/d = %.10g", s.N, s.e, s.L / s.d);
+    return std::string(b);
+  };
+  if (ref.sys.N != sys.N || !same(ref.sys.e, sys.e) || !same(ref.sys.L * sys.d, sys.L * ref.sys.d))
+    throw UsageError("flag --rare-reference: " + path + " is a run of " + describe(ref.sys) +
+                     ", not of this run's " + describe(sys));
+  const GasStatistics g = gas_statistics(ref.records);
+  if (g.replicas == 0)
+    throw UsageError("flag --rare-reference: " + path +
+                     " recorded no gas count (a result of an "
+                     "older build)");
+  KnownGasRate k;
+  k.source = path;
+  k.episodes = static_cast<double>(g.episodes.size() + g.episodes_dropped);
+  k.time_t0 = g.time;
+  return k;
 }
 
 }  // namespace knudsen::runs

@@ -3,9 +3,11 @@
 // summed over replicas, and every listed episode with its replica. This is what meta.gas holds
 // and what error estimates that count independent episodes start from. Times in t0.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "runs/ensemble.h"
+#include "runs/summaries.h"
 
 namespace knudsen::runs {
 
@@ -28,5 +30,9 @@ struct GasStatistics {
 };
 
 GasStatistics gas_statistics(const std::vector<ReplicaRecord>& records);
+
+// The multi-commuter rate of the md result at `path`, a longer run of the system `sys` (the same
+// N, e and L/d; UsageError naming the flag otherwise, or when it recorded no gas count).
+KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys);
 
 }  // namespace knudsen::runs

@@ -161,10 +161,11 @@ nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engi
 }
 
 nlohmann::json observables_json(const std::vector<ReplicaRecord>& records,
-                                const engine::System& sys, double bin) {
+                                const engine::System& sys, double bin, const KnownGasRate* known) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& name : summary_names())
-    j[name] = summary_json(observable_summary(records, sys, bin, name), sys.t0());
+    j[name] =
+        summary_json(observable_summary(records, sys, bin, name, kAllBatches, known), sys.t0());
   return j;
 }
 
@@ -377,7 +378,7 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
 }
 
 void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
-                   const engine::System& sys, double bin) {
+                   const engine::System& sys, double bin, const KnownGasRate* known) {
   const BinGeometry g = bin_geometry(observers::ExactProfile(sys.L, bin, 1.0));
   const Combined c = combine(records, g.x, g.width);
   j["profile"] = {{"x", c.x}};
@@ -429,9 +430,20 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["cpu_seconds_transient"] = cpu_transient;
   m["collisions_per_cpu_second"] = collisions / std::max(cpu, 1e-9);
   m["averaged_time_t0"] = c.averaged_time / t0;
-  m["observables"] = observables_json(records, sys, bin);
+  m["observables"] = observables_json(records, sys, bin, known);
   m["expansions"] = expansions_summary(records, sys);
   m["gas"] = gas_summary(records, sys);
+  // Whether the rate of multi-commuter states is known beyond this run's own episodes.
+  m["gas"]["reference"] =
+      known ? nlohmann::json{{"source", known->source},
+                             {"episodes", known->episodes},
+                             {"averaged_time_t0", known->time_t0},
+                             {"time_for_10_t0", known->episodes > 0
+                                                    ? nlohmann::json(known->needed_t0())
+                                                    : nlohmann::json(nullptr)}}
+            : nlohmann::json(
+                  "none given (md --rare-reference): the rate of multi-commuter states "
+                  "is known only from this run's own episodes");
   const bool all = c.n_converged == c.bins_visited && c.T_converged == c.bins_visited;
   m["errors"] = {
       {"method", "batch means of " + std::to_string(observers::ExactProfile::kMaxBatches) +

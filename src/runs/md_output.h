@@ -15,8 +15,9 @@ nlohmann::json record_to_json(const ReplicaRecord& record);
 ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source);
 
 // Fills j["profile"], j["trace"], j["replicas"] and the statistics in j["meta"].
+// With `known`, the summaries also apply the rate of a longer run (runs/summaries.h).
 void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
-                   const engine::System& system, double bin);
+                   const engine::System& system, double bin, const KnownGasRate* known = nullptr);
 
 // A summary as meta.observables holds it (times in t0).
 nlohmann::json summary_json(const Summary& s, double t0);

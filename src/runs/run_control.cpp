@@ -3,8 +3,9 @@
 namespace knudsen::runs {
 
 const std::vector<std::string>& run_control_params() {
-  static const std::vector<std::string> names = {
-      "out", "csv", "quiet", "threads", "checkpoint", "checkpoint-every", "resume", "scene"};
+  static const std::vector<std::string> names = {"out",     "csv",        "quiet",
+                                                 "threads", "checkpoint", "checkpoint-every",
+                                                 "resume",  "scene",      "rare-reference"};
   return names;
 }
 

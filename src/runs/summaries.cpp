@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -267,13 +268,14 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
 }
 
 Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
-                           double bin, const std::string& name, int batches) {
+                           double bin, const std::string& name, int batches,
+                           const KnownGasRate* known) {
   const auto values = replica_values(records, s, bin, name, batches);
   Summary sum = summarise(values);
   // The peak's position moves by whole bins, and one replica a bin off is no rare state.
   if (name != "exch_peak_x") {
     require_no_concentration(sum, values);
-    require_deep_expansions(sum, deep_expansions(records, s.t0(), batches));
+    require_deep_expansions(sum, deep_expansions(records, s.t0(), batches), known, s.t0());
   }
   // Stationarity (Geweke's comparison): the first tenth of the (prefix of the) run against its
   // second half. Computed whatever else failed: a drift can sit behind any other reason.
@@ -332,11 +334,15 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double
   return d;
 }
 
-void require_deep_expansions(Summary& s, const DeepExpansions& d) {
+void require_deep_expansions(Summary& s, const DeepExpansions& d, const KnownGasRate* known,
+                             double t0) {
   s.averaged_time = d.averaged_time;
   s.needed_time = d.needed_time;
+  const double known_needed = known ? known->needed_t0() * t0 : 0;
+  const bool short_of_known = d.gas_episodes < kDeep && d.averaged_time < known_needed;
+  if (short_of_known) s.needed_time = std::max(s.needed_time, known_needed);
   const double r = std::abs(s.error / s.value);
-  s.time_for_1pct = std::max(d.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));
+  s.time_for_1pct = std::max(s.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));
   if (d.needed_for_deep > d.averaged_time)
     s.refuse("expansions reached depth " + std::to_string(d.deepest).substr(0, 4) +
              " of the free length but only " + std::to_string(d.deep_episodes) +
@@ -349,6 +355,17 @@ void require_deep_expansions(Summary& s, const DeepExpansions& d) {
              " independent episodes: the rate of these multi-commuter states, which this error "
              "depends on, is not established (" +
              std::to_string(kDeep) + " needed)");
+  const auto t0s = [](double t) {  // three significant digits, as in a sentence
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g t0", t);
+    return std::string(b);
+  };
+  if (short_of_known)
+    s.refuse("the run is too short to have met the multi-commuter states often enough: " +
+             known->source + " saw " + std::to_string(static_cast<long long>(known->episodes)) +
+             " in " + t0s(known->time_t0) + " of averaging, so " + std::to_string(kDeep) +
+             " take about " + t0s(known->needed_t0()) + ", and this run averaged " +
+             t0s(d.averaged_time / t0) + " and saw " + std::to_string(d.gas_episodes));
 }
 
 }  // namespace knudsen::runs

@@ -114,8 +114,17 @@ struct ReplicaRecord;
 //                 the averaging time summed over replicas);
 //   time_for_1pct the larger of needed_time and T (error / (1% of the value))^2, the time for a
 //                 1% error if it falls as 1/sqrt(t).
-constexpr double kDeepDepth = 0.5, kReachDepth = 0.25;
 constexpr int kDeep = 10;
+// The rate of multi-commuter episodes known from a longer run of the same system (md
+// --rare-reference): a run that saw fewer than kDeep of its own, and averaged less than kDeep
+// episodes take at that rate, is too short to have met these states as often as its mean needs.
+struct KnownGasRate {
+  std::string source;   // the reference run's file
+  double episodes = 0;  // its independent episodes, over all its replicas
+  double time_t0 = 0;   // its averaging time summed over replicas, t0
+  double needed_t0() const { return episodes > 0 ? kDeep * time_t0 / episodes : 0; }
+};
+constexpr double kDeepDepth = 0.5, kReachDepth = 0.25;
 struct DeepExpansions {
   int deep = 0;              // expansions deeper than kDeepDepth
   int deep_episodes = 0;     // of these, the independent episodes
@@ -133,8 +142,10 @@ constexpr int kAllBatches = -1;
 // t0: the time unit of the records (GasCount::kMerge and the gas episodes are in t0).
 DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double t0,
                                int batches = kAllBatches);
-// Applies the requirement to a summary (needed_time, time_for_1pct, converged).
-void require_deep_expansions(Summary& s, const DeepExpansions& deep);
+// Applies the requirement to a summary (needed_time, time_for_1pct, converged); with `known`,
+// also the one of the reference's rate (t0: the time unit of `deep`).
+void require_deep_expansions(Summary& s, const DeepExpansions& deep,
+                             const KnownGasRate* known = nullptr, double t0 = 1);
 // Each replica's value of the observable `name` (one of summary_names()) from its record. With
 // `batches` (not kAllBatches) from its batches [first, batches) alone, value and
 // blocking error both: a prefix of the run, as if it had stopped there (for exch_peak_x the mean
@@ -148,7 +159,8 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
 // (replica_values, deep_expansions).
 constexpr double kDriftLimit = 3;
 Summary observable_summary(const std::vector<ReplicaRecord>& records, const engine::System& s,
-                           double bin, const std::string& name, int batches = kAllBatches);
+                           double bin, const std::string& name, int batches = kAllBatches,
+                           const KnownGasRate* known = nullptr);
 
 // The summaries' keys in meta.observables, in order.
 const std::vector<std::string>& summary_names();

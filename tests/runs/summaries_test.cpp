@@ -147,6 +147,46 @@ TEST_CASE("Rare events count as independent episodes, not one by one", "[runs]")
   }
 }
 
+TEST_CASE(
+    "A run that saw no multi-commuter episode is too short when a longer run knows their rate",
+    "[runs]") {
+  const runs::Summary ok = converged_one_percent();  // 2e6 t0 of averaging in all
+  const auto d = runs::deep_expansions(with_expansions({}), 1.0);
+  REQUIRE(d.gas_episodes == 0);
+  SECTION("without a reference nothing is asked") {
+    auto s = ok;
+    runs::require_deep_expansions(s, d);
+    CHECK(s.converged);
+  }
+  SECTION("a reference with 4 episodes in 5e7 t0 asks for 1.25e8 t0, and names itself") {
+    const runs::KnownGasRate known{"long.json", 4, 5e7};
+    auto s = ok;
+    runs::require_deep_expansions(s, d, &known, 1.0);
+    CAPTURE(s.reason());
+    CHECK_FALSE(s.converged);
+    CHECK(s.needed_time == approx(1.25e8));
+    CHECK(s.time_for_1pct == approx(1.25e8));
+    CHECK(s.reason().find("long.json saw 4") != std::string::npos);
+  }
+  SECTION("in another time unit the same reference asks for the same t0") {
+    const double t0 = 4;  // records in time units of t0 / 4: 2e6 t0 are 8e6 units
+    auto records = with_expansions({});
+    for (auto& r : records) r.averaged_time *= t0;
+    const auto d4 = runs::deep_expansions(records, t0);
+    const runs::KnownGasRate known{"long.json", 4, 5e7};
+    auto s = ok;
+    runs::require_deep_expansions(s, d4, &known, t0);
+    CHECK_FALSE(s.converged);
+    CHECK(s.needed_time / t0 == approx(1.25e8));
+  }
+  SECTION("a reference whose rate this run's length covers asks nothing") {
+    const runs::KnownGasRate known{"long.json", 40, 5e6};  // 10 in 1.25e6 t0 < 2e6 t0
+    auto s = ok;
+    runs::require_deep_expansions(s, d, &known, 1.0);
+    CHECK(s.converged);
+  }
+}
+
 // A profile whose every batch holds N - 1 rods packed against the right wall and the commuter
 // spread evenly over [0, x1], plus `extra` rods spread evenly over the `over` bins left of x1.
 namespace {
