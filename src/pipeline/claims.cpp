@@ -52,7 +52,7 @@ std::string scene(const std::string& stem) {
 
 // "N = 187, e = 0.9999" of a scene, for the measured column.
 std::string system_text(const System& s) {
-  return "$N=" + std::to_string(s.N) + "$, $e=" + latex_number(s.e, 6) + "$";
+  return "$N=" + std::to_string(s.N) + "$, $e=" + latex_exact(s.e) + "$";
 }
 
 Claim interval_claim(std::string statement, std::string measured, std::string allowed,
@@ -132,8 +132,8 @@ Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std
                         const std::string& b) {
   const Observed da = distance_below_bound(rough), db = distance_below_bound(smooth);
   return interval_claim(
-      "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_number(smooth.sys.e, 6) +
-          "$ than at $" + latex_number(rough.sys.e, 6) + "$",
+      "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_exact(smooth.sys.e) + "$ than at $" +
+          latex_exact(rough.sys.e) + "$",
       "mean distance below the bound, " + scene(a) + " minus " + scene(b) + " (blocking errors)",
       "$>0$", {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
       0.0, kInf, 3);
@@ -144,8 +144,7 @@ std::vector<Claim> width_claims(std::vector<WidthRow> w) {
   if (w.size() < 2) throw UsageError("check plan: the claims need at least two width scenes");
   std::sort(w.begin(), w.end(), [](const WidthRow& a, const WidthRow& b) { return a.e < b.e; });
   const WidthRow &lo = w.front(), &hi = w.back();
-  const std::string es =
-      "$e=" + latex_number(hi.e, 6) + "$ minus $e=" + latex_number(lo.e, 6) + "$";
+  const std::string es = "$e=" + latex_exact(hi.e) + "$ minus $e=" + latex_exact(lo.e) + "$";
   // Each S is its run's summary spread_S, with the larger of its blocking and replica errors.
   return {interval_claim(
               "MD transition narrows as $e\\to1$ (Fig.~4(a, b))",

@@ -1,8 +1,10 @@
 #include "pipeline/convergence_numbers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "common/error.h"
 #include "common/json_file.h"
@@ -62,16 +64,26 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
   // Figure by figure.
   const auto figures = report.value("figure_scenes", nlohmann::json::object());
   for (const auto& [figure, stems] : figures.items()) {
-    std::string text = "\\emph{Converged at fidelity \\kn{build}{fidelity}:} ";
+    std::string text = "\\emph{Convergence at fidelity \\kn{build}{fidelity}:} ";
     bool first = true;
     for (const auto& s : stems) {
       const std::string stem = s.get<std::string>();
       const MdResult& m = run(stem);
       text += std::string(first ? "" : "; ") + "\\texttt{" + latex_text(stem) + "}: ";
       first = false;
-      for (std::size_t q = 0; q < std::size(kQuantities); ++q)
-        text += std::string(q ? ", " : "") + kQuantities[q].latex + " " +
-                verdict(md_summary(m, kQuantities[q].name));
+      // The quantities that share a verdict are named together: "n and T not converged (why)".
+      std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+      for (const auto& Q : kQuantities) {
+        const Estimate e = md_summary(m, Q.name);
+        const std::string v =
+            e.converged ? "converged" : "not converged (" + short_reason(e.why) + ")";
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& gr) { return gr.first == v; });
+        if (g == groups.end()) g = groups.insert(groups.end(), {v, {}});
+        g->second.push_back(Q.latex);
+      }
+      for (std::size_t i = 0; i < groups.size(); ++i)
+        text += std::string(i ? ", " : "") + latex_join(groups[i].second) + " " + groups[i].first;
     }
     out.set(figure, "convergence", text + ".");
   }

@@ -84,7 +84,7 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
     if (c.value("kind", "") == "shooting-vs-exact" && c.contains("other")) {
       const std::string stem = c.at("other").get<std::string>();
       const ModelData sh = load_model(where.path(stem));
-      out.number(stem, "rtol", value_at(sh.meta, "/params/rtol", sh.path).get<double>(), 2);
+      out.exact(stem, "rtol", value_at(sh.meta, "/params/rtol", sh.path).get<double>());
     }
 
   // Fig. 1(a, b).
@@ -93,7 +93,7 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
   const MdResult cm = load_md(where.path(cs));
   scene_caption_numbers(out, cs, cm);
   out.set(cs, "N", std::to_string(cm.sys.N));
-  out.number(cs, "e", cm.sys.e, 6);
+  out.exact(cs, "e", cm.sys.e);
   out.set(cs, "seed", std::to_string(cm.meta.at("params").value("seed", 0LL)));
   const auto& snaps = value_at(cj, "/snapshots", cm.path);
   if (snaps.size() < 2) throw UsageError(cm.path + ": Fig. 1(a, b) needs two snapshots");
@@ -117,7 +117,7 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
   const nlohmann::json kj = read_json_file(where.path(ks), "collision result");
   const auto w = runs::worldlines_from_json(kj, where.path(ks));
   const auto mc = runs::measure_collision(w);
-  out.number(ks, "e", value_at(kj, "/meta/params/e", ks).get<double>(), 4);
+  out.exact(ks, "e", value_at(kj, "/meta/params/e", ks).get<double>());
   out.number(ks, "vone", mc.v1, 4);
   out.number(ks, "vtwo", mc.v2, 4);
   out.number(ks, "vonep", mc.v1_after, 4);

@@ -24,6 +24,41 @@ std::string latex_number(double v, int digits) {
   return fixed(m, digits - 1) + "\\times10^{" + std::to_string(ex) + "}";
 }
 
+std::string latex_exact(double v, int digits) {
+  std::string s = latex_number(v, digits);
+  const std::size_t times = s.find("\\times");
+  std::string mantissa = s.substr(0, times),
+              rest = times == std::string::npos ? "" : s.substr(times);
+  if (mantissa.find('.') != std::string::npos &&
+      mantissa.find_first_not_of("-0123456789.") == std::string::npos) {
+    mantissa.erase(mantissa.find_last_not_of('0') + 1);
+    if (mantissa.back() == '.') mantissa.pop_back();
+  }
+  if (mantissa == "1" && !rest.empty()) return rest.substr(std::string("\\times").size());
+  return mantissa + rest;
+}
+
+std::string plural(long long n, const std::string& one, const std::string& many) {
+  return n == 1 ? one : many;
+}
+
+std::string counted(long long n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + plural(n, one, many);
+}
+
+std::string number_word(long long n) {
+  static const char* const words[] = {"zero", "one",   "two",   "three", "four", "five",
+                                      "six",  "seven", "eight", "nine",  "ten"};
+  return n >= 0 && n <= 10 ? words[n] : std::to_string(n);
+}
+
+std::string latex_join(const std::vector<std::string>& items) {
+  std::string t;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    t += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return t;
+}
+
 std::string latex_key(const std::string& s) {
   std::string out;
   for (char c : s)

@@ -5,11 +5,21 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace knudsen::pipeline {
 
 // v with `digits` significant digits; large and small magnitudes in scientific notation.
 std::string latex_number(double v, int digits = 3);
+// An exactly known value (a parameter, a count, a bound) with up to `digits` significant
+// digits and no trailing zeros: 0.9999, not 0.999900; 87, not 87.0.
+std::string latex_exact(double v, int digits = 6);
+// Words for prose. plural: `one` or `many` by the count n; counted: "8 replicas", "1 replica";
+// number_word: "three" for 0..10 ("zero"), digits beyond; latex_join: "a", "a and b", "a, b and c".
+std::string plural(long long n, const std::string& one, const std::string& many);
+std::string counted(long long n, const std::string& one, const std::string& many);
+std::string number_word(long long n);
+std::string latex_join(const std::vector<std::string>& items);
 // Plain text made safe for LaTeX text mode (_ & % # | < > and "->").
 std::string latex_text(const std::string& s);
 // A key for \kn of a data stem: its letters and digits only (\csname tolerates the rest, but a
@@ -23,6 +33,9 @@ class LatexNumbers {
   void set(const std::string& stem, const std::string& key, const std::string& latex);
   void number(const std::string& stem, const std::string& key, double v, int digits = 3) {
     set(stem, key, latex_number(v, digits));
+  }
+  void exact(const std::string& stem, const std::string& key, double v, int digits = 6) {
+    set(stem, key, latex_exact(v, digits));
   }
   void pm(const std::string& stem, const std::string& key, double v, double err) {
     set(stem, key, latex_pm(v, err));

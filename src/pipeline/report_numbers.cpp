@@ -21,13 +21,14 @@ double meta_number(const nlohmann::json& meta, const char* key) {
 void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   const System& s = m.sys;
   out.set(stem, "N", std::to_string(s.N));
-  out.number(stem, "e", s.e, 6);
+  out.exact(stem, "e", s.e);
   out.number(stem, "eps", 1 - s.e * s.e, 3);
   out.number(stem, "Neps", s.N * (1 - s.e * s.e), 2);
   out.number(stem, "duration", meta_number(m.meta, "averaged_time_t0"), 3);
   // All the replicas averaged: a result merged from shards has more than its first shard's flag.
-  out.set(stem, "replicas",
-          std::to_string(value_at(m.meta, "/replica_count", m.path).get<long long>()));
+  const long long replicas = value_at(m.meta, "/replica_count", m.path).get<long long>();
+  out.set(stem, "replicas", std::to_string(replicas));
+  out.set(stem, "replicasn", counted(replicas, "replica", "replicas"));
   out.number(stem, "transient", value_at(m.meta, "/params/transient", m.path).get<double>(), 3);
   out.number(stem, "wall", meta_number(m.meta, "wall_seconds"), 3);
   out.number(stem, "collisions", meta_number(m.meta, "collisions"), 3);
@@ -66,7 +67,7 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "xhalf", first_reaching(m.x, m.n, 0.5).value_or(NAN), 4);
   if (!m.trace_x_cm.empty()) {
     out.number(stem, "xcmmax", max_x_cm(m), 6);
-    out.number(stem, "xcmbound", x_cm_bound(s), 6);
+    out.exact(stem, "xcmbound", x_cm_bound(s));
   }
 }
 
@@ -119,8 +120,8 @@ std::string cost_row(const std::string& stem, const MdResult& m) {
   const Estimate T = window_mean(m.x, m.T, m.T_err, w);
   auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
   return "\\texttt{" + latex_text(stem) + "} & " + std::to_string(m.sys.N) + " & $" +
-         latex_number(m.sys.e, 6) + "$ & " + num(c.averaged_t0) + " & " + num(c.transient_t0) +
-         " & " + num(c.collisions) + " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " +
+         latex_exact(m.sys.e) + "$ & " + num(c.averaged_t0) + " & " + num(c.transient_t0) + " & " +
+         num(c.collisions) + " & " + num(c.cpu) + " & " + num(n.err / n.value) + " & " +
          num(T.err / T.value) + " & " + plateau_text(m.meta, "n") + " & " +
          plateau_text(m.meta, "T") + " & " + num(c.paper_cpu / 3600) + "\\\\\n";
 }
@@ -179,9 +180,9 @@ void hydro_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   const std::string st = "hwp";
   out.number(st, "exactcpu", meta_number(j.at("exact"), "cpu_seconds"), 2);
   out.number(st, "exactpoints", meta_number(j.at("exact"), "points"), 3);
-  out.number(st, "C", meta_number(j.at("problem"), "C"), 3);
+  out.exact(st, "C", meta_number(j.at("problem"), "C"), 3);
   out.set(st, "N", std::to_string(j.at("problem").value("N", 0)));
-  out.number(st, "e", meta_number(j.at("problem"), "e"), 6);
+  out.exact(st, "e", meta_number(j.at("problem"), "e"));
   const auto& sh = j.at("shooting");
   if (sh.empty()) return;
   double cmin = INFINITY, cmax = 0;
@@ -193,8 +194,8 @@ void hydro_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   const auto& tight = sh.back();
   out.number(st, "cpumin", cmin, 2);
   out.number(st, "cpumax", cmax, 2);
-  out.number(st, "rtolloose", meta_number(loose, "rtol"), 1);
-  out.number(st, "rtoltight", meta_number(tight, "rtol"), 1);
+  out.exact(st, "rtolloose", meta_number(loose, "rtol"));
+  out.exact(st, "rtoltight", meta_number(tight, "rtol"));
   out.number(st, "errTloose", meta_number(loose, "error_T"), 2);
   out.number(st, "errTtight", meta_number(tight, "error_T"), 2);
   out.number(st, "errnloose", meta_number(loose, "error_n"), 2);
@@ -270,7 +271,7 @@ void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   const std::string st = "mdwp";
   const auto& meta = j.at("meta");
   out.set(st, "N", std::to_string(meta.value("N", 0)));
-  out.number(st, "e", meta_number(meta, "e"), 6);
+  out.exact(st, "e", meta_number(meta, "e"));
   out.number(st, "reft", meta_number(meta, "reference_t0"), 2);
   out.number(st, "refcpu", meta_number(meta, "reference_cpu_seconds"), 2);
   out.number(st, "referr", meta_number(meta, "reference_error_n"), 2);
@@ -392,8 +393,9 @@ void rare_numbers(LatexNumbers& out, const MdRuns& runs) {
     if (!m.meta.contains("expansions")) continue;
     const auto& x = m.meta.at("expansions");
     auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
-    table += "\\texttt{" + latex_text(stem) + "} & " + num(at(x, "/count"), 3) + " & " +
-             num(at(x, "/deep/count"), 3) + " & " + num(at(x, "/deep/into_window"), 3) + " & " +
+    auto count = [](double v) { return "$" + latex_exact(v, 3) + "$"; };
+    table += "\\texttt{" + latex_text(stem) + "} & " + count(at(x, "/count")) + " & " +
+             count(at(x, "/deep/count")) + " & " + count(at(x, "/deep/into_window")) + " & " +
              num(at(x, "/deep/deepest")) + " & " + num(at(m.meta, "/averaged_time_t0")) + " & " +
              num(at(m.meta, "/observables/dilute_n/time_for_1pct_t0")) + " & " +
              num(at(m.meta, "/observables/spread_S/time_for_1pct_t0")) + "\\\\\n";
@@ -419,6 +421,21 @@ void dilute_numbers(LatexNumbers& out, const MdRuns& runs) {
   out.set("dilute", "scenes", std::to_string(runs.size()));
   out.set("dilute", "fitsC", std::to_string(fitsC));
   out.set("dilute", "fitsK", std::to_string(fitsK));
+  // The same counts in words: "none of the 7 MD scenes", "1 lies", "2 lie".
+  auto some = [](int n) { return n == 0 ? std::string("none") : std::to_string(n); };
+  const std::string of = some(converged) + " of the " + std::to_string(runs.size()) + " MD scenes";
+  out.set("dilute", "convergedof", of);
+  out.set("dilute", "fitsCn", some(fitsC));
+  out.set("dilute", "fitsKn", some(fitsK));
+  out.set("dilute", "fitsCverb", plural(fitsC, "lies", "lie"));
+  out.set("dilute", "abstract",
+          converged == 0
+              ? "The dilute density converged in " + of +
+                    " at this fidelity, so none of them can test one rod over the range of its "
+                    "centre, $1/(L/d-N)$."
+              : "The dilute density converged in " + of + "; in " + some(fitsC) +
+                    " of these it lies within three errors of one rod over the range of its "
+                    "centre, $1/(L/d-N)$.");
 }
 
 // Each model run's numbers, and its ñ(0) against the MD dilute density of its scene.
@@ -451,9 +468,25 @@ std::vector<WidthRow> width_numbers(LatexNumbers& out, const std::vector<WidthSc
     const int replicas = value_at(m.meta, "/replica_count", m.path).get<int>();
     rows.push_back({m.sys.e, S.value, S.err, hydro, S.converged, replicas});
     out.pm(w.md, "width", S.value, S.err);
-    out.set(w.md, "widthconv", S.converged ? "converged" : "not converged");
     out.number(w.md, "widthhydro", hydro, 3);
   }
+  // Said once for all the scenes when they agree: "its 8 replicas", "none of the three converged".
+  std::vector<std::string> reps, conv;
+  for (const auto& r : rows) {
+    reps.push_back(std::to_string(r.replicas));
+    if (r.md_converged) conv.push_back("$e=" + latex_exact(r.e) + "$");
+  }
+  const bool same = std::all_of(rows.begin(), rows.end(),
+                                [&](const WidthRow& r) { return r.replicas == rows[0].replicas; });
+  const long long last = rows.empty() ? 0 : rows.back().replicas;
+  out.set("width", "replicas",
+          (same && !rows.empty() ? std::to_string(last) : latex_join(reps)) + " " +
+              plural(same ? last : 2, "replica", "replicas"));
+  const std::string how_many = number_word(static_cast<long long>(rows.size()));
+  out.set("width", "conv",
+          conv.empty()                 ? "none of the " + how_many + " converged"
+          : conv.size() == rows.size() ? "all " + how_many + " converged"
+                                       : "converged only for " + latex_join(conv));
   return rows;
 }
 
@@ -486,6 +519,9 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
   out.set("checks", "passed", std::to_string(passed));
   out.set("checks", "failed", std::to_string(failed));
   out.set("checks", "notconverged", std::to_string(unsettled));
+  out.set("checks", "total", std::to_string(checks.size()));
+  out.set("checks", "failedn", failed == 0 ? "none" : std::to_string(failed));
+  out.set("checks", "notconvergedverb", plural(unsettled, "was", "were"));
   out.set("checks", "table", table);
 }
 
