@@ -364,6 +364,13 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
   out.set("claims", "confirmed", std::to_string(counts[0]));
   out.set("claims", "disagrees", std::to_string(counts[1]));
   out.set("claims", "notsettled", std::to_string(counts[2]));
+  // The counts as a clause: "3 are confirmed, none disagrees and 13 are not settled".
+  auto some = [](int n) { return n == 0 ? std::string("none") : std::to_string(n); };
+  out.set("claims", "counts",
+          some(counts[0]) + " " + plural(counts[0], "is", "are") + " confirmed, " +
+              some(counts[1]) + " " +
+              plural(counts[1] == 0 ? 1 : counts[1], "disagrees", "disagree") + " and " +
+              some(counts[2]) + " " + plural(counts[2], "is", "are") + " not settled");
   out.number("claims", "sigmas", kClaimSigmas, 1);
 }
 

@@ -23,7 +23,7 @@ std::string named_stem(const nlohmann::json& plan, const char* section, const ch
 
 void scene_caption_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "L", m.sys.L_over_d(), 4);
-  out.number(stem, "durrep", m.meta.value("averaged_time_per_replica_t0", NAN), 3);
+  out.exact(stem, "durrep", m.meta.value("averaged_time_per_replica_t0", NAN), 3);
   const auto& p = m.meta.at("params");
   if (p.contains("trace-every") && p.at("trace-every").is_number())
     out.number(stem, "traceevery", p.at("trace-every").get<double>(), 2);

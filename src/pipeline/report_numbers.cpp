@@ -24,12 +24,12 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.exact(stem, "e", s.e);
   out.number(stem, "eps", 1 - s.e * s.e, 3);
   out.number(stem, "Neps", s.N * (1 - s.e * s.e), 2);
-  out.number(stem, "duration", meta_number(m.meta, "averaged_time_t0"), 3);
+  out.exact(stem, "duration", meta_number(m.meta, "averaged_time_t0"), 3);
   // All the replicas averaged: a result merged from shards has more than its first shard's flag.
   const long long replicas = value_at(m.meta, "/replica_count", m.path).get<long long>();
   out.set(stem, "replicas", std::to_string(replicas));
   out.set(stem, "replicasn", counted(replicas, "replica", "replicas"));
-  out.number(stem, "transient", value_at(m.meta, "/params/transient", m.path).get<double>(), 3);
+  out.exact(stem, "transient", value_at(m.meta, "/params/transient", m.path).get<double>(), 3);
   out.number(stem, "wall", meta_number(m.meta, "wall_seconds"), 3);
   out.number(stem, "collisions", meta_number(m.meta, "collisions"), 3);
   out.number(stem, "rate", meta_number(m.meta, "collisions_per_second"), 2);
@@ -491,7 +491,8 @@ std::vector<WidthRow> width_numbers(LatexNumbers& out, const std::vector<WidthSc
 }
 
 // The wall and CPU time of every MD run the report reads.
-void md_time_numbers(LatexNumbers& out, const MdRuns& all) {
+// The runs beyond the scenes (replicas of Fig. 4 kept apart) are named only when there are any.
+void md_time_numbers(LatexNumbers& out, const MdRuns& all, std::size_t scenes) {
   double wall = 0, cpu = 0;
   for (const auto& [stem, m] : all) {
     wall += meta_number(m.meta, "wall_seconds");
@@ -499,6 +500,10 @@ void md_time_numbers(LatexNumbers& out, const MdRuns& all) {
   }
   out.number("all", "mdwall", wall, 3);
   out.number("all", "mdcpu", cpu, 3);
+  out.set("all", "mdcpuextra",
+          all.size() == scenes
+              ? ""
+              : " ($" + latex_number(cpu, 3) + "$\\,s with the replicas of Fig.~4)");
 }
 
 // The outcome of every check, as the report's table.
@@ -541,7 +546,7 @@ ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocat
   model_section(r.numbers, files.models, scenes, where);
   MdRuns all = scenes;
   r.widths = width_numbers(r.numbers, files.widths, where, all);
-  md_time_numbers(r.numbers, all);
+  md_time_numbers(r.numbers, all, scenes.size());
   if (!files.hydro_bench.empty())
     hydro_bench_numbers(r.numbers,
                         read_json_file(where.path(files.hydro_bench), "benchmark result"));

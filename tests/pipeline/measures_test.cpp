@@ -59,4 +59,19 @@ TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
   SECTION("text loses its LaTeX specials") {
     CHECK(pl::latex_text("E_exch -> 0") == "E\\_exch $\\to$ 0");
   }
+  SECTION("an exact value drops its trailing zeros") {
+    CHECK(pl::latex_exact(0.9999) == "0.9999");
+    CHECK(pl::latex_exact(87.0, 3) == "87");
+    CHECK(pl::latex_exact(990.5) == "990.5");
+    CHECK(pl::latex_exact(1e-10) == "10^{-10}");
+    CHECK(pl::latex_exact(2e-6) == "2\\times10^{-6}");
+  }
+  SECTION("prose agrees with its counts") {
+    CHECK(pl::counted(1, "replica", "replicas") == "1 replica");
+    CHECK(pl::counted(8, "replica", "replicas") == "8 replicas");
+    CHECK(pl::plural(2, "lies", "lie") == "lie");
+    CHECK(pl::number_word(3) == "three");
+    CHECK(pl::latex_join({"a", "b", "c"}) == "a, b and c");
+    CHECK(pl::latex_join({"a", "b"}) == "a and b");
+  }
 }
