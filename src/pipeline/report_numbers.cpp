@@ -526,7 +526,14 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
   out.set("checks", "notconverged", std::to_string(unsettled));
   out.set("checks", "total", std::to_string(checks.size()));
   out.set("checks", "failedn", failed == 0 ? "none" : std::to_string(failed));
-  out.set("checks", "notconvergedverb", plural(unsettled, "was", "were"));
+  // The checks left open, if any, as the end of the sentence that counts them.
+  out.set("checks", "open",
+          unsettled == 0   ? std::string()
+          : unsettled == 1 ? "; the other one is open, the quantity it checks not being converged "
+                             "at this fidelity (an error not established settles nothing)"
+                           : "; the other " + std::to_string(unsettled) +
+                                 " are open, the quantities they check not being converged at "
+                                 "this fidelity (an error not established settles nothing)");
   out.set("checks", "table", table);
 }
 
