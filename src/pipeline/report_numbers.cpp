@@ -428,6 +428,14 @@ void dilute_numbers(LatexNumbers& out, const MdRuns& runs) {
   out.set("dilute", "fitsCn", some(fitsC));
   out.set("dilute", "fitsKn", some(fitsK));
   out.set("dilute", "fitsCverb", plural(fitsC, "lies", "lie"));
+  out.set("dilute", "verdict",
+          converged == 0
+              ? "The dilute density converged in " + of +
+                    ", so this build tests neither one rod over $L/d-N$, the range of its "
+                    "centre, nor one rod over the free length $L/d-(N-1)$"
+              : "Where the dilute density converged (" + of +
+                    "), it is one rod over $L/d-N$, the range of its centre, in " + some(fitsC) +
+                    " of them and over the free length $L/d-(N-1)$ in " + some(fitsK));
   out.set("dilute", "abstract",
           converged == 0
               ? "The dilute density converged in " + of +
