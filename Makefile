@@ -151,6 +151,7 @@ distclean: clean
 test-slurm: deps-slurm build
 	tools/slurm-test.sh $(KNUDSEN)
 
-# What CI runs (.ci/run). In a fresh clone on 2 cores: builds about 5 min, tests and checks about 4.
+# What CI runs (.ci/run). In a fresh clone on 2 cores about 30 CPU minutes, half of them the two builds
+# (README, Testing).
 test: FUZZ_SECONDS = 20
 test: format-check unit-tests check-quick test-slurm sanitize fuzz bad-input-check
