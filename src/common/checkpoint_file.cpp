@@ -12,13 +12,13 @@ namespace knudsen {
 namespace {
 constexpr std::string_view kMagic = "knudsen-checkpoint\n";
 constexpr std::uint64_t kFormat = 2;  // 2: replicas store their transient fingerprint
+}  // namespace
 
-std::string hex(std::uint64_t v) {
+std::string hex64(std::uint64_t v) {
   char b[32];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
   return b;
 }
-}  // namespace
 
 std::uint64_t fnv1a(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -59,8 +59,8 @@ std::string read_checkpoint(const std::string& path, const std::string& params) 
                        version() + "; a run can only be resumed by the binary that started it");
     const std::uint64_t hash = r.u64();
     if (hash != fnv1a(params))
-      throw UsageError(where + "written with other parameters (hash " + hex(hash) +
-                       ", these give " + hex(fnv1a(params)) +
+      throw UsageError(where + "written with other parameters (hash " + hex64(hash) +
+                       ", these give " + hex64(fnv1a(params)) +
                        "); resume with exactly the parameters of the run that wrote it");
     std::string payload = r.text();
     if (r.u64() != fnv1a(payload) || !r.at_end()) throw CorruptState("checksum mismatch");

@@ -14,6 +14,8 @@ namespace knudsen {
 
 // FNV-1a, 64 bits.
 std::uint64_t fnv1a(std::string_view bytes);
+// A 64-bit hash as 16 hex digits (JSON numbers would lose the bits above 2^53 in many readers).
+std::string hex64(std::uint64_t v);
 
 // `params` is the canonical text of the parameters the state depends on; only its hash is stored.
 void write_checkpoint(const std::string& path, const std::string& params,

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 
+#include "common/checkpoint_file.h"
 #include "common/error.h"
 #include "common/output.h"
 #include "observers/exact_profile.h"
@@ -20,13 +20,6 @@ nlohmann::json configurations_to_json(const std::vector<Configuration>& cs, doub
   nlohmann::json a = nlohmann::json::array();
   for (const auto& c : cs) a.push_back({{"t", c.t / time_unit}, {"x", c.x}, {"v", c.v}});
   return a;
-}
-
-// A fingerprint as 16 hex digits: JSON numbers would lose the bits above 2^53 in many readers.
-std::string fingerprint_hex(std::uint64_t v) {
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
 }
 
 std::uint64_t fingerprint_from_hex(const nlohmann::json& j, const std::string& source) {
@@ -293,8 +286,8 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
                         {"arrival_depth_max", r.arrival_max},
                         {"list", expansions_to_json(r.expansions)}}}};
   if (r.fingerprint_transient != 0)
-    j["fingerprint"] = {{"transient_end", fingerprint_hex(r.fingerprint_transient)},
-                        {"end", fingerprint_hex(r.fingerprint_end)}};
+    j["fingerprint"] = {{"transient_end", hex64(r.fingerprint_transient)},
+                        {"end", hex64(r.fingerprint_end)}};
   if (!r.gas.time_at_k.empty()) j["gas"] = gas_to_json(r.gas);  // absent when merged from old
   return j;
 }
