@@ -19,7 +19,9 @@ CMAKE_FLAGS ?=
 help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
 	@echo "make all         reproduce every figure and paper/report.pdf (FIDELITY=quick|default|paper)"
-	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, release-check, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make from-release  every figure and the report at paper fidelity from results/paper/, without MD"
+	@echo "make release-check this binary against the release's state fingerprint, and the checks on its data"
 	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"
 	@echo "make test-slurm  the quick MD data through a one-node SLURM started here, against the local run (root)"
 	@echo "make bench       engine speed (collisions/s, ns per collision beside the floor of an event) and solver work-precision"
@@ -154,4 +156,4 @@ test-slurm: deps-slurm build
 # What CI runs (.ci/run). In a fresh clone on 2 cores about 30 CPU minutes, half of them the two builds
 # (README, Testing).
 test: FUZZ_SECONDS = 20
-test: format-check unit-tests check-quick test-slurm sanitize fuzz bad-input-check
+test: format-check unit-tests check-quick release-check test-slurm sanitize fuzz bad-input-check

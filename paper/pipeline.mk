@@ -74,9 +74,9 @@ ifneq ($(filter-out slurm,$(SCHEDULER)),)
 endif
 # Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
 NOPLAN_GOALS := build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
-                format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input \
+                format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input release-check release-checks \
                 bad-input-check test-slurm clean distclean help
-PLANNED := $(and $(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
+PLANNED := $(and $(if $(FROM_RELEASE),,yes),$(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
 plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
 # A plan is remade when these settings change.
 PLAN_SETTINGS      := data/plan/settings$(SFX).txt
@@ -215,20 +215,67 @@ $(KNUDSEN):
 
 $(shell mkdir -p data paper/generated)
 
+# --- the release (results/paper/; README, "The release") ------------------------------------
+# make from-release: every figure and the report at paper fidelity from the published MD results
+# (tools/release.sh unpack), without running MD; the models, figures and text are made here, so
+# a change of style or text gives the paper-fidelity report back. An MD result the release lacks
+# stops it with a message rather than running the MD. make release-check (part of make test):
+# this binary re-runs one published replica to the end of its transient and must give its
+# state fingerprint, and the figure-data checks run on the published results, a check whose data
+# are not yet published counted apart.
+RELEASE := results/paper
+RELEASE_CHECK_RUN     := fig5-N187
+RELEASE_CHECK_REPLICA := 1
+FROM_RELEASE ?=
+MD_GUARD = $(if $(FROM_RELEASE),echo "from-release: $@ is not in $(RELEASE)/data (it would need MD)" >&2; exit 1; )
+RELEASE_DATA := $(patsubst $(RELEASE)/data/%.gz,data/%,$(wildcard $(RELEASE)/data/*.gz))
+ifneq ($(FROM_RELEASE),)
+  ifneq ($(FIDELITY),paper)
+    $(error FROM_RELEASE is for FIDELITY=paper (got '$(FIDELITY)'))
+  endif
+$(RELEASE_DATA): data/%: $(RELEASE)/data/%.gz
+	gzip -dc $< > $@.tmp && mv $@.tmp $@
+endif
+
+.PHONY: from-release release-check release-checks
+from-release: deps-report build-pipeline
+	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=paper FROM_RELEASE=1 RELEASE=$(RELEASE) pipeline-all
+
+release-check: build-pipeline
+	tools/release.sh verify $(KNUDSEN) $(RELEASE) $(RELEASE_CHECK_RUN) $(RELEASE_CHECK_REPLICA)
+	$(release_checks)
+	@diff $(RELEASE)/checks.txt $(BUILD)/release-checks.txt > /dev/null || { diff $(RELEASE)/checks.txt $(BUILD)/release-checks.txt; \
+	  echo "release-check: the checks on the published data ($(BUILD)/release-checks.txt) no longer say what the release says ($(RELEASE)/checks.txt); if the change is meant, make release-checks and commit it" >&2; exit 1; }
+	@echo "release-check: the checks on the published data say what $(RELEASE)/checks.txt says: $$(tail -1 $(RELEASE)/checks.txt)"
+
+# The release's own record of its checks (a failed check there is a published finding, one the
+# paper's statement disagrees with; release-check asks that they stay what they were).
+release-checks: build-pipeline
+	$(release_checks)
+	cp $(BUILD)/release-checks.txt $(RELEASE)/checks.txt
+	@tail -1 $(RELEASE)/checks.txt
+
+# Exit status 1 is a failed check, a result; 2 a usage error.
+release_checks = rm -rf $(BUILD)/release && tools/release.sh unpack $(RELEASE) $(BUILD)/release && \
+  { $(KNUDSEN) check --plan paper/checks.json --data $(BUILD)/release --suffix -paper --missing unpublished \
+    > $(BUILD)/release-checks.txt; test $$? -le 1; }
+
 # --- data ---------------------------------------------------------------------------------
 # The rate of multi-commuter states is known from a longer run of a scene, when there is one: the
-# paper-fidelity release (results/paper/), else make reference's run. Below paper fidelity an MD run
-# passes it to md --rare-reference, so that a run too short to have met those states says so, and
-# it is remade when the reference changes.
-RELEASE := results/paper
-rare_reference_of = $(if $(filter paper,$(FIDELITY)),,$(firstword $(wildcard $(RELEASE)/data/$(1)-paper.json $(REF)/$(1)-long.json)))
+# paper-fidelity release (results/paper/, unpacked into data/release/), else make reference's
+# run. Below paper fidelity an MD run passes it to md --rare-reference, so that a run too short to
+# have met those states says so, and it is remade when the reference changes.
+rare_reference_of = $(if $(filter paper,$(FIDELITY)),,$(firstword $(patsubst $(RELEASE)/data/%.gz,data/release/%,$(wildcard $(RELEASE)/data/$(1)-paper.json.gz)) $(wildcard $(REF)/$(1)-long.json)))
+data/release/%: $(RELEASE)/data/%.gz
+	@mkdir -p data/release
+	gzip -dc $< > $@.tmp && mv $@.tmp $@
 rare_reference_flag = $(if $(call rare_reference_of,$(1)),--rare-reference $(call rare_reference_of,$(1)))
 $(foreach s,$(MD_SCENES),$(if $(call rare_reference_of,$(s)),$(eval data/$(s)$(SFX).json: $(call rare_reference_of,$(s)))))
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
 # (A run that the shard plan splits into several shards has its own rules, below.)
 data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDSEN)
-	$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(call rare_reference_flag,$*) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+	$(MD_GUARD)$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(call rare_reference_flag,$*) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
 	rm -f data/$*$(SFX).ckpt
 
 # The calibration of each scene, the plan of each run, and the rules of the runs split in shards.
@@ -339,7 +386,7 @@ data/%-convergence$(SFX).dat: data/%-convergence$(SFX).json | $(KNUDSEN)
 # The relaxation runs and their analysis ($(1) the start).
 define relax_rule
 data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json | $(KNUDSEN)
-	$(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
+	$(MD_GUARD)$(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
 	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) --quiet --out $$@
 data/%-relaxation-$(1)$(SFX).json: data/%-relax-$(1)$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) relaxation --in $$< --out $$@
@@ -376,7 +423,7 @@ $(call d,work-precision-exact).dat: $(call d,work-precision).json | $(KNUDSEN)
 
 # MD error against CPU time, our protocol against the paper's (bench/md_work_precision.cpp).
 $(call d,md-work-precision).json: | $(KNUDSEN)
-	$(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
+	$(MD_GUARD)$(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
 
 $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --rows /series \
@@ -413,5 +460,5 @@ $(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) | dep
 
 clean:
 	rm -f data/*.json data/*.csv data/*.dat figures/*.pdf figures/*.png figures/*.tex figures/*.aux figures/*.log
-	rm -rf paper/generated data/plan data/calibration
+	rm -rf paper/generated data/plan data/calibration data/release
 	cd paper && rm -f report*.pdf report*.aux report*.log report*.fls report*.fdb_latexmk report*.out

@@ -77,6 +77,7 @@ cases=(
   "a rare-state reference that does not exist|md --duration 1 --out o.json --rare-reference missing.json"
   "relaxation: a run that discarded a transient|relaxation --in with-transient.json --out r.json"
   "relaxation: an md result that does not exist|relaxation --in missing.json --out r.json"
+  "check: a missing-data rule it does not know|check --missing maybe"
   "collision: rods that do not approach|collision --e 0.9 --v1 -0.4 --v2 1 --out o.json"
   "collision: e outside (0, 1]|collision --e 1.2 --v1 1 --v2 -0.4 --out o.json"
   "collision: a velocity missing|collision --e 0.9 --v1 1 --out o.json"

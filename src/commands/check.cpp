@@ -18,14 +18,17 @@ int run_check_command(const Params& p, int, char**) {
       if (c.value("figure", "") == p.text("figure")) kept.push_back(c);
     plan["checks"] = kept;
   }
-  const auto results = pipeline::run_plan(plan, {p.text("data"), p.text("suffix")});
-  int passed = 0, failed = 0, unsettled = 0;
+  const bool partial = p.text("missing") == "unpublished";
+  const auto results = pipeline::run_plan(plan, {p.text("data"), p.text("suffix"), partial});
+  int passed = 0, failed = 0, unsettled = 0, unpublished = 0;
   for (const auto& r : results) {
     std::printf("%s\n", pipeline::describe(r).c_str());
-    (!r.converged ? unsettled : r.passed ? passed : failed)++;
+    (!r.published ? unpublished : !r.converged ? unsettled : r.passed ? passed : failed)++;
   }
   // A quantity whose error is not established is neither: it has its own count.
-  std::printf("check: %d passed, %d failed, %d not converged\n", passed, failed, unsettled);
+  std::printf("check: %d passed, %d failed, %d not converged", passed, failed, unsettled);
+  if (partial) std::printf(", %d not published", unpublished);
+  std::printf("\n");
   return failed == 0 ? 0 : 1;
 }
 
@@ -36,7 +39,14 @@ const CommandRegistration reg{
     {{"plan", K::Text, "paper/checks.json", "the list of checks", {}, false, false},
      {"data", K::Text, "data", "directory of the data files", {}, false, false},
      {"suffix", K::Text, "", "fidelity suffix of the data files (e.g. -quick)", {}, false, false},
-     {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false}},
+     {"figure", K::Text, nullptr, "run only this figure's checks", {}, true, false},
+     {"missing",
+      K::Choice,
+      "fail",
+      "a missing data file: fail its checks, or leave them unpublished (a partial release)",
+      {"fail", "unpublished"},
+      false,
+      false}},
     &run_check_command};
 
 }  // namespace

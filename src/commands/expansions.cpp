@@ -33,13 +33,15 @@ int run_expansions(const Params& p, int argc, char** argv) {
   j["meta"] = provenance("expansions", p, argc, argv);
   j["meta"]["source"] = in;
   j["meta"]["definition"] =
-      "survival functions P(X >= x) over every replica: depth (fraction of x1, open expansions "
-      "included), duration and start-to-start waiting time (t0; open expansions and the time "
-      "before a replica's first left out); shares: of the averaging time, of the dilute "
+      "survival functions P(X >= x) over every replica's listed expansions (every stride-th, "
+      "runs/expansion_digest.h; count and open are of all): depth (fraction of x1, open "
+      "expansions included), duration and start-to-start waiting time (t0; open expansions and "
+      "the time before a replica's first left out); shares: of the averaging time, of the dilute "
       "window's occupation and of S, held by the batches overlapping an expansion deeper than "
       "the depth";
   j["count"] = st.count;
   j["open"] = st.open;
+  j["listed"] = st.listed;
   j["averaged_time_t0"] = st.averaged_time / t0;
   j["mean_waiting_t0"] = number_or_null(st.mean_waiting / t0);
   j["depth"] = survival_json(st.depth, 1.0);

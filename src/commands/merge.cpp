@@ -47,7 +47,8 @@ int run_merge(int argc, char** argv) {
   if (out.empty()) throw UsageError("parameter out is required: give --out FILE.json");
 
   std::vector<runs::ReplicaRecord> records;
-  nlohmann::json meta;  // the first input's
+  nlohmann::json meta;                              // the first input's
+  nlohmann::json shards = nlohmann::json::array();  // each md run's own provenance
   engine::System sys;
   for (const auto& path : inputs) {
     const runs::MdResult m = runs::read_md_result(path, runs::MdContent::Records);
@@ -65,6 +66,18 @@ int run_merge(int argc, char** argv) {
                        meta.value("version", nlohmann::json()).dump());
     }
     records.insert(records.end(), m.records.begin(), m.records.end());
+    if (m.meta.contains("shards")) {  // a merge's inputs are the shards of the merge
+      for (const auto& sh : m.meta.at("shards")) shards.push_back(sh);
+      continue;
+    }
+    nlohmann::json replicas = nlohmann::json::array();
+    for (const auto& r : m.records) replicas.push_back(r.index);
+    shards.push_back({{"file", path},
+                      {"version", m.meta.value("version", nlohmann::json())},
+                      {"argv", m.meta.value("argv", nlohmann::json())},
+                      {"replicas", replicas},
+                      {"cpu_seconds", m.meta.value("cpu_seconds", nlohmann::json())},
+                      {"wall_seconds", m.meta.value("wall_seconds", nlohmann::json())}});
   }
   std::sort(records.begin(), records.end(),
             [](const auto& a, const auto& b) { return a.index < b.index; });
@@ -82,8 +95,10 @@ int run_merge(int argc, char** argv) {
     j["meta"].erase(k);
   j["meta"]["command"] = "merge";
   j["meta"]["merged_from"] = inputs;
+  j["meta"]["shards"] = shards;
   std::vector<std::string> args(argv, argv + argc);
   j["meta"]["merge_argv"] = args;
+  j["meta"]["merge_version"] = version();  // the md runs' own is meta.version
   std::optional<runs::KnownGasRate> known;
   if (!reference.empty()) known = runs::known_gas_rate(reference, sys);
   runs::write_results(j, records, sys, params.at("bin").get<double>(), known ? &*known : nullptr);

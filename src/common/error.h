@@ -9,6 +9,11 @@ namespace knudsen {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// An input file that does not exist (a UsageError, told apart where absence is an answer: the
+// checks of a partial release).
+struct MissingFile : UsageError {
+  using UsageError::UsageError;
+};
 
 // A number as an error message shows it: every digit that matters.
 std::string to_text(double v);

@@ -1,6 +1,7 @@
 #include "common/json_file.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "common/error.h"
@@ -9,7 +10,9 @@ namespace knudsen {
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what, bool comments) {
   std::ifstream in(path);
-  if (!in) throw UsageError(what + " " + path + " cannot be read (missing or unreadable)");
+  if (!in && !std::filesystem::exists(path))
+    throw MissingFile(what + " " + path + " does not exist");
+  if (!in) throw UsageError(what + " " + path + " cannot be read");
   try {
     return nlohmann::json::parse(in, nullptr, true, comments);
   } catch (const nlohmann::json::exception& e) {

@@ -310,6 +310,16 @@ std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation
       if (what.rfind("check plan", 0) == 0) throw;
       CheckResult r;
       r.figure = entry.value("figure", "?");
+      if (where.missing_allowed && dynamic_cast<const MissingFile*>(&e)) {
+        r.quantity = entry.value("kind", "?");
+        r.file = what;
+        r.value = r.expected = r.tolerance = std::numeric_limits<double>::quiet_NaN();
+        r.relation = "published";
+        r.converged = false;
+        r.published = false;
+        all.push_back(r);
+        continue;
+      }
       r.quantity = "data (" + entry.value("kind", "?") + ")";
       r.file = what;
       r.value = r.expected = r.tolerance = std::numeric_limits<double>::quiet_NaN();
@@ -321,11 +331,13 @@ std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation
 }
 
 std::string describe(const CheckResult& r) {
+  if (!r.published) return "NOT PUBLISHED " + r.figure + ": " + r.quantity + " [" + r.file + "]";
   char b[1024];
   std::snprintf(b, sizeof b, "%s %s: %s = %.10g, expected %.10g, tolerance %.3g (%s) [%s]%s%s",
-                !r.converged ? "NOT CONVERGED"
-                : r.passed   ? "PASS"
-                             : "FAIL",
+                !r.published   ? "NOT PUBLISHED"
+                : !r.converged ? "NOT CONVERGED"
+                : r.passed     ? "PASS"
+                               : "FAIL",
                 r.figure.c_str(), r.quantity.c_str(), r.value, r.expected, r.tolerance,
                 r.relation.c_str(), r.file.c_str(), r.converged ? "" : ": ", r.why.c_str());
   return b;

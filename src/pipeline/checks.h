@@ -22,10 +22,13 @@ struct CheckResult {
   // the check is then neither passed nor failed, and `why` says why
   bool converged = true;
   std::string why;
+  // false when a data file it needs is missing and the location allows that (a partial release)
+  bool published = true;
 };
 
 struct DataLocation {
   std::string dir, suffix;
+  bool missing_allowed = false;  // a missing data file leaves its checks unpublished, not failed
   std::string path(const std::string& stem) const { return dir + "/" + stem + suffix + ".json"; }
 };
 
@@ -39,7 +42,8 @@ std::vector<CheckResult> run_check(const nlohmann::json& entry, const DataLocati
 std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation& where);
 
 // "PASS fig5 dilute density ñ (data/x.json): 0.00123 vs 0.00123, |value - expected| <= 2e-06";
-// "NOT CONVERGED ..." with the reason for a quantity whose error is not established.
+// "NOT CONVERGED ..." with the reason for a quantity whose error is not established; "NOT
+// PUBLISHED fig4: mass [the missing file]" for one whose data a partial release lacks.
 std::string describe(const CheckResult& r);
 
 }  // namespace knudsen::pipeline

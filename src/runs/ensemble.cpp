@@ -54,7 +54,9 @@ ReplicaRecord make_record(const Replica& r) {
   rec.arrivals = x.arrivals;
   rec.arrival_sum = x.arrival_sum;
   rec.arrival_max = x.arrival_max;
-  rec.expansions = x.expansions;
+  rec.expansions = digest_expansions(
+      x.expansions, observers::GasCount::kMerge * r.chain.system().t0(), st.batch_length,
+      static_cast<int>(rec.series.window_time.size()), p.averaged_time());
   rec.gas = r.recorder.gas.record(p.averaged_time());
   if (r.index == 0) {
     rec.trace_t = r.recorder.trace_t;

@@ -19,6 +19,7 @@
 #include "observers/expansions.h"
 #include "observers/gas_count.h"
 #include "runs/checkpoint.h"
+#include "runs/expansion_digest.h"
 #include "runs/replica.h"
 #include "runs/summaries.h"
 
@@ -43,9 +44,9 @@ struct ReplicaRecord {
   std::vector<double> trace_t, trace_x_cm;    // total time units; kept for replica 0 only
   std::vector<Configuration> configurations;  // --snapshot-at, total time units
   ObservableSeries series;                    // per batch (runs/observables.h)
-  // The cluster's expansions (observers/expansions.h): histograms and the list.
+  // The cluster's expansions (observers/expansions.h): histograms and the bounded digest.
   std::vector<double> depth_time, launches, arrivals, arrival_sum, arrival_max;
-  std::vector<observers::Expansion> expansions;
+  ExpansionDigest expansions;
   // The rods in the gas (observers/gas_count.h), times in t0; empty in results of builds before.
   observers::GasRecord gas;
 };

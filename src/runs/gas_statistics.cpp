@@ -59,6 +59,7 @@ KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys) 
   k.source = path;
   k.episodes = static_cast<double>(g.episodes.size() + g.episodes_dropped);
   k.time_t0 = g.time;
+  k.coverage = episode_coverage(ref.records, ref.sys.t0(), kAllBatches);
   return k;
 }
 

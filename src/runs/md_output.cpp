@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "observers/exact_profile.h"
+#include "observers/gas_count.h"
 #include "runs/gas_statistics.h"
 #include "runs/observables.h"
 
@@ -74,6 +75,79 @@ std::vector<observers::Expansion> expansions_from_json(const nlohmann::json& j,
   return xs;
 }
 
+nlohmann::json digest_to_json(const ExpansionDigest& g) {
+  std::vector<double> marks(std::begin(kDepthMarks), std::end(kDepthMarks));
+  nlohmann::json listed = expansions_to_json(g.listed);
+  listed["waiting"] = numbers_or_null(g.listed_waiting);
+  std::vector<double> start, end, deepest;
+  std::vector<int> count, into_window;
+  for (const auto& e : g.deep_episodes) {
+    start.push_back(e.start);
+    end.push_back(e.end);
+    deepest.push_back(e.deepest);
+    count.push_back(e.expansions);
+    into_window.push_back(e.into_window);
+  }
+  return {{"count", g.count},
+          {"open", g.open},
+          {"deeper", {{"depth", marks}, {"count", g.deeper}}},
+          {"stride", g.stride},
+          {"listed", listed},
+          {"deep_episodes",
+           {{"start", start},
+            {"end", end},
+            {"expansions", count},
+            {"deepest", deepest},
+            {"into_window", into_window}}},
+          {"records", {{"start", g.record_start}, {"depth", g.record_depth}}},
+          {"batch_depth", g.batch_depth}};
+}
+
+// A replica's expansions: the digest, or (results of builds before digests) the full list,
+// digested here as the run would have done.
+ExpansionDigest digest_from_json(const nlohmann::json& x, const ReplicaRecord& r, double t0,
+                                 const std::string& source) {
+  if (x.contains("list"))
+    return digest_expansions(expansions_from_json(x.at("list"), source),
+                             observers::GasCount::kMerge * t0, r.batch_length,
+                             static_cast<int>(r.series.window_time.size()), r.averaged_time);
+  ExpansionDigest g;
+  const auto fail = [&](const std::string& what) {
+    return UsageError(source + ": replica " + std::to_string(r.index) + ": " + what);
+  };
+  g.count = x.at("count").get<std::uint64_t>();
+  g.open = x.at("open").get<int>();
+  g.stride = x.at("stride").get<std::uint64_t>();
+  if (x.at("deeper").at("depth").get<std::vector<double>>() !=
+      std::vector<double>(std::begin(kDepthMarks), std::end(kDepthMarks)))
+    throw fail("the expansion digest has other depth marks than this build's");
+  g.deeper = x.at("deeper").at("count").get<std::vector<std::uint64_t>>();
+  g.listed = expansions_from_json(x.at("listed"), source);
+  g.listed_waiting = numbers_or_nan(x.at("listed").at("waiting"));
+  if (g.listed_waiting.size() != g.listed.size())
+    throw fail("the listed expansions' columns have different lengths");
+  const auto& e = x.at("deep_episodes");
+  const auto start = e.at("start").get<std::vector<double>>();
+  const auto end = e.at("end").get<std::vector<double>>();
+  const auto deepest = e.at("deepest").get<std::vector<double>>();
+  const auto count = e.at("expansions").get<std::vector<int>>();
+  const auto into_window = e.at("into_window").get<std::vector<int>>();
+  if (end.size() != start.size() || deepest.size() != start.size() ||
+      count.size() != start.size() || into_window.size() != start.size())
+    throw fail("the deep episodes' columns have different lengths");
+  for (std::size_t i = 0; i < start.size(); ++i)
+    g.deep_episodes.push_back({start[i], end[i], count[i], into_window[i], deepest[i]});
+  g.record_start = x.at("records").at("start").get<std::vector<double>>();
+  g.record_depth = x.at("records").at("depth").get<std::vector<double>>();
+  if (g.record_depth.size() != g.record_start.size())
+    throw fail("the expansion records' columns have different lengths");
+  g.batch_depth = x.at("batch_depth").get<std::vector<double>>();
+  if (g.batch_depth.size() != r.series.window_time.size())
+    throw fail("batch_depth has " + std::to_string(g.batch_depth.size()) + " batches, the series " +
+               std::to_string(r.series.window_time.size()));
+  return g;
+}
+
 // A replica's gas count; episodes as columns, an open one with duration null.
 nlohmann::json gas_to_json(const observers::GasRecord& g) {
   std::vector<double> start, duration;
@@ -120,6 +194,7 @@ observers::GasRecord gas_from_json(const nlohmann::json& j, const std::string& s
 nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engine::System& sys) {
   using G = observers::GasCount;
   const GasStatistics s = gas_statistics(records);
+  const double coverage = episode_coverage(records, sys.t0(), kAllBatches);
   std::vector<int> k;
   for (int i = 1; i <= G::kMaxK + 1; ++i) k.push_back(i);
   return {{"definition",
@@ -150,7 +225,15 @@ nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engi
             {"open_at_end", s.open},
             {"longest_closed_t0", s.longest},
             {"replica", s.replica_index},
-            {"per_replica", s.episodes_per_replica}}}};
+            {"per_replica", s.episodes_per_replica},
+            {"coverage", coverage},
+            {"rare", coverage < kRareCoverage},
+            {"rare_definition",
+             "the episodes count as independent rare events (the rule of ten in "
+             "meta.observables) only while they cover less than " +
+                 std::to_string(kRareCoverage).substr(0, 3) +
+                 " of the averaging time; otherwise more rods than the commuter are the gas's "
+                 "normal state, and the blocking error carries them"}}}};
 }
 
 nlohmann::json observables_json(const std::vector<ReplicaRecord>& records,
@@ -182,7 +265,7 @@ nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
       arrival_sum[k] += r.arrival_sum[k];
       arrival_max[k] = std::max(arrival_max[k], r.arrival_max[k]);
     }
-    count += r.expansions.size();
+    count += r.expansions.count;
     time += r.averaged_time;
   }
   const DeepExpansions deep = deep_expansions(records, sys.t0());
@@ -284,7 +367,7 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
                         {"arrivals", r.arrivals},
                         {"arrival_depth_sum", r.arrival_sum},
                         {"arrival_depth_max", r.arrival_max},
-                        {"list", expansions_to_json(r.expansions)}}}};
+                        {"digest", digest_to_json(r.expansions)}}}};
   if (r.fingerprint_transient != 0)
     j["fingerprint"] = {{"transient_end", hex64(r.fingerprint_transient)},
                         {"end", hex64(r.fingerprint_end)}};
@@ -292,7 +375,8 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
   return j;
 }
 
-ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source) {
+ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source,
+                               double time_unit) {
   try {
     ReplicaRecord r;
     r.index = j.at("index").get<int>();
@@ -361,7 +445,8 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
     r.arrivals = x.at("arrivals").get<std::vector<double>>();
     r.arrival_sum = x.at("arrival_depth_sum").get<std::vector<double>>();
     r.arrival_max = x.at("arrival_depth_max").get<std::vector<double>>();
-    r.expansions = expansions_from_json(x.at("list"), source);
+    r.expansions =
+        digest_from_json(x.contains("digest") ? x.at("digest") : x, r, time_unit, source);
     // Results of builds before the gas was counted lack it.
     if (j.contains("gas")) r.gas = gas_from_json(j.at("gas"), source);
     return r;
@@ -431,6 +516,7 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
       known ? nlohmann::json{{"source", known->source},
                              {"episodes", known->episodes},
                              {"averaged_time_t0", known->time_t0},
+                             {"coverage", known->coverage},
                              {"time_for_10_t0", known->episodes > 0
                                                     ? nlohmann::json(known->needed_t0())
                                                     : nlohmann::json(nullptr)}}

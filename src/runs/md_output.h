@@ -11,8 +11,10 @@
 namespace knudsen::runs {
 
 nlohmann::json record_to_json(const ReplicaRecord& record);
-// Throws UsageError (naming `source`) when the record is malformed.
-ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source);
+// Throws UsageError (naming `source`) when the record is malformed. time_unit: the record's t0,
+// with which a full expansion list of an older result is digested.
+ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& source,
+                               double time_unit);
 
 // Fills j["profile"], j["trace"], j["replicas"] and the statistics in j["meta"].
 // With `known`, the summaries also apply the rate of a longer run (runs/summaries.h).

@@ -66,7 +66,8 @@ void read_profiles(MdResult& m, const nlohmann::json& j) {
 void read_records(MdResult& m, const nlohmann::json& j) {
   if (!j.contains("replicas") || !j.at("replicas").is_array())
     throw UsageError(m.path + ": is not a knudsen md result (no replicas)");
-  for (const auto& r : j.at("replicas")) m.records.push_back(record_from_json(r, m.path));
+  for (const auto& r : j.at("replicas"))
+    m.records.push_back(record_from_json(r, m.path, m.sys.t0()));
 }
 
 }  // namespace

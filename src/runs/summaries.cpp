@@ -294,28 +294,35 @@ Summary observable_summary(const std::vector<ReplicaRecord>& records, const engi
   return sum;
 }
 
+double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches) {
+  double covered = 0, total = 0;
+  for (const auto& r : records) {
+    const double until = (batches == kAllBatches ? r.averaged_time : batches * r.batch_length) / t0;
+    total += until;
+    for (const auto& e : r.gas.episodes) {
+      if (e.start >= until) continue;
+      const double end = std::isnan(e.duration) ? until : std::min(until, e.start + e.duration);
+      covered += end - e.start;
+    }
+  }
+  return total > 0 ? covered / total : 0;
+}
+
 DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double t0, int batches) {
   using X = observers::ExpansionRecorder;
-  const double merge = observers::GasCount::kMerge * t0;
   DeepExpansions d;
   double total = 0, deep_time = 0;
   for (const auto& r : records) {
     const double until = batches == kAllBatches ? r.averaged_time : batches * r.batch_length;
     d.averaged_time += until;
-    std::vector<std::pair<double, double>> deep;  // start, end
-    for (const auto& x : r.expansions) {
-      if (x.start >= until) continue;
-      d.into_window += x.depth >= 0.9;
-      d.deepest = std::max(d.deepest, x.depth);
-      if (x.depth >= kDeepDepth)
-        deep.push_back({x.start, std::isnan(x.duration) ? until : x.start + x.duration});
-    }
-    d.deep += static_cast<int>(deep.size());
-    std::sort(deep.begin(), deep.end());
-    double last_end = -std::numeric_limits<double>::infinity();
-    for (const auto& [start, end] : deep) {
-      d.deep_episodes += start > last_end + merge;
-      last_end = std::max(last_end, end);
+    d.deepest = std::max(d.deepest, r.expansions.deepest_before(until));
+    // An episode that began before `until` counts whole: its number of expansions and those
+    // into the window are those of all of it.
+    for (const auto& e : r.expansions.deep_episodes) {
+      if (e.start >= until) continue;
+      ++d.deep_episodes;
+      d.deep += e.expansions;
+      d.into_window += e.into_window;
     }
     for (const auto& e : r.gas.episodes) d.gas_episodes += e.start * t0 < until;
     if (batches == kAllBatches) d.gas_episodes += static_cast<int>(r.gas.episodes_dropped);
@@ -328,7 +335,8 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double
   d.time_fraction = total > 0 ? deep_time / total : 0;
   if (d.deepest >= kReachDepth && d.deep_episodes < kDeep)
     d.needed_for_deep = kDeep * d.averaged_time / std::max(d.deep_episodes, 1);
-  if (d.gas_episodes >= 1 && d.gas_episodes < kDeep)
+  d.gas_coverage = episode_coverage(records, t0, batches);
+  if (d.gas_episodes >= 1 && d.gas_episodes < kDeep && d.gas_coverage < kRareCoverage)
     d.needed_for_gas = kDeep * d.averaged_time / d.gas_episodes;
   d.needed_time = std::max(d.needed_for_deep, d.needed_for_gas);
   return d;
@@ -339,7 +347,9 @@ void require_deep_expansions(Summary& s, const DeepExpansions& d, const KnownGas
   s.averaged_time = d.averaged_time;
   s.needed_time = d.needed_time;
   const double known_needed = known ? known->needed_t0() * t0 : 0;
-  const bool short_of_known = d.gas_episodes < kDeep && d.averaged_time < known_needed;
+  const bool short_of_known = known && known->coverage < kRareCoverage &&
+                              d.gas_coverage < kRareCoverage && d.gas_episodes < kDeep &&
+                              d.averaged_time < known_needed;
   if (short_of_known) s.needed_time = std::max(s.needed_time, known_needed);
   const double r = std::abs(s.error / s.value);
   s.time_for_1pct = std::max(s.needed_time, d.averaged_time * (r / 0.01) * (r / 0.01));

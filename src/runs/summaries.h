@@ -39,6 +39,7 @@
 
 #include "engine/system.h"
 #include "observers/exact_profile.h"
+#include "runs/expansion_digest.h"
 
 namespace knudsen::runs {
 
@@ -110,7 +111,8 @@ struct ReplicaRecord;
 // Multi-commuter episodes (observers/gas_count.h, already one per independent event): once a
 // run has seen one, it can claim an error only after kDeep of them.
 //   needed_time   the larger of kDeep T / max(deep episodes, 1) (when the deepest expansion
-//                 reached kReachDepth) and kDeep T / gas episodes (when there is one), else 0 (T
+//                 reached kReachDepth) and kDeep T / gas episodes (when there is one and they
+//                 are rare, kRareCoverage below), else 0 (T
 //                 the averaging time summed over replicas);
 //   time_for_1pct the larger of needed_time and T (error / (1% of the value))^2, the time for a
 //                 1% error if it falls as 1/sqrt(t).
@@ -122,14 +124,24 @@ struct KnownGasRate {
   std::string source;   // the reference run's file
   double episodes = 0;  // its independent episodes, over all its replicas
   double time_t0 = 0;   // its averaging time summed over replicas, t0
+  double coverage = 0;  // its episode_coverage
   double needed_t0() const { return episodes > 0 ? kDeep * time_t0 / episodes : 0; }
 };
-constexpr double kDeepDepth = 0.5, kReachDepth = 0.25;
+// Episodes count as rare, independent events only while they cover less than kRareCoverage of
+// the averaging time. Where more rods than the commuter are the gas's normal state (N = 20,
+// e = 0.99: k >= 2 a tenth of the time, in stays shorter than GasCount::kMerge apart, so that
+// each replica is one endless episode), their number says nothing, and the blocking error over
+// batches much longer than the stays carries them.
+constexpr double kRareCoverage = 0.5;
+// The fraction of the averaging time (of each replica's first `batches` batches) inside its
+// listed multi-commuter episodes, an open one to the end; t0 as in deep_expansions.
+double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches);
 struct DeepExpansions {
   int deep = 0;              // expansions deeper than kDeepDepth
   int deep_episodes = 0;     // of these, the independent episodes
   int gas_episodes = 0;      // multi-commuter episodes (listed and dropped)
   int into_window = 0;       // of the deep ones, those that reached the dilute window (D >= 0.9)
+  double gas_coverage = 0;   // episode_coverage
   double deepest = 0;        // the largest depth of any expansion
   double time_fraction = 0;  // of the averaging time with D >= kDeepDepth
   double averaged_time = 0;  // summed over replicas, time units

@@ -80,3 +80,40 @@ TEST_CASE("A scene's transient passes, fails or is not settled by its measured r
   CHECK_FALSE(unknown.converged);
   CHECK(unknown.why.find("not resolved") != std::string::npos);
 }
+
+TEST_CASE("A missing data file fails its checks, or in a partial release leaves them unpublished",
+          "[pipeline]") {
+  const std::string dir = test::scratch("checks_missing_test");
+  REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
+  write_run(dir, "one", 2);
+  const nlohmann::json plan = {{"checks",
+                                {{{"figure", "t"}, {"kind", "mass"}, {"md", "one"}},
+                                 {{"figure", "t"}, {"kind", "mass"}, {"md", "absent"}}}}};
+  SECTION("by default the missing run's check fails") {
+    const auto results = pipeline::run_plan(plan, {dir, ""});
+    REQUIRE(results.size() == 2);
+    CHECK(results[0].passed);
+    CAPTURE(pipeline::describe(results[1]));
+    CHECK(results[1].published);
+    CHECK(results[1].converged);
+    CHECK_FALSE(results[1].passed);
+  }
+  SECTION("with missing files allowed it is unpublished, and the present one still judged") {
+    const auto results = pipeline::run_plan(plan, {dir, "", true});
+    REQUIRE(results.size() == 2);
+    CHECK(results[0].passed);
+    CHECK(results[0].published);
+    CAPTURE(pipeline::describe(results[1]));
+    CHECK_FALSE(results[1].published);
+    CHECK(pipeline::describe(results[1]).rfind("NOT PUBLISHED t: mass [md result", 0) == 0);
+  }
+  SECTION("a file that exists but is damaged fails even so") {
+    std::ofstream(dir + "/absent.json") << "{ not json";
+    const auto results = pipeline::run_plan(plan, {dir, "", true});
+    REQUIRE(results.size() == 2);
+    CHECK(results[1].published);
+    CHECK_FALSE(results[1].passed);
+    REQUIRE(system(("rm -f " + dir + "/absent.json").c_str()) == 0);
+  }
+  REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
+}

@@ -95,7 +95,7 @@ TEST_CASE("Configurations survive a checkpoint and the JSON of a result", "[runs
     CHECK(a.configurations[k].v == b.configurations[k].v);
   }
   const runs::ReplicaRecord rec = runs::make_record(b);
-  const runs::ReplicaRecord back = runs::record_from_json(runs::record_to_json(rec), "test");
+  const runs::ReplicaRecord back = runs::record_from_json(runs::record_to_json(rec), "test", 1.0);
   REQUIRE(back.configurations.size() == 3);
   CHECK(back.configurations[2].x == rec.configurations[2].x);
   // The result names each configuration's replica and gives its time in t0.

@@ -32,8 +32,8 @@ TEST_CASE("Shards merged from their JSON records equal one run of all replicas",
   std::vector<runs::ReplicaRecord> merged;
   for (const auto* part : {&second, &first})
     for (const auto& r : runs::run_ensemble(*part).records)
-      merged.push_back(
-          runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test"));
+      merged.push_back(runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()),
+                                              "test", 1.0));
   std::sort(merged.begin(), merged.end(),
             [](const auto& a, const auto& b) { return a.index < b.index; });
   CHECK(results(merged)["profile"] == results(all.records)["profile"]);
@@ -104,7 +104,7 @@ TEST_CASE("The output counts the collisions the TC model made elastic", "[runs]"
   CHECK(r.elastic_by_tc > 0);
   CHECK(r.elastic_by_tc < r.collisions);
   const auto back =
-      runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test");
+      runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test", 1.0);
   CHECK(back.elastic_by_tc == r.elastic_by_tc);
   CHECK(results(res.records)["meta"]["collisions_made_elastic_by_tc"] == r.elastic_by_tc);
 }

@@ -59,7 +59,7 @@ TEST_CASE("A replica's gas count survives its JSON record; records without one a
   auto r = replica(2, 1000, 250, 2, true);
   r.gas.episodes_dropped = 4;
   const auto back =
-      runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test");
+      runs::record_from_json(nlohmann::json::parse(runs::record_to_json(r).dump()), "test", 1.0);
   CHECK(back.gas.time == r.gas.time);
   CHECK(back.gas.time_at_k == r.gas.time_at_k);
   CHECK(back.gas.episodes_dropped == 4);

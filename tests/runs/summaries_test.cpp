@@ -66,8 +66,10 @@ std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& dept
                                                  double apart = 1e5) {
   runs::ReplicaRecord r;
   r.averaged_time = 1e6;
+  std::vector<observers::Expansion> xs;
   for (std::size_t i = 0; i < depths.size(); ++i)
-    r.expansions.push_back({i * apart, 10.0, depths[i], 1.0, 0.5, 0.0});
+    xs.push_back({i * apart, 10.0, depths[i], 1.0, 0.5, 0.0});
+  r.expansions = runs::digest_expansions(xs, observers::GasCount::kMerge, 0, 0, r.averaged_time);
   return {r, r};
 }
 
@@ -145,6 +147,22 @@ TEST_CASE("Rare events count as independent episodes, not one by one", "[runs]")
     CHECK_FALSE(s.converged);
     CHECK(s.reason().find("multi-commuter") != std::string::npos);
   }
+  SECTION("Episodes that cover most of the run are its normal state and ask nothing") {
+    auto records = with_expansions({});
+    // Each replica one endless episode from its start, the second still open at the end.
+    records[0].gas.episodes.push_back({0, 9e5, 3, {9e5}});
+    records[1].gas.episodes.push_back({1e5, NAN, 2, {9e5}});
+    const auto d = runs::deep_expansions(records, 1.0);
+    CHECK(d.gas_episodes == 2);
+    CHECK(d.gas_coverage == approx(0.9));
+    CHECK(d.needed_time == 0);
+    auto s = ok;
+    runs::require_deep_expansions(s, d);
+    CHECK(s.converged);
+    // In their first tenth (10 of 100 batches of 1e4) they cover it all.
+    for (auto& r : records) r.batch_length = 1e4;
+    CHECK(runs::episode_coverage(records, 1.0, 10) == approx(0.5 * (1 + 0)));
+  }
 }
 
 TEST_CASE(
@@ -178,6 +196,13 @@ TEST_CASE(
     runs::require_deep_expansions(s, d4, &known, t0);
     CHECK_FALSE(s.converged);
     CHECK(s.needed_time / t0 == approx(1.25e8));
+  }
+  SECTION("a reference whose episodes are its normal state asks nothing") {
+    runs::KnownGasRate known{"long.json", 4, 5e7};
+    known.coverage = 0.99;
+    auto s = ok;
+    runs::require_deep_expansions(s, d, &known, 1.0);
+    CHECK(s.converged);
   }
   SECTION("a reference whose rate this run's length covers asks nothing") {
     const runs::KnownGasRate known{"long.json", 40, 5e6};  // 10 in 1.25e6 t0 < 2e6 t0
