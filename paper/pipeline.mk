@@ -422,8 +422,11 @@ $(call d,work-precision-exact).dat: $(call d,work-precision).json | $(KNUDSEN)
 	  && printf '%s %s\n' "$$c" "$$p" > $@
 
 # MD error against CPU time, our protocol against the paper's (bench/md_work_precision.cpp).
+# (An explicit rule: from the release, only when the release lacks the series.)
+ifeq ($(and $(FROM_RELEASE),$(filter $(call d,md-work-precision).json,$(RELEASE_DATA))),)
 $(call d,md-work-precision).json: | $(KNUDSEN)
 	$(MD_GUARD)$(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
+endif
 
 $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --rows /series \
