@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "common/error.h"
+#include "common/json_file.h"
 #include "observers/blocking.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
@@ -43,7 +45,34 @@ bool all_bins_converged(const MdResult& m) {
 // settles nothing.
 Observed observed(const MdResult& m, const char* name) {
   const Estimate e = md_summary(m, name);
-  return {e.value, e.err, e.converged};
+  const auto* o = m.meta.contains("observables") && m.meta.at("observables").contains(name)
+                      ? &m.meta.at("observables").at(name)
+                      : nullptr;
+  const bool timed = o && o->contains("needed_time_t0") && o->at("needed_time_t0").is_number() &&
+                     m.meta.contains("averaged_time_t0");
+  return {e.value, e.err, e.converged, timed ? m.meta.at("averaged_time_t0").get<double>() : NAN,
+          timed ? o->at("needed_time_t0").get<double>() : NAN};
+}
+
+// The exponent of the error's law in t of the summary `name` of the run `stem`, from its nested
+// prefixes (data <stem>-convergence, where the scene has them): the slope of the larger error.
+void attach_error_law(Claim& c, const DataLocation& where, const std::string& stem,
+                      const char* name) {
+  const std::string f = where.path(stem + "-convergence");
+  if (!std::ifstream(f)) return;
+  const nlohmann::json j = read_json_file(f, "convergence result");
+  const std::string at = std::string("/slopes/") + name;
+  if (!j.contains(nlohmann::json::json_pointer(at))) return;
+  const auto& sl = j.at(nlohmann::json::json_pointer(at));
+  const auto slope = [&](const char* k) {
+    return sl.contains(k) && sl.at(k).is_number() ? sl.at(k).get<double>() : NAN;
+  };
+  const double blk = slope("error_blocking"), rep = slope("error_replicas");
+  const double beta = -(std::isfinite(rep) && !(rep > blk) ? rep : blk);
+  if (beta >= kMinBeta && beta <= kMaxBeta) {
+    c.beta = beta;
+    c.beta_measured = true;
+  }
 }
 
 std::string scene(const std::string& stem) {
@@ -67,6 +96,8 @@ Claim interval_claim(std::string statement, std::string measured, std::string al
   c.lo = lo;
   c.hi = hi;
   c.digits = digits;
+  c.averaged_t0 = o.averaged_t0;
+  c.needed_t0 = o.needed_t0;
   return c;
 }
 
@@ -98,10 +129,10 @@ Claim plateau_claim(const MdResult& m, const std::string& stem) {
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
 Claim five_percent_claim(const MdResult& m, const std::string& stem) {
   const Observed T = observed_plateau_T(m);
-  return interval_claim("about 5\\,\\% energy loss at $N=567$ (footnote 27)",
-                        "$1-\\tilde T$ in the dilute window, " + scene(stem),
-                        "$[0.045, 0.055]$ (``about 5\\,\\%'')", {1 - T.value, T.error, T.converged},
-                        0.045, 0.055, 3);
+  return interval_claim(
+      "about 5\\,\\% energy loss at $N=567$ (footnote 27)",
+      "$1-\\tilde T$ in the dilute window, " + scene(stem), "$[0.045, 0.055]$ (``about 5\\,\\%'')",
+      {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0}, 0.045, 0.055, 3);
 }
 
 // The largest x_CM of the traces against the close-packed bound: a strict bound, exact.
@@ -305,17 +336,41 @@ Verdict verdict(const Claim& c) {
   return Verdict::NotSettled;
 }
 
+std::string settling_time(const Claim& c) {
+  if (verdict(c) != Verdict::NotSettled || !std::isfinite(c.averaged_t0)) return "";
+  const auto t0s = [](double t) { return "$" + latex_number(t, 1) + "\\,t_0$"; };
+  if (!c.converged)
+    return c.needed_t0 > c.averaged_t0 ? "its error needs " + t0s(c.needed_t0) + " in all"
+                                       : std::string();
+  double D = kInf;
+  for (double end : {c.lo, c.hi})
+    if (std::isfinite(end) && std::abs(c.value - end) < kClaimSigmas * c.error)
+      D = std::min(D, std::abs(c.value - end));
+  if (!(D < kInf)) return "";
+  if (D < kAtEnd * c.error) return "at an end of the interval: no run length settles it";
+  const double t = c.averaged_t0 * std::pow(kClaimSigmas * c.error / D, 1 / c.beta);
+  return "settled by about " + t0s(t) + " in all (error $\\propto t^{-" + latex_number(c.beta, 2) +
+         "}$" + (c.beta_measured ? ", measured" : "") + ")";
+}
+
 std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where,
                                   const std::vector<WidthRow>& widths) {
   if (!plan.contains("claims") || !plan.at("claims").is_object())
     throw UsageError("check plan needs a \"claims\" object naming the data of each claim");
   const auto& cl = plan.at("claims");
   std::vector<Claim> out;
-  for (const auto& s : stems_at(cl, "dilute"))
+  for (const auto& s : stems_at(cl, "dilute")) {
     out.push_back(dilute_density_claim(load_md(where.path(s)), s));
+    attach_error_law(out.back(), where, s, "dilute_n");
+  }
   const auto plateau = stems_at(cl, "plateau");
-  for (const auto& s : plateau) out.push_back(plateau_claim(load_md(where.path(s)), s));
-  out.push_back(five_percent_claim(load_md(where.path(stem_at(cl, "loss"))), stem_at(cl, "loss")));
+  for (const auto& s : plateau) {
+    out.push_back(plateau_claim(load_md(where.path(s)), s));
+    attach_error_law(out.back(), where, s, "plateau_T");
+  }
+  const std::string loss = stem_at(cl, "loss");
+  out.push_back(five_percent_claim(load_md(where.path(loss)), loss));
+  attach_error_law(out.back(), where, loss, "plateau_T");
   const auto traces = stems_at(cl, "traces");
   std::vector<MdResult> tr;
   for (const auto& s : traces) tr.push_back(load_md(where.path(s)));
@@ -357,7 +412,7 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
              (v == Verdict::Confirmed   ? "confirmed"
               : v == Verdict::Disagrees ? "\\textbf{disagrees}"
                                         : "\\emph{not settled}") +
-             "\\\\\n";
+             (settling_time(c).empty() ? "" : ": " + settling_time(c)) + "\\\\\n";
   }
   out.set("claims", "table", table);
   out.set("claims", "rows", std::to_string(claims.size()));

@@ -57,8 +57,8 @@ ExpansionDigest digest_expansions(const std::vector<observers::Expansion>& xs, d
     }
     const int first = batch_length > 0 ? static_cast<int>(std::floor(x.start / batch_length)) : 0;
     if (batch_length > 0 && first >= 0 && first < batches) {
-      const int last = std::clamp(static_cast<int>(std::ceil(end / batch_length)), first + 1,
-                                  batches);
+      const int last =
+          std::clamp(static_cast<int>(std::ceil(end / batch_length)), first + 1, batches);
       for (int b = first; b < last; ++b) g.batch_depth[b] = std::max(g.batch_depth[b], x.depth);
     }
   }

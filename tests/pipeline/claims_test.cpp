@@ -65,3 +65,36 @@ TEST_CASE("A run's own summary of an observable sets the claim's error and conve
   m.meta["observables"]["dilute_n"]["converged"] = false;
   CHECK_FALSE(observed_dilute_n(m).converged);
 }
+
+TEST_CASE("A claim that is not settled says how long a run would settle it", "[pipeline][claims]") {
+  // 1 +- 0.1 against [0.9, 2]: the lower end 0.1 away, inside the 3-sigma range.
+  Claim c = claim(1.0, 0.1, 0.9, 2.0);
+  c.averaged_t0 = 1e6;
+  c.needed_t0 = 0;
+  SECTION("with an error falling as 1/sqrt(t) the range clears the end at 9 times the run") {
+    REQUIRE(verdict(c) == Verdict::NotSettled);
+    CAPTURE(settling_time(c));
+    CHECK(settling_time(c).find("$9\\times10^{6}\\,t_0$") != std::string::npos);
+  }
+  SECTION("a measured error law sets the exponent") {
+    c.beta = 1.0;
+    c.beta_measured = true;
+    CAPTURE(settling_time(c));
+    CHECK(settling_time(c).find("$3\\times10^{6}\\,t_0$") != std::string::npos);
+    CHECK(settling_time(c).find("measured") != std::string::npos);
+  }
+  SECTION("a value at an end of the interval is settled by no run length") {
+    c.value = 0.905;
+    CHECK(settling_time(c).find("no run length") != std::string::npos);
+  }
+  SECTION("an error not yet converged needs the summary's own time") {
+    c.converged = false;
+    c.needed_t0 = 2e7;
+    CHECK(settling_time(c).find("$2\\times10^{7}\\,t_0$") != std::string::npos);
+  }
+  SECTION("a settled claim, or one not from a run, says nothing") {
+    CHECK(settling_time(claim(1.0, 0.01, 0.9, 2.0)).empty());
+    Claim untimed = claim(1.0, 0.1, 0.9, 2.0);
+    CHECK(settling_time(untimed).empty());
+  }
+}

@@ -139,8 +139,8 @@ TEST_CASE("A record reads back the digest it wrote, and digests an older result'
     depth.push_back(e.depth);
     zero.push_back(0);
   }
-  x["list"] = {{"start", start}, {"duration", numbers_or_null(duration)},
-               {"depth", depth}, {"area", zero},
+  x["list"] = {{"start", start},        {"duration", numbers_or_null(duration)},
+               {"depth", depth},        {"area", zero},
                {"trigger_speed", zero}, {"trigger_time", zero}};
   same(runs::record_from_json(j, "test", kMerge / observers::GasCount::kMerge).expansions,
        r.expansions);
