@@ -45,9 +45,14 @@ BlockingResult blocking_error(const std::vector<double>& series) {
   std::vector<double> s2(d), gamma(d), nk(d);
   for (int k = 0; k < d; ++k) {
     const size_t m = x.size();
+    // One pass for both sums, each taking its terms in the same order as a pass of its own: two
+    // independent long double additions per value, where the latency of one was the cost.
     long double var = 0, cov = 0;
-    for (size_t i = 0; i < m; ++i) var += (x[i] - mu) * (x[i] - mu);
-    for (size_t i = 0; i + 1 < m; ++i) cov += (x[i] - mu) * (x[i + 1] - mu);
+    for (size_t i = 0; i + 1 < m; ++i) {
+      var += (x[i] - mu) * (x[i] - mu);
+      cov += (x[i] - mu) * (x[i + 1] - mu);
+    }
+    if (m > 0) var += (x[m - 1] - mu) * (x[m - 1] - mu);
     s2[k] = static_cast<double>(var / m);
     gamma[k] = static_cast<double>(cov / m);
     nk[k] = static_cast<double>(m);
