@@ -10,6 +10,7 @@
 
 #include "common/error.h"
 #include "common/json_file.h"
+#include "pipeline/latex_numbers.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
 #include "runs/two_rods.h"
@@ -41,14 +42,22 @@ constexpr Relation kAtMost{"value <= expected + tolerance",
 constexpr Relation kAtLeast{"value >= expected - tolerance",
                             [](double v, double e, double t) { return v >= e - t; }};
 
-CheckResult compare(const Relation& rel, const std::string& quantity, const std::string& file,
+CheckResult compare(const Relation& rel, const Label& quantity, const std::string& file,
                     double value, double expected, double tol) {
-  return {"",       quantity, file, value, expected, tol, rel.holds(value, expected, tol),
-          rel.text, true,     ""};
+  CheckResult r;
+  r.quantity = quantity.text;
+  r.quantity_latex = quantity.latex;
+  r.file = file;
+  r.value = value;
+  r.expected = expected;
+  r.tolerance = tol;
+  r.passed = rel.holds(value, expected, tol);
+  r.relation = rel.text;
+  return r;
 }
 
-CheckResult within(const std::string& quantity, const std::string& file, double value,
-                   double expected, double tol) {
+CheckResult within(const Label& quantity, const std::string& file, double value, double expected,
+                   double tol) {
   return compare(kWithin, quantity, file, value, expected, tol);
 }
 
@@ -74,13 +83,14 @@ using Runner = std::function<std::vector<CheckResult>(const nlohmann::json&, con
 std::vector<CheckResult> md_mass_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   // Every batch holds exactly N rods, so the sum has no statistical error, only round-off.
-  return {within("mass integral of n over x", m.path, md_mass(m).value, m.sys.N, 1e-9 * m.sys.N)};
+  return {within({"mass integral of n over x", "$\\int n\\,dx$ against $N$"}, m.path,
+                 md_mass(m).value, m.sys.N, 1e-9 * m.sys.N)};
 }
 
 std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLocation& w) {
   const ModelData m = load_model(w.path(field(c, "model")));
-  return {within("mass integral of n over x", m.path, model_mass(m), m.sys.N,
-                 kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
+  return {within({"mass integral of n over x", "$\\int n\\,dx$ against $N$"}, m.path, model_mass(m),
+                 m.sys.N, kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
 }
 
 // The md run's transient against what its scene's measured relaxation asks for (runs/relaxation.h:
@@ -93,9 +103,12 @@ std::vector<CheckResult> transient_check(const nlohmann::json& c, const DataLoca
   const std::string file = w.path(field(c, "md") + "-relaxation-" + init);
   const nlohmann::json r = read_json_file(file, "relaxation result");
   const auto& needed = r.at("transient_needed_t0");
+  const std::string slowest = r.value("slowest", std::string("?"));
   CheckResult out = compare(kAtLeast,
-                            "transient (t0) against the relaxation from the " + init +
-                                " start (slowest: " + r.value("slowest", std::string("?")) + ")",
+                            {"transient (t0) against the relaxation from the " + init +
+                                 " start (slowest: " + slowest + ")",
+                             "transient ($t_0$) against the relaxation from the " + init +
+                                 " start (slowest: " + latex_text(slowest) + ")"},
                             m.path, params.value("transient", NAN),
                             needed.is_number() ? needed.get<double>() : INFINITY, 0.0);
   if (!needed.is_number() || !std::isfinite(needed.get<double>())) {
@@ -116,7 +129,7 @@ CheckResult judged(CheckResult r, const Estimate& e) {
 // The mean density of the md data's dilute window (its summary dilute_n) against `expected`, by
 // `rel`, within 3 of its errors and `slack` more.
 std::vector<CheckResult> dilute_density_against(const nlohmann::json& c, const DataLocation& w,
-                                                const Relation& rel, const char* quantity,
+                                                const Relation& rel, const Label& quantity,
                                                 double (*expected)(const System&),
                                                 double (*slack)(const System&)) {
   const MdResult m = load_md(w.path(field(c, "md")));
@@ -133,7 +146,9 @@ double no_slack(const System&) {
 // L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
   return dilute_density_against(
-      c, w, kWithin, "dilute density n against 1/(L/d - (N-1))", commuter_density,
+      c, w, kWithin,
+      {"dilute density n against 1/(L/d - (N-1))", "dilute $\\tilde n$ against $1/(L/d-(N-1))$"},
+      commuter_density,
       [](const System& s) { return commuter_centre_density(s) - commuter_density(s); });
 }
 
@@ -143,56 +158,69 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 // (dilute-density-lower-bound).
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
-  return dilute_density_against(c, w, kWithin, "dilute density n against 1/(L/d - N)",
-                                commuter_centre_density, no_slack);
+  return dilute_density_against(
+      c, w, kWithin,
+      {"dilute density n against 1/(L/d - N)", "dilute $\\tilde n$ against $1/(L/d-N)$"},
+      commuter_centre_density, no_slack);
 }
 
 // For a cluster that expands now and then, only a bound: an expansion shortens the commuter's
 // range and can let a second rod into the dilute region, and both raise the density there.
 std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
                                                           const DataLocation& w) {
-  return dilute_density_against(c, w, kAtLeast, "dilute density n at least 1/(L/d - N)",
-                                commuter_centre_density, no_slack);
+  return dilute_density_against(
+      c, w, kAtLeast,
+      {"dilute density n at least 1/(L/d - N)", "dilute $\\tilde n$ at least $1/(L/d-N)$"},
+      commuter_centre_density, no_slack);
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   const Estimate T = md_summary(m, "plateau_T");
-  return {
-      judged(within("dilute temperature T against footnote 27", m.path, T.value,
-                    footnote27_temperature(m.sys), kSigmas * T.err + footnote27_ambiguity(m.sys)),
-             T)};
+  return {judged(
+      within({"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
+             m.path, T.value, footnote27_temperature(m.sys),
+             kSigmas * T.err + footnote27_ambiguity(m.sys)),
+      T)};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   std::vector<CheckResult> out;
   const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
-  out.push_back(compare(kAtMost, "largest |E_exch| in the dilute region", m.path, dil.value, 0.0,
-                        kSigmas * dil.err));
+  out.push_back(compare(kAtMost,
+                        {"largest |E_exch| in the dilute region",
+                         "largest $|E_{\\mathrm{exch}}|$ in the dilute region"},
+                        m.path, dil.value, 0.0, kSigmas * dil.err));
 
   // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
   // a quarter of the cluster's length inside it.
   const double lo = first_reaching(m.x, m.n, 0.01).value_or(m.sys.L_over_d());
   const double hi = m.sys.x1_packed() + (m.sys.N - 1) / 4.0;
   const double xm = argmax_position(m.x, m.E);
-  out.push_back(within("position of the largest E_exch against the cluster edge", m.path, xm,
-                       (lo + hi) / 2, (hi - lo) / 2));
+  out.push_back(within({"position of the largest E_exch against the cluster edge",
+                        "position of the largest $E_{\\mathrm{exch}}$ against the cluster edge"},
+                       m.path, xm, (lo + hi) / 2, (hi - lo) / 2));
 
   // At the insulating wall the exchange has fallen well below its maximum.
   const std::size_t imax =
       static_cast<std::size_t>(std::max_element(m.E.begin(), m.E.end()) - m.E.begin());
   const std::size_t last = m.E.size() - 1;
-  out.push_back(compare(kExceeds, "largest E_exch minus E_exch at the right wall", m.path,
-                        m.E[imax] - m.E[last], 0.0, kSigmas * (m.E_err[imax] + m.E_err[last])));
+  out.push_back(
+      compare(kExceeds,
+              {"largest E_exch minus E_exch at the right wall",
+               "largest $E_{\\mathrm{exch}}$ minus $E_{\\mathrm{exch}}$ at the right wall"},
+              m.path, m.E[imax] - m.E[last], 0.0, kSigmas * (m.E_err[imax] + m.E_err[last])));
   return out;
 }
 
 std::vector<CheckResult> x_cm_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   if (m.trace_x_cm.empty()) throw UsageError(m.path + ": no x_CM trace");
-  return {compare(kAtMost, "largest x_CM of the cluster against L/d - (N-1)/2", m.path, max_x_cm(m),
-                  x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
+  return {compare(kAtMost,
+                  {"largest x_CM of the cluster against L/d - (N-1)/2",
+                   "largest $\\tilde x_{\\mathrm{CM}}$ against $L/d-(N-1)/2$"},
+                  m.path, max_x_cm(m), x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
 }
 
 std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocation& w) {
@@ -206,20 +234,23 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
   // A C at its fit's bound is no fit: the spreads it gives compare nothing.
   for (const auto& m : ms)
     if (const std::string why = fit_at_bound(m); !why.empty()) {
-      CheckResult r{"",     "fit of C inside its bracket (before the hydro widening with e)",
-                    m.path, m.meta.value("C", NAN),
-                    NAN,    0.0,
-                    false,  why,
-                    true,   ""};
+      CheckResult r = compare(kWithin,
+                              {"fit of C inside its bracket (before the hydro widening with e)",
+                               "fit of $C$ inside its bracket (before the widening with $e$)"},
+                              m.path, m.meta.value("C", NAN), NAN, 0.0);
+      r.passed = false;
+      r.relation = why;
       return {r};
     }
   for (std::size_t i = 1; i < ms.size(); ++i) {
     char q[160];
     std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)",
                   ms[i].sys.e, ms[i - 1].sys.e);
+    const Label label{q, "hydro $S$ at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
+                             latex_exact(ms[i - 1].sys.e) + "$ (widening as $e\\to1$)"};
     const double dS = model_spread(ms[i]) - model_spread(ms[i - 1]);
     const double tol = kSigmas * (quadrature_error(ms[i]) + quadrature_error(ms[i - 1]));
-    out.push_back(compare(kExceeds, q, ms[i].path, dS, 0.0, tol));
+    out.push_back(compare(kExceeds, label, ms[i].path, dS, 0.0, tol));
   }
   return out;
 }
@@ -236,9 +267,12 @@ std::vector<CheckResult> shooting_check(const nlohmann::json& c, const DataLocat
   // The shooting integrator's tolerance, amplified by the conditioning of the boundary-value
   // problem, bounds how far it may be from the closed form.
   const double tol = 1e4 * rtol;
-  return {within("shooting n(0) relative to the exact solution's", sh.path, n0s / n0e, 1.0, tol),
-          within("shooting T(x) against the exact solution, largest difference", sh.path, worst,
-                 0.0, tol)};
+  return {within({"shooting n(0) relative to the exact solution's",
+                  "shooting $n(0)$ over the exact solution\'s"},
+                 sh.path, n0s / n0e, 1.0, tol),
+          within({"shooting T(x) against the exact solution, largest difference",
+                  "shooting $T(x)$ against the exact solution, largest difference"},
+                 sh.path, worst, 0.0, tol)};
 }
 
 // Fig. 2: the velocities read off the engine's worldlines obey the paper's rule, Eqs. (1)-(2):
@@ -251,11 +285,14 @@ std::vector<CheckResult> collision_rule_check(const nlohmann::json& c, const Dat
   const double e = value_at(j, "/meta/params/e", path).get<double>();
   const double d = value_at(j, "/meta/params/d", path).get<double>();
   const double scale = std::abs(m.v1) + std::abs(m.v2), tol = 1e-9 * scale;
-  return {
-      within("momentum v1' + v2' against v1 + v2", path, m.v1_after + m.v2_after, m.v1 + m.v2, tol),
-      within("relative velocity v2' - v1' against -e (v2 - v1)", path, m.v2_after - m.v1_after,
-             -e * (m.v2 - m.v1), tol),
-      within("closest approach of the centres against d", path, m.closest, d, 1e-9 * d)};
+  return {within({"momentum v1' + v2' against v1 + v2", "momentum $v_1\'+v_2\'$ against $v_1+v_2$"},
+                 path, m.v1_after + m.v2_after, m.v1 + m.v2, tol),
+          within({"relative velocity v2' - v1' against -e (v2 - v1)",
+                  "$v_2\'-v_1\'$ against $-e(v_2-v_1)$"},
+                 path, m.v2_after - m.v1_after, -e * (m.v2 - m.v1), tol),
+          within({"closest approach of the centres against d",
+                  "closest approach of the centres against $d$"},
+                 path, m.closest, d, 1e-9 * d)};
 }
 
 const std::map<std::string, Runner>& runners() {

@@ -12,8 +12,14 @@
 
 namespace knudsen::pipeline {
 
+// What a check measures, as the command line prints it and as the report typesets it.
+struct Label {
+  std::string text, latex;
+};
+
 struct CheckResult {
   std::string figure, quantity, file;
+  std::string quantity_latex;  // the same, for the report (LaTeX)
   double value = 0, expected = 0, tolerance = 0;
   bool passed = false;
   std::string

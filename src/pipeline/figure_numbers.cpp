@@ -102,7 +102,10 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
     const auto x = snaps.at(k).at("x").get<std::vector<double>>();
     const auto v = snaps.at(k).at("v").get<std::vector<double>>();
     const std::string p = tag[k];
-    out.number(cs, "t" + p, snaps.at(k).at("t").get<double>(), 3);
+    const double t = snaps.at(k).at("t").get<double>();
+    out.number(cs, "t" + p, t, 3);
+    // "t = 0", a start with no unit; "t = 1e4 t0" otherwise.
+    out.set(cs, "when" + p, t == 0 ? "$t=0$" : "$t=" + latex_number(t, 3) + "\\,t_0$");
     out.number(cs, "commuter" + p, x.front() / cm.sys.d, 3);
     out.number(cs, "commuterv" + p, v.front() / std::sqrt(cm.sys.T0), 2);
     // The length the cluster occupies at the right wall, against (N - 1) d close packed.

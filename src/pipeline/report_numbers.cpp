@@ -138,7 +138,7 @@ std::string dilute_row(const std::string& stem, const MdResult& m) {
 }
 
 void model_numbers(LatexNumbers& out, const std::string& stem, const ModelData& m) {
-  out.number(stem, "C", meta_number(m.meta, "C"), 4);
+  out.number(stem, "C", meta_number(m.meta, "C"), 3);  // its jackknife error is ~20 %
   out.number(stem, "nzero", meta_number(m.meta, "n0"), 4);
   out.number(stem, "p", meta_number(m.meta, "p"), 4);
   out.number(stem, "spread", model_spread(m), 3);
@@ -521,7 +521,8 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
   std::string table;
   for (const auto& c : checks) {
     (!c.converged ? unsettled : c.passed ? passed : failed)++;
-    table += latex_text(c.figure) + " & " + latex_text(c.quantity) + " & $" +
+    table += latex_text(c.figure) + " & " +
+             (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) + " & $" +
              latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
              latex_number(c.tolerance, 2) + "$ & " +
              (!c.converged ? "not converged"
