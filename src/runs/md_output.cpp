@@ -227,6 +227,7 @@ nlohmann::json gas_summary(const std::vector<ReplicaRecord>& records, const engi
             {"replica", s.replica_index},
             {"per_replica", s.episodes_per_replica},
             {"coverage", coverage},
+            {"effective", effective_episodes(records, sys.t0(), kAllBatches)},
             {"rare", coverage < kRareCoverage},
             {"rare_definition",
              "the episodes count as independent rare events (the rule of ten in "

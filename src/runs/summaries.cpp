@@ -294,18 +294,38 @@ Summary observable_summary(const std::vector<ReplicaRecord>& records, const engi
   return sum;
 }
 
-double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches) {
-  double covered = 0, total = 0;
+namespace {
+// The durations (t0) of each replica's listed episodes that began before its `batches` batches
+// end, cut there.
+std::vector<double> episode_durations(const std::vector<ReplicaRecord>& records, double t0,
+                                      int batches) {
+  std::vector<double> d;
   for (const auto& r : records) {
     const double until = (batches == kAllBatches ? r.averaged_time : batches * r.batch_length) / t0;
-    total += until;
-    for (const auto& e : r.gas.episodes) {
-      if (e.start >= until) continue;
-      const double end = std::isnan(e.duration) ? until : std::min(until, e.start + e.duration);
-      covered += end - e.start;
-    }
+    for (const auto& e : r.gas.episodes)
+      if (e.start < until)
+        d.push_back((std::isnan(e.duration) ? until : std::min(until, e.start + e.duration)) -
+                    e.start);
   }
+  return d;
+}
+}  // namespace
+
+double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches) {
+  double covered = 0, total = 0;
+  for (const auto& r : records)
+    total += (batches == kAllBatches ? r.averaged_time : batches * r.batch_length) / t0;
+  for (double d : episode_durations(records, t0, batches)) covered += d;
   return total > 0 ? covered / total : 0;
+}
+
+double effective_episodes(const std::vector<ReplicaRecord>& records, double t0, int batches) {
+  double sum = 0, sum2 = 0;
+  for (double d : episode_durations(records, t0, batches)) {
+    sum += d;
+    sum2 += d * d;
+  }
+  return sum2 > 0 ? sum * sum / sum2 : 0;
 }
 
 DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double t0, int batches) {
@@ -336,8 +356,9 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double
   if (d.deepest >= kReachDepth && d.deep_episodes < kDeep)
     d.needed_for_deep = kDeep * d.averaged_time / std::max(d.deep_episodes, 1);
   d.gas_coverage = episode_coverage(records, t0, batches);
-  if (d.gas_episodes >= 1 && d.gas_episodes < kDeep && d.gas_coverage < kRareCoverage)
-    d.needed_for_gas = kDeep * d.averaged_time / d.gas_episodes;
+  d.gas_effective = effective_episodes(records, t0, batches);
+  if (d.gas_episodes >= 1 && d.gas_effective < kDeep && d.gas_coverage < kRareCoverage)
+    d.needed_for_gas = kDeep * d.averaged_time / std::max(d.gas_effective, 1.0);
   d.needed_time = std::max(d.needed_for_deep, d.needed_for_gas);
   return d;
 }
@@ -362,7 +383,9 @@ void require_deep_expansions(Summary& s, const DeepExpansions& d, const KnownGas
              std::to_string(kDeep) + " needed)");
   if (d.needed_for_gas > d.averaged_time)
     s.refuse("the gas held more than the commuter in " + std::to_string(d.gas_episodes) +
-             " independent episodes: the rate of these multi-commuter states, which this error "
+             " independent episodes, worth " +
+             std::to_string(std::max(1L, std::lround(d.gas_effective))) +
+             " by their durations: the rate of these multi-commuter states, which this error "
              "depends on, is not established (" +
              std::to_string(kDeep) + " needed)");
   const auto t0s = [](double t) {  // three significant digits, as in a sentence

@@ -111,8 +111,8 @@ struct ReplicaRecord;
 // Multi-commuter episodes (observers/gas_count.h, already one per independent event): once a
 // run has seen one, it can claim an error only after kDeep of them.
 //   needed_time   the larger of kDeep T / max(deep episodes, 1) (when the deepest expansion
-//                 reached kReachDepth) and kDeep T / gas episodes (when there is one and they
-//                 are rare, kRareCoverage below), else 0 (T
+//                 reached kReachDepth) and kDeep T / effective gas episodes (when there is one
+//                 and they are rare, kRareCoverage below), else 0 (T
 //                 the averaging time summed over replicas);
 //   time_for_1pct the larger of needed_time and T (error / (1% of the value))^2, the time for a
 //                 1% error if it falls as 1/sqrt(t).
@@ -136,10 +136,19 @@ constexpr double kRareCoverage = 0.5;
 // The fraction of the averaging time (of each replica's first `batches` batches) inside its
 // listed multi-commuter episodes, an open one to the end; t0 as in deep_expansions.
 double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches);
+// Episodes weighted by their durations: an excess that long episodes carry is known only as well
+// as the number of episodes that carry it. With durations d_i (listed episodes beginning within
+// the first `batches` batches, an open one to the end; episodes beyond a replica's listed ones,
+// counted only, are left out, which errs low), n_eff = (sum d_i)^2 / sum d_i^2: n for
+// equal durations, about 1 when one episode holds most of the time. The relative error of the
+// time at k >= 2 from a Poisson sequence of episodes is 1/sqrt(n_eff), so the rule of ten asks
+// for kDeep of these, not of the raw count.
+double effective_episodes(const std::vector<ReplicaRecord>& records, double t0, int batches);
 struct DeepExpansions {
   int deep = 0;              // expansions deeper than kDeepDepth
   int deep_episodes = 0;     // of these, the independent episodes
   int gas_episodes = 0;      // multi-commuter episodes (listed and dropped)
+  double gas_effective = 0;  // effective_episodes
   int into_window = 0;       // of the deep ones, those that reached the dilute window (D >= 0.9)
   double gas_coverage = 0;   // episode_coverage
   double deepest = 0;        // the largest depth of any expansion

@@ -147,6 +147,27 @@ TEST_CASE("Rare events count as independent episodes, not one by one", "[runs]")
     CHECK_FALSE(s.converged);
     CHECK(s.reason().find("multi-commuter") != std::string::npos);
   }
+  SECTION("Twenty episodes are enough when they share the time, not when one holds it") {
+    auto equal = with_expansions({}), bunched = with_expansions({});
+    for (int i = 0; i < 10; ++i)
+      for (auto* r : {&equal[0], &equal[1], &bunched[0], &bunched[1]})
+        r->gas.episodes.push_back({2e4 * (i + 1), 100.0, 2, {100.0}});
+    bunched[0].gas.episodes[3].duration = 1e5;  // one long stay among short ones
+    const auto de = runs::deep_expansions(equal, 1.0), db = runs::deep_expansions(bunched, 1.0);
+    CHECK(de.gas_episodes == 20);
+    CHECK(db.gas_episodes == 20);
+    CHECK(de.gas_effective == approx(20.0));
+    // (1e5 + 1900)^2 / (1e10 + 19 * 1e4)
+    CHECK(db.gas_effective == approx(1.0383413, 1e-6));
+    auto s = ok, t = ok;
+    runs::require_deep_expansions(s, de);
+    runs::require_deep_expansions(t, db);
+    CHECK(s.converged);
+    CAPTURE(t.reason());
+    CHECK_FALSE(t.converged);
+    CHECK(t.reason().find("worth 1 by their durations") != std::string::npos);
+    CHECK(db.needed_time == approx(10 * 2e6 / db.gas_effective));
+  }
   SECTION("Episodes that cover most of the run are its normal state and ask nothing") {
     auto records = with_expansions({});
     // Each replica one endless episode from its start, the second still open at the end.
