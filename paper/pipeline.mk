@@ -152,9 +152,11 @@ CONV_SCENES  := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 CONV_DATA    := $(foreach s,$(CONV_SCENES),$(call d,$(s)-convergence).json)
 EXPSTAT_DATA := $(foreach s,$(RARE_SCENES),$(call d,$(s)-expansion-stats).json)
 ALL_DATA     += $(CONV_DATA) $(EXPSTAT_DATA)
-FIGURES      += convergence expansions
+FIGURES      += convergence expansions gas-episodes
 FIG_DATA_convergence := $(CONV_DATA:.json=.dat)
 FIG_DATA_expansions  := $(foreach s,$(RARE_SCENES),$(foreach k,depth duration waiting shares,$(call d,$(s)-exp-$(k)).dat))
+# The multi-commuter episodes of every MD scene (knudsen expansions, "gas").
+FIG_DATA_gas-episodes := $(foreach s,$(RARE_SCENES),$(foreach k,duration gap kmax fraction,$(call d,$(s)-gas-$(k)).dat))
 
 # The relaxation from the start (knudsen relaxation, runs/relaxation.h): each scene of
 # RELAX_SCENES run again with no transient from its packed start (those of RELAX_HOMOGENEOUS
@@ -409,6 +411,17 @@ data/%-exp-waiting$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --columns /waiting/x,/waiting/p,/waiting/poisson --out $@
 data/%-exp-shares$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) extract --in $< --rows /shares --columns depth,time,density,spread --out $@
+# Multi-commuter episodes: survival functions of lifetime and gap (t0) with exp(-x / mean), the
+# episodes per largest k and the fraction with a largest k at least that, the fraction of time
+# at each k.
+data/%-gas-duration$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /gas/duration/x,/gas/duration/p,/gas/duration/memoryless --out $@
+data/%-gas-gap$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /gas/gap/x,/gas/gap/p,/gas/gap/memoryless --out $@
+data/%-gas-kmax$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /gas/k_max/k,/gas/k_max/episodes,/gas/k_max/at_least --out $@
+data/%-gas-fraction$(SFX).dat: data/%-expansion-stats$(SFX).json | $(KNUDSEN)
+	$(KNUDSEN) extract --in $< --columns /gas/time_fraction/k,/gas/time_fraction/fraction --out $@
 
 $(call d,work-precision).json: | $(KNUDSEN)
 	$(BUILD)/knudsen-bench-hydro_work_precision --out $@

@@ -8,8 +8,10 @@
 
 #include "common/error.h"
 #include "common/json_file.h"
+#include "observers/gas_count.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "runs/summaries.h"
 
 namespace knudsen::pipeline {
 namespace {
@@ -49,6 +51,113 @@ std::vector<std::string> stems_at(const nlohmann::json& report, const char* key)
     throw UsageError(std::string("check plan: report.") + key + " must be a list of md stems");
   for (const auto& s : report.at(key)) v.push_back(s.get<std::string>());
   return v;
+}
+
+// The multi-commuter episodes of every scene of "report"."expansions" (knudsen expansions,
+// "gas"; runs/gas_statistics.h): lifetimes, the time at k >= 2 and what the episodes add to the
+// window's density, and the per-scene verdict on the paper's one-rod density.
+template <class Run>
+void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const DataLocation& where,
+                         Run& run) {
+  constexpr int kSettle = 10;  // the rule of ten (runs/summaries.h): events an error can rest on
+  auto num = [](double v, int d = 2) {
+    return std::isfinite(v) ? "$" + latex_number(v, d) + "$" : std::string("--");
+  };
+  auto value = [](const nlohmann::json& j, const char* ptr) {
+    const auto& v = j.at(nlohmann::json::json_pointer(ptr));
+    return v.is_number() ? v.get<double>() : NAN;
+  };
+  std::string lifetimes, density;
+  std::map<std::string, double> mean_of, residual_of, neps_of;
+  for (const auto& stem : stems_at(report, "expansions")) {
+    const MdResult& m = run(stem);
+    const nlohmann::json x =
+        read_json_file(where.path(stem + "-expansion-stats"), "expansion statistics");
+    const std::string row = "\\texttt{" + latex_text(stem) + "}";
+    if (!x.contains("gas") || !m.meta.contains("gas")) {
+      lifetimes += row + " & \\multicolumn{6}{l}{no gas count}\\\\\n";
+      density += row + " & \\multicolumn{6}{l}{no gas count}\\\\\n";
+      continue;
+    }
+    const nlohmann::json& g = x.at("gas");
+    const std::string key = latex_key(stem);
+    const double T = value(g, "/averaged_time_t0");
+    const long long count = std::lround(value(g, "/count"));
+    const int carriers = static_cast<int>(std::lround(value(g, "/carriers")));
+    const double mean = value(g, "/mean_duration_t0"), resid = value(g, "/residual_at_merge_t0");
+    const double cv = value(g, "/cv_duration"), gap = value(g, "/mean_gap_t0");
+    const double f = value(g, "/high_fraction/value"), ferr = value(g, "/high_fraction/error");
+    double km1 = 0;  // the time average of k - 1 (the overflow bin counted at kMaxK + 1)
+    const auto& fr = g.at("/time_fraction/fraction"_json_pointer);
+    for (std::size_t k = 0; k < fr.size(); ++k)
+      if (fr[k].is_number()) km1 += static_cast<double>(k) * fr[k].get<double>();
+    const double free_sites = m.sys.L / m.sys.d - m.sys.N;
+    const Estimate n = md_summary(m, "dilute_n");
+    const double excess = n.value * free_sites - 1, excess_err = n.err * free_sites;
+    const double neps = m.sys.N * (1 - m.sys.e * m.sys.e);
+    const double coverage = number_at(m.meta, "/gas/episodes/coverage");
+    mean_of[stem] = mean;
+    residual_of[stem] = resid;
+    neps_of[stem] = neps;
+
+    out.set("gas", key + "count", std::to_string(count));
+    out.set("gas", key + "carriers", std::to_string(carriers));
+    out.number("gas", key + "rate", count / T * 1e6, 2);
+    out.number("gas", key + "mean", mean, 2);
+    out.number("gas", key + "resid", resid, 2);
+    out.number("gas", key + "cv", cv, 2);
+    out.number("gas", key + "neps", neps, 2);
+    out.set("gas", key + "frac", std::isfinite(ferr) ? latex_pm(f, ferr) : latex_number(f, 2));
+    out.number("gas", key + "km", km1, 2);
+    out.set("gas", key + "excess", latex_pm(100 * excess, 100 * excess_err));
+    out.number("gas", key + "settle", T * kSettle / std::max(carriers, 1), 1);
+
+    lifetimes += row + " & " + std::to_string(count) + " & " + num(count / T * 1e6) + " & " +
+                 num(mean) + " & " + num(resid) + " & " + num(cv) + " & " + num(gap) + "\\\\\n";
+    // The verdict on one rod over L/d - N for the time average.
+    std::string verdict;
+    const bool normal = coverage >= runs::kRareCoverage;
+    if (count == 0)
+      verdict = "none seen";
+    else if (!normal && carriers < kSettle)
+      verdict = "not settled: half the time at $k\\ge2$ in " +
+                counted(carriers, "episode", "episodes") + "; $\\sim" +
+                latex_number(T * kSettle / carriers, 1) + "\\,t_0$ would settle it";
+    else if (!n.converged)
+      verdict = "not settled: $\\tilde n$ not converged";
+    else if (std::abs(excess) <= 3 * excess_err)
+      verdict = "holds within $3\\sigma$";
+    else
+      verdict =
+          std::string(excess > 0 ? "exceeded" : "undershot") + (normal ? " (normal state)" : "");
+    out.set("gas", key + "verdict", verdict);
+    const auto e = x.at("gas").at("effect");
+    auto ratio = [&](const char* k) {
+      return e.contains(k) && e.at(k).is_number() ? num(e.at(k).get<double>(), 3)
+                                                  : std::string("--");
+    };
+    density += row + " & $" + (std::isfinite(ferr) ? latex_pm(f, ferr) : latex_number(f, 2)) +
+               "$ & " + num(km1) + " & $" + latex_pm(100 * excess, 100 * excess_err) + "$ & " +
+               ratio("temperature") + " & " + ratio("spread") + " & " + std::to_string(carriers) +
+               " & " + verdict + "\\\\\n";
+  }
+  out.set("gas", "lifetimes", lifetimes);
+  out.set("gas", "density", density);
+  out.exact("gas", "merge", observers::GasCount::kMerge);
+  out.set("gas", "settlecount", std::to_string(kSettle));
+
+  // The scaling test: the lifetimes of two scenes of "report"."gas_scaling" against what a loss
+  // per pass in proportion to N epsilon would give, (N eps)_b / (N eps)_a.
+  const auto pair = stems_at(report, "gas_scaling");
+  if (pair.size() == 2 && mean_of.count(pair[0]) && mean_of.count(pair[1])) {
+    const auto &a = pair[0], &b = pair[1];
+    out.number("gas", "scalemean", mean_of[a] / mean_of[b], 2);
+    out.number("gas", "scaleresid", residual_of[a] / residual_of[b], 2);
+    out.number("gas", "scaleneps", neps_of[b] / neps_of[a], 2);
+    out.number("gas", "scalenepsratio", neps_of[a] / neps_of[b], 2);
+  } else if (!pair.empty()) {
+    throw UsageError("check plan: report.gas_scaling must name two scenes of report.expansions");
+  }
 }
 
 }  // namespace
@@ -149,6 +258,7 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
            "\\\\\n";
   }
   out.set("rare", "gas", gas);
+  gas_episode_numbers(out, report, where, run);
 }
 
 }  // namespace knudsen::pipeline

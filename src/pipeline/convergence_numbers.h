@@ -16,7 +16,19 @@
 //   \kn{rare}{gas}         rows of the multi-commuter table: per scene of "report"."expansions"
 //                          its meta.gas: averaging time, the fraction of it with more than the
 //                          commuter in the gas, the independent episodes, their rate per 1e6 t0
-//                          (or its 95% bound 3/T when none was seen) and the longest.
+//                          (or its 95% bound 3/T when none was seen) and the longest;
+//   \kn{gas}{lifetimes}   rows per scene of "report"."expansions" (expansion-stats "gas"):
+//                          episodes, rate per 1e6 t0, mean lifetime, mean residual lifetime past
+//                          kMerge, cv, mean gap;
+//   \kn{gas}{density}     rows: time fraction at k >= 2 (the replicas' scatter its error), the
+//                          time average of k - 1, the window density's excess over 1/(L/d - N)
+//                          in percent, the window temperature and S during episodes over
+//                          outside, the carriers (episodes holding half the time at k >= 2) and
+//                          the verdict on one rod over L/d - N;
+//   \kn{gas}{STEMkey}     those one by one (count, rate, mean, resid, cv, neps, frac, km,
+//                          excess, carriers, settle, verdict);
+//   \kn{gas}{scale...}    the lifetimes of the two scenes of "report"."gas_scaling" over one
+//                          another beside the inverse ratio of their N epsilon.
 #include <nlohmann/json.hpp>
 
 #include "pipeline/checks.h"
