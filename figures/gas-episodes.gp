@@ -17,6 +17,7 @@ set logscale xy
 set format x tex('$10^{%T}$', '10^{%T}')
 set format y tex('$10^{%T}$', '10^{%T}')
 set ylabel tex('$P(X\ge x)$', 'P(X ≥ x)')
+set autoscale x
 set yrange [1e-3:1]
 set key bottom left
 set xlabel tex('(a) lifetime of an episode $/t_0$', '(a) lifetime of an episode / t0')
@@ -24,18 +25,20 @@ plot for [i=1:5] f(i, 'duration') using (pos($1)):2 with steps lw 2 lc rgb word(
      for [i=1:5] f(i, 'duration') using (pos($1)):3 with lines dt 3 lw 1.5 lc rgb word(colours, i) \
        title (i == 1 ? tex('$e^{-x/\text{mean}}$', 'exp(-x/mean)') : '')
 unset key
+set autoscale x
 set xlabel tex('(b) gap from one episode to the next $/t_0$', '(b) gap from one episode to the next / t0')
 plot for [i=1:5] f(i, 'gap') using (pos($1)):2 with steps lw 2 lc rgb word(colours, i) notitle, \
      for [i=1:5] f(i, 'gap') using (pos($1)):3 with lines dt 3 lw 1.5 lc rgb word(colours, i) notitle
-set xlabel tex('(c) largest number of rods in the gas, $k_{\max}$', '(c) largest number of rods in the gas, k_max')
-set ylabel tex('$P(k_{\max}\ge k)$', 'P(k_max ≥ k)')
+set xlabel tex('(c) largest number of rods in the gas, $k_{\max}$', '(c) largest number of rods in the gas, k_{max}')
+set ylabel tex('$P(k_{\max}\ge k)$', 'P(k_{max} ≥ k)')
 set format x '%g'
 set xrange [2:200]
 set yrange [1e-3:1]
 plot for [i=1:5] f(i, 'kmax') using 1:(pos($3)) with steps lw 2 lc rgb word(colours, i) notitle
 set xlabel tex('(d) rods in the gas, $k$ ($17$: $k>16$)', '(d) rods in the gas, k (17: k > 16)')
 set ylabel tex('fraction of the averaged time at $k$', 'fraction of the averaged time at k')
-set xrange [1:17]
+unset logscale x
+set xrange [0.5:17.5]
 set yrange [1e-6:1]
 set format y tex('$10^{%T}$', '10^{%T}')
 plot for [i=1:5] f(i, 'fraction') using 1:(pos($2)) with linespoints lw 1.5 pt 7 ps 0.6 lc rgb word(colours, i) notitle
