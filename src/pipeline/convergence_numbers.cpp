@@ -59,7 +59,7 @@ std::vector<std::string> stems_at(const nlohmann::json& report, const char* key)
 template <class Run>
 void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const DataLocation& where,
                          Run& run) {
-  constexpr int kSettle = 10;  // the rule of ten (runs/summaries.h): events an error can rest on
+  constexpr int kSettle = runs::kDeep;  // the rule of ten (runs/summaries.h)
   auto num = [](double v, int d = 2) {
     return std::isfinite(v) ? "$" + latex_number(v, d) + "$" : std::string("--");
   };
@@ -83,7 +83,8 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     const std::string key = latex_key(stem);
     const double T = value(g, "/averaged_time_t0");
     const long long count = std::lround(value(g, "/count"));
-    const int carriers = static_cast<int>(std::lround(value(g, "/carriers")));
+    // The episodes weighted by their durations, as the run's summaries count them.
+    const double neff = number_at(m.meta, "/gas/episodes/effective");
     const double mean = value(g, "/mean_duration_t0"), resid = value(g, "/residual_at_merge_t0");
     const double cv = value(g, "/cv_duration"), gap = value(g, "/mean_gap_t0");
     const double f = value(g, "/high_fraction/value"), ferr = value(g, "/high_fraction/error");
@@ -101,7 +102,7 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     neps_of[stem] = neps;
 
     out.set("gas", key + "count", std::to_string(count));
-    out.set("gas", key + "carriers", std::to_string(carriers));
+    out.number("gas", key + "neff", neff, 2);
     out.number("gas", key + "rate", count / T * 1e6, 2);
     out.number("gas", key + "mean", mean, 2);
     out.number("gas", key + "resid", resid, 2);
@@ -110,7 +111,7 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     out.set("gas", key + "frac", std::isfinite(ferr) ? latex_pm(f, ferr) : latex_number(f, 2));
     out.number("gas", key + "km", km1, 2);
     out.set("gas", key + "excess", latex_pm(100 * excess, 100 * excess_err));
-    out.number("gas", key + "settle", T * kSettle / std::max(carriers, 1), 1);
+    out.number("gas", key + "settle", T * kSettle / std::max(neff, 1.0), 1);
 
     lifetimes += row + " & " + std::to_string(count) + " & " + num(count / T * 1e6) + " & " +
                  num(mean) + " & " + num(resid) + " & " + num(cv) + " & " + num(gap) + "\\\\\n";
@@ -119,10 +120,10 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     const bool normal = coverage >= runs::kRareCoverage;
     if (count == 0)
       verdict = "none seen";
-    else if (!normal && carriers < kSettle)
-      verdict = "not settled: half the time at $k\\ge2$ in " +
-                counted(carriers, "episode", "episodes") + "; $\\sim" +
-                latex_number(T * kSettle / carriers, 1) + "\\,t_0$ would settle it";
+    else if (!normal && neff < kSettle)
+      verdict = "not settled: the episodes are worth " + latex_number(neff, 2) +
+                " by their durations; $\\sim" + latex_number(T * kSettle / std::max(neff, 1.0), 1) +
+                "\\,t_0$ would settle it";
     else if (!n.converged)
       verdict = "not settled: $\\tilde n$ not converged";
     else if (std::abs(excess) <= 3 * excess_err)
@@ -138,8 +139,8 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     };
     density += row + " & $" + (std::isfinite(ferr) ? latex_pm(f, ferr) : latex_number(f, 2)) +
                "$ & " + num(km1) + " & $" + latex_pm(100 * excess, 100 * excess_err) + "$ & " +
-               ratio("temperature") + " & " + ratio("spread") + " & " + std::to_string(carriers) +
-               " & " + verdict + "\\\\\n";
+               ratio("temperature") + " & " + ratio("spread") + " & " + num(neff) + " & " +
+               verdict + "\\\\\n";
   }
   out.set("gas", "lifetimes", lifetimes);
   out.set("gas", "density", density);

@@ -1,5 +1,6 @@
 #include "pipeline/latex_numbers.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +20,13 @@ std::string latex_number(double v, int digits) {
   if (!std::isfinite(v)) return "\\text{n/a}";
   if (v == 0) return "0";
   const int ex = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  if (ex >= -3 && ex <= 5) return fixed(v, digits - 1 - ex);
+  if (ex >= -3 && ex <= 5) {
+    // Fewer digits than the integer part has: rounded, or it is written scientific below.
+    if (digits - 1 - ex >= 0) return fixed(v, digits - 1 - ex);
+    if (ex < 3)
+      return fixed(
+          std::round(v / std::pow(10.0, ex + 1 - digits)) * std::pow(10.0, ex + 1 - digits), 0);
+  }
   const double m = v / std::pow(10.0, ex);
   return fixed(m, digits - 1) + "\\times10^{" + std::to_string(ex) + "}";
 }
@@ -90,7 +97,10 @@ std::string latex_text(const std::string& s) {
 std::string latex_pm(double v, double err) {
   if (!std::isfinite(err) || !(err > 0)) return latex_number(v, 6);
   const int ee = static_cast<int>(std::floor(std::log10(err))) - 1;  // last digit kept
-  const int ve = v != 0 ? static_cast<int>(std::floor(std::log10(std::abs(v)))) : ee;
+  // The scale of the larger of the two, so that a value much smaller than its error reads
+  // 0.000 +- 0.027, not (2 +- 269) x 10^-4.
+  const int ve =
+      std::max(v != 0 ? static_cast<int>(std::floor(std::log10(std::abs(v)))) : ee, ee + 1);
   if (ve >= -3 && ve <= 5) return fixed(v, -ee) + " \\pm " + fixed(err, -ee);
   const double s = std::pow(10.0, ve);
   return "(" + fixed(v / s, ve - ee) + " \\pm " + fixed(err / s, ve - ee) + ")\\times10^{" +

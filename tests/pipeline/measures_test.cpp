@@ -56,6 +56,15 @@ TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
   SECTION("small numbers use powers of ten") {
     CHECK(pl::latex_number(1.23e-5, 3) == "1.23\\times10^{-5}");
   }
+  SECTION("a number keeps only the digits asked for, rounded") {
+    CHECK(pl::latex_number(534043, 1) == "5\\times10^{5}");
+    CHECK(pl::latex_number(53.4, 1) == "50");
+    CHECK(pl::latex_number(534043, 6) == "534043");
+  }
+  SECTION("a value much smaller than its error takes the error's scale") {
+    CHECK(pl::latex_pm(0.0002, 0.0269) == "0.000 \\pm 0.027");
+    CHECK(pl::latex_pm(2.0e-6, 3.1e-5) == "(0.2 \\pm 3.1)\\times10^{-5}");
+  }
   SECTION("text loses its LaTeX specials") {
     CHECK(pl::latex_text("E_exch -> 0") == "E\\_exch $\\to$ 0");
   }
