@@ -6,8 +6,8 @@
 #     its plan/): a run whose every shard is done is merged (knudsen merge, which keeps each shard's
 #     own provenance in meta.shards) into RELEASE/data/RUN-paper.json.gz and .csv.gz, and its
 #     plan is copied to RELEASE/plan/; a run with some shards done has those published alone, as
-#     RELEASE/shards/RUN-shardK-paper.json.gz, so that no CPU hour is lost; a later add merges
-#     them with the rest. Shards are taken from SRC where they are, else from RELEASE/shards.
+#     RELEASE/shards/RUN-shardK-paper.json.gz, with the plan, so that no CPU hour is lost; a later
+#     add (on any machine) merges them with the rest. Shards are taken from SRC where they are, else from RELEASE/shards.
 #     Merging again digests an older binary's full expansion lists (runs/expansion_digest.h).
 #   tools/release.sh add-file KNUDSEN SRC RELEASE FILE...
 #     publishes other paper-fidelity outputs of SRC (relaxation runs, traces, the MD
@@ -105,6 +105,7 @@ add() {
         gzip -n -9 -c "$tmpdir/one.json" > "$g"
         manifest "$kn" "$rel" "$g"
       done
+      [ "$plan" = "$rel/plan/$run-paper.mk" ] || cp "$plan" "$rel/plan/$run-paper.mk"
       echo "release: $run: shards ${missing[*]} of $(wc -w <<< "$shards") still to run; published the others"
       continue
     fi
@@ -113,7 +114,7 @@ add() {
       gzip -n -9 -c "$tmpdir/$run-paper.$x" > "$rel/data/$run-paper.$x.gz"
       manifest "$kn" "$rel" "$rel/data/$run-paper.$x.gz"
     done
-    cp "$plan" "$rel/plan/$run-paper.mk"
+    [ "$plan" = "$rel/plan/$run-paper.mk" ] || cp "$plan" "$rel/plan/$run-paper.mk"
     for k in $shards; do
       rm -f "$rel/shards/$run-shard$k-paper.json.gz"
       unlist "$rel" "shards/$run-shard$k-paper.json.gz"
