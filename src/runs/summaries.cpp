@@ -295,13 +295,19 @@ Summary observable_summary(const std::vector<ReplicaRecord>& records, const engi
 }
 
 namespace {
+// How long a replica averaged within its first `batches` batches (kAllBatches: all of it), in
+// the records' time units: the one prefix every rare-event count below is cut at.
+double averaged_until(const ReplicaRecord& r, int batches) {
+  return batches == kAllBatches ? r.averaged_time : batches * r.batch_length;
+}
+
 // The durations (t0) of each replica's listed episodes that began before its `batches` batches
 // end, cut there.
 std::vector<double> episode_durations(const std::vector<ReplicaRecord>& records, double t0,
                                       int batches) {
   std::vector<double> d;
   for (const auto& r : records) {
-    const double until = (batches == kAllBatches ? r.averaged_time : batches * r.batch_length) / t0;
+    const double until = averaged_until(r, batches) / t0;
     for (const auto& e : r.gas.episodes)
       if (e.start < until)
         d.push_back((std::isnan(e.duration) ? until : std::min(until, e.start + e.duration)) -
@@ -313,8 +319,7 @@ std::vector<double> episode_durations(const std::vector<ReplicaRecord>& records,
 
 double episode_coverage(const std::vector<ReplicaRecord>& records, double t0, int batches) {
   double covered = 0, total = 0;
-  for (const auto& r : records)
-    total += (batches == kAllBatches ? r.averaged_time : batches * r.batch_length) / t0;
+  for (const auto& r : records) total += averaged_until(r, batches) / t0;
   for (double d : episode_durations(records, t0, batches)) covered += d;
   return total > 0 ? covered / total : 0;
 }
@@ -333,7 +338,7 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double
   DeepExpansions d;
   double total = 0, deep_time = 0;
   for (const auto& r : records) {
-    const double until = batches == kAllBatches ? r.averaged_time : batches * r.batch_length;
+    const double until = averaged_until(r, batches);
     d.averaged_time += until;
     d.deepest = std::max(d.deepest, r.expansions.deepest_before(until));
     // An episode that began before `until` counts whole: its number of expansions and those
