@@ -449,7 +449,7 @@ $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 # also remade whenever the binary that computes them is rebuilt).
 $(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json $(KNUDSEN)
 	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(FIDELITY) \
-	  --out $(NUMBERS) --widths $(WIDTHS)
+	  --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS)
 
 # --- figures ------------------------------------------------------------------------------
 # One gnuplot script per figure: cairolatex (LaTeX fonts) compiled to a standalone vector PDF,

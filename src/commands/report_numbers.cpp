@@ -25,6 +25,10 @@ int run_report_numbers(const Params& p, int, char**) {
   pipeline::relaxation_numbers(r.numbers, plan, where);
   pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
   r.numbers.set("build", "fidelity", p.text("fidelity"));
+  const double shard_hours = p.real("shard-hours");
+  if (!(shard_hours > 0))
+    throw UsageError("--shard-hours must be > 0 (the CPU hours of one paper shard, SHARD_HOURS)");
+  r.numbers.number("build", "shardhours", shard_hours, 2);
   r.numbers.set("build", "suffix", p.text("suffix"));
   r.numbers.set("build", "version", version());
   write_file_atomically(p.text("out"), r.numbers.text());
@@ -50,6 +54,13 @@ const CommandRegistration reg{
       "default",
       "the fidelity named in the report",
       {"quick", "default", "paper"},
+      false,
+      false},
+     {"shard-hours",
+      K::Real,
+      nullptr,
+      "the CPU hours a shard of the paper's build takes at most (the pipeline's SHARD_HOURS)",
+      {},
       false,
       false},
      {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},

@@ -108,7 +108,7 @@ std::vector<CheckResult> transient_check(const nlohmann::json& c, const DataLoca
                             {"transient (t0) against the relaxation from the " + init +
                                  " start (slowest: " + slowest + ")",
                              "transient ($t_0$) against the relaxation from the " + init +
-                                 " start (slowest: " + latex_text(slowest) + ")"},
+                                 " start (slowest: " + summary_latex_name(slowest) + ")"},
                             m.path, params.value("transient", NAN),
                             needed.is_number() ? needed.get<double>() : INFINITY, 0.0);
   if (!needed.is_number() || !std::isfinite(needed.get<double>())) {

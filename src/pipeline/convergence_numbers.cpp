@@ -53,6 +53,21 @@ std::vector<std::string> stems_at(const nlohmann::json& report, const char* key)
   return v;
 }
 
+// One scene's lifetimes in words: the cv, the mean residual life of the episodes that lasted
+// kMerge (when any did) and the mean lifetime.
+std::string lifetime_phrase(long long count, double mean, double resid, double cv) {
+  const std::string merge = "$" + latex_exact(observers::GasCount::kMerge) + "\\,t_0$";
+  const std::string mean_text = "$" + latex_number(mean, 2) + "\\,t_0$";
+  if (count == 0) return "no episode was seen";
+  if (count == 1) return "the one episode seen lasted " + mean_text;
+  const std::string cv_text = "the cv is $" + latex_number(cv, 2) + "$";
+  if (!std::isfinite(resid))
+    return cv_text + " and the mean lifetime " + mean_text + ", none of the " +
+           std::to_string(count) + " episodes lasting " + merge;
+  return cv_text + " and an episode that has lasted " + merge + " has on average $" +
+         latex_number(resid, 2) + "\\,t_0$ still to go, against a mean lifetime of " + mean_text;
+}
+
 // The multi-commuter episodes of every scene of "report"."expansions" (knudsen expansions,
 // "gas"; runs/gas_statistics.h): lifetimes, the time at k >= 2 and what the episodes add to the
 // window's density, and the per-scene verdict on the paper's one-rod density.
@@ -112,6 +127,7 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     out.number("gas", key + "km", km1, 2);
     out.set("gas", key + "excess", latex_pm(100 * excess, 100 * excess_err));
     out.number("gas", key + "settle", T * kSettle / std::max(neff, 1.0), 1);
+    out.set("gas", key + "life", lifetime_phrase(count, mean, resid, cv));
 
     lifetimes += row + " & " + std::to_string(count) + " & " + num(count / T * 1e6) + " & " +
                  num(mean) + " & " + num(resid) + " & " + num(cv) + " & " + num(gap) + "\\\\\n";
@@ -153,7 +169,13 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
   if (pair.size() == 2 && mean_of.count(pair[0]) && mean_of.count(pair[1])) {
     const auto &a = pair[0], &b = pair[1];
     out.number("gas", "scalemean", mean_of[a] / mean_of[b], 2);
-    out.number("gas", "scaleresid", residual_of[a] / residual_of[b], 2);
+    const double resid_ratio = residual_of[a] / residual_of[b];
+    out.set("gas", "scaleresid",
+            std::isfinite(resid_ratio)
+                ? ", their residual lives past $" + latex_exact(observers::GasCount::kMerge) +
+                      "\\,t_0$ in the ratio $" + latex_number(resid_ratio, 2) + "$,"
+                : std::string(" (too few lasted $") + latex_exact(observers::GasCount::kMerge) +
+                      "\\,t_0$ for a ratio of residual lives),");
     out.number("gas", "scaleneps", neps_of[b] / neps_of[a], 2);
     out.number("gas", "scalenepsratio", neps_of[a] / neps_of[b], 2);
   } else if (!pair.empty()) {

@@ -25,6 +25,9 @@ struct Estimate {
 // not converged.
 Estimate md_summary(const runs::MdResult& m, const std::string& name);
 
+// A summary's name (as md_summary takes it, or "x_cm") in the report's words and symbols.
+std::string summary_latex_name(const std::string& name);
+
 // The fitted C of a `hydro --fit` result, its one error (meta.fit.C_err: the jackknife over the
 // MD replicas, commands/hydro.cpp) and whether it is settled (meta.fit.converged: the profile's
 // S converged and the fit inside its bracket). A model whose C was given has no fit: NaN error,

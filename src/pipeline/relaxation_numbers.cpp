@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/json_file.h"
+#include "pipeline/measures.h"
 #include "pipeline/run_data.h"
 #include "runs/relaxation.h"
 #include "runs/summaries.h"
@@ -19,20 +20,10 @@ std::string tau_cell(const nlohmann::json& fit, double first_window, double run)
   const std::string state = fit.value("state", std::string("?"));
   if (state == "relaxed at once") return "$<" + latex_number(first_window, 2) + "$";
   if (state == "not relaxed") return "$>" + latex_number(run, 2) + "$";
-  return "$" + latex_number(number_at(fit, "/tau_t0"), 2) + "$\\,[" +
+  return "$" + latex_number(number_at(fit, "/tau_t0"), 2) + "\\,[" +
          latex_number(number_at(fit, "/tau_lo_t0"), 2) + ", " +
          latex_number(number_at(fit, "/tau_hi_t0"), 2) +
-         "], $\\beta=" + latex_number(number_at(fit, "/beta"), 2) + "$";
-}
-
-// An observable's name in the text.
-std::string latex_name(const std::string& name) {
-  if (name == "dilute_n") return "the window's $\\tilde n$";
-  if (name == "plateau_T") return "the window's $\\tilde T$";
-  if (name == "spread_S") return "$S$";
-  if (name == "exch_peak_x") return "the position of the $E_{\\mathrm{exch}}$ peak";
-  if (name == "x_cm") return "$x_{\\mathrm{CM}}$";
-  return latex_text(name);
+         "]$, $\\beta=" + latex_number(number_at(fit, "/beta"), 2) + "$";
 }
 
 }  // namespace
@@ -66,7 +57,7 @@ void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const Dat
       out.number("relax", k + "tau", fit.is_object() ? number_at(fit, "/tau_t0") : NAN, 2);
       out.number("relax", k + "beta", fit.is_object() ? number_at(fit, "/beta") : NAN, 2);
       out.number("relax", k + "needed", needed, 2);
-      out.set("relax", k + "slowest", latex_name(slowest));
+      out.set("relax", k + "slowest", summary_latex_name(slowest));
     }
   }
   out.set("relax", "table", table);

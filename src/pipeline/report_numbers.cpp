@@ -75,7 +75,9 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
 struct MdCost {
   double averaged_t0 = NAN, per_replica_t0 = NAN, collisions = NAN, cpu = NAN, per_t0 = NAN,
          per_cpu_second = NAN;
-  double paper_cpu = NAN;   // CPU seconds for kPaperT0 of averaging at this run's rates
+  // CPU seconds for kPaperT0 of averaging at this run's CPU per averaged t0, plus this run's
+  // transients
+  double paper_cpu = NAN;
   double transient_t0 = 0;  // simulated and discarded, summed over the replicas
 };
 constexpr double kPaperT0 = 5e7;
@@ -88,16 +90,19 @@ MdCost md_cost(const MdResult& m) {
   c.cpu = meta_number(m.meta, "cpu_seconds");
   c.per_cpu_second = meta_number(m.meta, "collisions_per_cpu_second");
   if (!std::isfinite(c.per_cpu_second)) c.per_cpu_second = c.collisions / c.cpu;
-  // Collisions per t0 over everything simulated (every replica's transient included, as in the
-  // CPU time).
   const double replicas =
       m.meta.contains("replica_count") ? m.meta.at("replica_count").get<double>() : 1.0;
   double transient = 0;
   if (m.meta.contains("params") && m.meta.at("params").contains("transient"))
     transient = m.meta.at("params").at("transient").get<double>();
   c.transient_t0 = replicas * transient;
-  c.per_t0 = c.collisions / (c.averaged_t0 + c.transient_t0);
-  c.paper_cpu = kPaperT0 * c.per_t0 / c.per_cpu_second;
+  // meta.collisions counts the averaging's collisions only; meta.cpu_seconds_transient is the
+  // transients' share of the CPU time (absent from older results, which then count it as
+  // averaging).
+  c.per_t0 = c.collisions / c.averaged_t0;
+  double transient_cpu = meta_number(m.meta, "cpu_seconds_transient");
+  if (!std::isfinite(transient_cpu)) transient_cpu = 0;
+  c.paper_cpu = kPaperT0 * (c.cpu - transient_cpu) / c.averaged_t0 + transient_cpu;
   return c;
 }
 
@@ -441,9 +446,10 @@ void dilute_numbers(LatexNumbers& out, const MdRuns& runs) {
               ? "The dilute density converged in " + of +
                     " at this fidelity, so none of them can test one rod over the range of its "
                     "centre, $1/(L/d-N)$."
-              : "The dilute density converged in " + of + "; in " + some(fitsC) +
-                    " of these it lies within three errors of one rod over the range of its "
-                    "centre, $1/(L/d-N)$.");
+              : "The dilute density converged in " + of +
+                    ", and lies within three errors of "
+                    "one rod over the range of its centre, $1/(L/d-N)$, in " +
+                    some(fitsC) + " of them.");
 }
 
 // Each model run's numbers, and its ñ(0) against the MD dilute density of its scene.
@@ -514,6 +520,16 @@ void md_time_numbers(LatexNumbers& out, const MdRuns& all, std::size_t scenes) {
               : " ($" + latex_number(cpu, 3) + "$\\,s with the replicas of Fig.~4)");
 }
 
+// The stem a check's data file has in `where` ("data/fig4-e0.999-paper.json": "fig4-e0.999"), or
+// "" when `file` is no such file (an unreadable one's message).
+std::string data_stem(const std::string& file, const DataLocation& where) {
+  const std::string prefix = where.dir + "/", tail = where.suffix + ".json";
+  if (file.size() <= prefix.size() + tail.size() || file.rfind(prefix, 0) != 0 ||
+      file.compare(file.size() - tail.size(), tail.size(), tail) != 0)
+    return "";
+  return file.substr(prefix.size(), file.size() - prefix.size() - tail.size());
+}
+
 // The outcome of every check, as the report's table.
 void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
   const auto checks = run_plan(plan, where);
@@ -521,9 +537,11 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
   std::string table;
   for (const auto& c : checks) {
     (!c.converged ? unsettled : c.passed ? passed : failed)++;
-    table += latex_text(c.figure) + " & " +
-             (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) + " & $" +
-             latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
+    const std::string stem = data_stem(c.file, where);
+    table += latex_text(c.figure) +
+             (stem.empty() ? std::string() : "\\newline\\texttt{" + latex_text(stem) + "}") +
+             " & " + (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) +
+             " & $" + latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
              latex_number(c.tolerance, 2) + "$ & " +
              (!c.converged ? "not converged"
               : c.passed   ? "pass"
