@@ -11,7 +11,8 @@
 namespace knudsen {
 namespace {
 constexpr std::string_view kMagic = "knudsen-checkpoint\n";
-constexpr std::uint64_t kFormat = 2;  // 2: replicas store their transient fingerprint
+// 2: replicas store their transient fingerprint; 3: and the CPU seconds spent so far
+constexpr std::uint64_t kFormat = 3;
 }  // namespace
 
 std::string hex64(std::uint64_t v) {

@@ -29,7 +29,7 @@ struct ReplicaRecord {
   int index = 0;
   std::uint64_t seed = 0;
   double averaged_time = 0, simulated_time = 0, cpu_seconds = 0;
-  double cpu_seconds_transient = 0;  // part of cpu_seconds (0 where resumed after the transient)
+  double cpu_seconds_transient = 0;  // part of cpu_seconds (both kept through checkpoints)
   // Chain::fingerprint() at the transient's end and at the run's end; 0 in results of builds
   // before fingerprints.
   std::uint64_t fingerprint_transient = 0, fingerprint_end = 0;

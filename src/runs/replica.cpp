@@ -12,6 +12,28 @@ double thread_cpu_seconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
+
+// Adds this thread's CPU time to the totals at every tick() and when the scope ends, by return or
+// by exception: a checkpoint taken at a slice's end (or after an interruption) then holds the
+// CPU spent up to that point, and a resumed run's CPU is that of the whole result.
+class CpuAccount {
+ public:
+  CpuAccount(double& a, double* b = nullptr) : a_(a), b_(b), last_(thread_cpu_seconds()) {}
+  CpuAccount(const CpuAccount&) = delete;
+  CpuAccount& operator=(const CpuAccount&) = delete;
+  ~CpuAccount() { tick(); }
+  void tick() {
+    const double now = thread_cpu_seconds();
+    a_ += now - last_;
+    if (b_) *b_ += now - last_;
+    last_ = now;
+  }
+
+ private:
+  double& a_;
+  double* b_;
+  double last_;
+};
 }  // namespace
 
 std::uint64_t replica_seed(std::uint64_t seed, int index) {
@@ -43,10 +65,11 @@ Replica::Replica(const MdConfig& c, int i)
 
 void Replica::run_transient(const Progress& progress) {
   if (transient_done) return;
-  const double cpu0 = thread_cpu_seconds();
+  CpuAccount cpu(cpu_seconds, &cpu_seconds_transient);
   engine::NullObserver none;
   for (int s = 1; s <= kSlices && transient_ > 0; ++s) {
     run_to(transient_ * s / kSlices, none);
+    cpu.tick();
     if (progress) progress(*this);
   }
   run_to(transient_, none);
@@ -54,12 +77,10 @@ void Replica::run_transient(const Progress& progress) {
   at_start = chain.counters();
   fingerprint_transient = chain.fingerprint();
   transient_done = true;
-  cpu_seconds_transient += thread_cpu_seconds() - cpu0;
-  cpu_seconds += thread_cpu_seconds() - cpu0;
 }
 
 void Replica::advance_to(double averaging, const Progress& progress) {
-  const double cpu0 = thread_cpu_seconds();
+  CpuAccount cpu(cpu_seconds);
   // The run ends exactly where a batch does (batch_end counts from the transient's end), so that
   // batch is closed. Its slices end at the batch ends, where the recorder stops the chain anyway:
   // a slice end elsewhere would move the clock on between two events, and where a new epoch then
@@ -91,9 +112,9 @@ void Replica::advance_to(double averaging, const Progress& progress) {
       default:
         run_to(t, neither);
     }
+    cpu.tick();
     if (progress) progress(*this);
   }
-  cpu_seconds += thread_cpu_seconds() - cpu0;
 }
 
 // Checkpoints (runs/checkpoint.h).
@@ -101,6 +122,8 @@ void Replica::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(index));
   out.u64(transient_done);
   out.u64(fingerprint_transient);
+  out.f64(cpu_seconds);
+  out.f64(cpu_seconds_transient);
   engine::save(out, at_start);
   chain.save(out);
   recorder.save(out);
@@ -117,6 +140,10 @@ void Replica::load(StateReader& in) {
     throw CorruptState("the replicas are stored in another order");
   transient_done = in.u64() != 0;
   fingerprint_transient = in.u64();
+  cpu_seconds = in.f64();
+  cpu_seconds_transient = in.f64();
+  if (!(cpu_seconds >= cpu_seconds_transient && cpu_seconds_transient >= 0))
+    throw CorruptState("the CPU seconds stored are not a time");
   at_start = engine::load_counters(in);
   chain.load(in);
   recorder.load(in);

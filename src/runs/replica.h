@@ -65,8 +65,8 @@ class Replica {
 
   bool transient_done = false;  // run_transient() returns at once when set (a resumed replica)
 
-  // Checkpoints: everything above but the seeds and the timing, bit-exact; load() needs a
-  // replica constructed from the same config and index.
+  // Checkpoints: everything above but the seeds, bit-exact, and the CPU seconds spent up to the
+  // last slice; load() needs a replica constructed from the same config and index.
   void save(StateWriter& out) const;
   void load(StateReader& in);
 

@@ -171,6 +171,38 @@ TEST_CASE("A replica's fingerprint at the transient's end names its state, whate
   }
 }
 
+TEST_CASE("A resumed replica's CPU seconds count the work before the checkpoint", "[runs]") {
+  runs::MdConfig c = config(187, 1000.0, 1.0, 0.9999, 200, 5);
+  c.transient = 20 * c.system.t0();
+  runs::Replica a(c, 0);
+  int slices = 0;
+  double at_last_slice = -1;
+  StateWriter w;
+  // Checkpoints are taken at slice ends, as the ensemble's progress callback takes them.
+  a.run_transient([&](const runs::Replica& r) {
+    CHECK(r.cpu_seconds >= at_last_slice);
+    at_last_slice = r.cpu_seconds;
+    if (++slices == 150) r.save(w);
+  });
+  REQUIRE(slices > 150);
+  REQUIRE(a.cpu_seconds > 0);
+  CHECK(a.cpu_seconds == a.cpu_seconds_transient);
+  runs::Replica b(c, 0);
+  StateReader in(w.bytes());
+  b.load(in);
+  INFO("CPU at the checkpoint " << b.cpu_seconds << " s, at the transient's end " << a.cpu_seconds
+                                << " s");
+  CHECK(b.cpu_seconds > 0);
+  CHECK(b.cpu_seconds <= a.cpu_seconds);
+  CHECK(b.cpu_seconds_transient == b.cpu_seconds);
+  const double resumed = b.cpu_seconds;
+  b.run_transient();
+  b.advance_to(c.duration);
+  CHECK(b.cpu_seconds > resumed);
+  CHECK(b.cpu_seconds_transient <= b.cpu_seconds);
+  CHECK(b.chain.fingerprint() == runs::run_md(c).chain.fingerprint());
+}
+
 TEST_CASE("Snapshot sampling agrees with the exact averages, with larger error bars",
           "[runs][physics]") {
   // The paper's protocol, at e = 1 where the exact density is known. Snapshots draw no random
