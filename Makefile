@@ -96,8 +96,16 @@ sanitize-build: deps-sanitize $(SAN)/CMakeCache.txt
 # The unit tests, sanitized. Left out: the [long] ones (minutes even unsanitized) and the
 # kill-and-resume test (40 runs of the binary, 90 s sanitized); the checkpoint code it drives runs
 # sanitized in "A saved and loaded run continues bit-identically" and in bad-input-check.
+# The rest runs as two processes side by side, the [runs] tests and the others (about 70 and 95
+# CPU s sanitized), each with its own log, printed whole when it fails.
+SANITIZE_PARTS := "[runs]~[long]~[kill]" "~[runs]~[long]~[kill]"
 sanitize: sanitize-build
-	$(SAN)/knudsen-tests "~[long]~[kill]"
+	@i=0; pids=; for part in $(SANITIZE_PARTS); do i=$$((i + 1)); \
+	  $(SAN)/knudsen-tests "$$part" > $(SAN)/sanitize-$$i.log 2>&1 & pids="$$pids $$!"; \
+	done; rc=0; for p in $$pids; do wait $$p || rc=1; done; \
+	for f in $(SAN)/sanitize-*.log; do \
+	  if [ $$rc != 0 ]; then cat $$f; else echo "sanitize: $$(head -1 $$f): $$(tail -2 $$f | head -1)"; fi; \
+	done; exit $$rc
 
 # The fuzzers (tests/fuzz/NAME_fuzz.cpp): libFuzzer on the scene-file and command-line parsing
 # (params) and on resuming from a damaged checkpoint (checkpoint), each for FUZZ_SECONDS, starting
@@ -107,13 +115,17 @@ sanitize: sanitize-build
 # (commit them).
 FUZZ_TARGETS := $(patsubst tests/fuzz/%_fuzz.cpp,%,$(wildcard tests/fuzz/*_fuzz.cpp))
 FUZZ_SECONDS ?= 60
+# The fuzzers run side by side, each with its log ($(SAN)/fuzz/NAME.log), printed when it fails.
 fuzz: sanitize-build
 	rm -rf $(SAN)/fuzz && mkdir -p $(SAN)/fuzz
-	@for t in $(FUZZ_TARGETS); do \
+	@pids=; for t in $(FUZZ_TARGETS); do \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; mkdir -p $(SAN)/fuzz/$$t-found tests/fuzz/corpus/$$t; \
 	  (cd $(SAN)/fuzz && ../knudsen-fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -max_len=512 -timeout=10 \
-	    -print_final_stats=1 -artifact_prefix=$$t- $$t-found $(CURDIR)/tests/fuzz/corpus/$$t) || exit 1; \
-	done
+	    -print_final_stats=1 -artifact_prefix=$$t- $$t-found $(CURDIR)/tests/fuzz/corpus/$$t \
+	    > $$t.log 2>&1 || { cat $$t.log; exit 1; }) & pids="$$pids $$!"; \
+	done; rc=0; for p in $$pids; do wait $$p || rc=1; done; \
+	for t in $(FUZZ_TARGETS); do echo "fuzz: $$t: $$(grep -m1 'stat::number_of_executed_units' $(SAN)/fuzz/$$t.log)"; done; \
+	exit $$rc
 
 fuzz-corpus: sanitize-build
 	@for t in $(FUZZ_TARGETS); do \
