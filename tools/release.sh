@@ -7,7 +7,9 @@
 #     own provenance in meta.shards) into RELEASE/data/RUN-paper.json.gz and .csv.gz, and its
 #     plan is copied to RELEASE/plan/; a run with some shards done has those published alone, as
 #     RELEASE/shards/RUN-shardK-paper.json.gz, with the plan, so that no CPU hour is lost; a later
-#     add (on any machine) merges them with the rest. Shards are taken from SRC where they are, else from RELEASE/shards.
+#     add (on any machine) merges them with the rest. A shard already in RELEASE/shards is
+#     taken from there (so that publishing more shards leaves the published bytes alone), the
+#     others from SRC.
 #     Merging again digests an older binary's full expansion lists (runs/expansion_digest.h).
 #   tools/release.sh add-file KNUDSEN SRC RELEASE FILE...
 #     publishes other paper-fidelity outputs of SRC (relaxation runs, traces, the MD
@@ -87,12 +89,12 @@ add() {
     else
       for k in $shards; do
         local s=$src/$run-shard$k-paper.json g=$rel/shards/$run-shard$k-paper.json.gz
-        if [ -f "$s" ]; then
-          inputs+=("$s")
-          done_+=("$k")
-        elif [ -f "$g" ]; then
+        if [ -f "$g" ]; then
           gunzip_to "$tmpdir/$run-shard$k-paper.json" "$g"
           inputs+=("$tmpdir/$run-shard$k-paper.json")
+        elif [ -f "$s" ]; then
+          inputs+=("$s")
+          done_+=("$k")
         else
           missing+=("$k")
         fi
