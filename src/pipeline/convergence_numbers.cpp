@@ -116,17 +116,9 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
     residual_of[stem] = resid;
     neps_of[stem] = neps;
 
-    out.set("gas", key + "count", std::to_string(count));
-    out.number("gas", key + "neff", neff, 2);
     out.number("gas", key + "rate", count / T * 1e6, 2);
-    out.number("gas", key + "mean", mean, 2);
-    out.number("gas", key + "resid", resid, 2);
-    out.number("gas", key + "cv", cv, 2);
     out.number("gas", key + "neps", neps, 2);
-    out.set("gas", key + "frac", std::isfinite(ferr) ? latex_pm(f, ferr) : latex_number(f, 2));
-    out.number("gas", key + "km", km1, 2);
     out.set("gas", key + "excess", latex_pm(100 * excess, 100 * excess_err));
-    out.number("gas", key + "settle", T * kSettle / std::max(neff, 1.0), 1);
     out.set("gas", key + "life", lifetime_phrase(count, mean, resid, cv));
 
     lifetimes += row + " & " + std::to_string(count) + " & " + num(count / T * 1e6) + " & " +
@@ -177,7 +169,6 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
                 : std::string(" (too few lasted $") + latex_exact(observers::GasCount::kMerge) +
                       "\\,t_0$ for a ratio of residual lives),");
     out.number("gas", "scaleneps", neps_of[b] / neps_of[a], 2);
-    out.number("gas", "scalenepsratio", neps_of[a] / neps_of[b], 2);
   } else if (!pair.empty()) {
     throw UsageError("check plan: report.gas_scaling must name two scenes of report.expansions");
   }
