@@ -36,6 +36,14 @@ struct DataLocation {
   std::string dir, suffix;
   bool missing_allowed = false;  // a missing data file leaves its checks unpublished, not failed
   std::string path(const std::string& stem) const { return dir + "/" + stem + suffix + ".json"; }
+  // The inverse of path(): the stem of one of its files, or "" for any other string.
+  std::string stem_of(const std::string& file) const {
+    const std::string prefix = dir + "/", tail = suffix + ".json";
+    if (file.size() <= prefix.size() + tail.size() || file.rfind(prefix, 0) != 0 ||
+        file.compare(file.size() - tail.size(), tail.size(), tail) != 0)
+      return "";
+    return file.substr(prefix.size(), file.size() - prefix.size() - tail.size());
+  }
 };
 
 // The kinds a plan may name, for the usage message.

@@ -520,16 +520,6 @@ void md_time_numbers(LatexNumbers& out, const MdRuns& all, std::size_t scenes) {
               : " ($" + latex_number(cpu, 3) + "$\\,s with the replicas of Fig.~4)");
 }
 
-// The stem a check's data file has in `where` ("data/fig4-e0.999-paper.json": "fig4-e0.999"), or
-// "" when `file` is no such file (an unreadable one's message).
-std::string data_stem(const std::string& file, const DataLocation& where) {
-  const std::string prefix = where.dir + "/", tail = where.suffix + ".json";
-  if (file.size() <= prefix.size() + tail.size() || file.rfind(prefix, 0) != 0 ||
-      file.compare(file.size() - tail.size(), tail.size(), tail) != 0)
-    return "";
-  return file.substr(prefix.size(), file.size() - prefix.size() - tail.size());
-}
-
 // The outcome of every check, as the report's table.
 void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where) {
   const auto checks = run_plan(plan, where);
@@ -537,7 +527,7 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
   std::string table;
   for (const auto& c : checks) {
     (!c.converged ? unsettled : c.passed ? passed : failed)++;
-    const std::string stem = data_stem(c.file, where);
+    const std::string stem = where.stem_of(c.file);
     table += latex_text(c.figure) +
              (stem.empty() ? std::string() : "\\newline\\texttt{" + latex_text(stem) + "}") +
              " & " + (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) +
