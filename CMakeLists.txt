@@ -78,7 +78,9 @@ list(FILTER KNUDSEN_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(knudsen-tests ${KNUDSEN_TEST_SOURCES})
 target_link_libraries(knudsen-tests PRIVATE knudsen_core Catch2::Catch2)
 target_precompile_headers(knudsen-tests PRIVATE ${KNUDSEN_PCH} <catch2/catch.hpp>)
-set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # CATCH_CONFIG_MAIN
+# Catch2's runner (CATCH_CONFIG_MAIN), the largest translation unit of the tree, at -O0: it only
+# calls the tests, and compiles in 0.4 of the time (both compilers).
+set_source_files_properties(tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O0)
 target_include_directories(knudsen-tests PRIVATE tests)
 target_compile_definitions(knudsen-tests PRIVATE KNUDSEN_BINARY="$<TARGET_FILE:knudsen>"
                                                  KNUDSEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -104,5 +106,20 @@ if(KNUDSEN_FUZZ)
     target_compile_options(knudsen-fuzz-${name} PRIVATE -fsanitize=fuzzer-no-link)
     target_link_options(knudsen-fuzz-${name} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(knudsen-fuzz-${name} PRIVATE knudsen_core)
+    # Its own precompiled headers (the library's were made without the fuzzer's instrumentation).
+    target_precompile_headers(knudsen-fuzz-${name} PRIVATE ${KNUDSEN_PCH})
   endforeach()
+endif()
+
+# Unity builds, in batches of 8 sources: the json and Catch2 templates are then instantiated once a
+# batch rather than once a source, which takes a third off the tests' build and off the sanitized
+# library's (make test builds both trees). The release library stays one object a source, the
+# build its benchmarks and published results were made with; so do the sources a fuzz target
+# compiles itself, whose objects must replace the library's one for one.
+set_target_properties(knudsen-tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+set_source_files_properties(tests/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+if(KNUDSEN_SANITIZE)
+  set_target_properties(knudsen_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_source_files_properties(${KNUDSEN_FUZZ_params} ${KNUDSEN_FUZZ_checkpoint}
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

@@ -59,7 +59,12 @@ PIPELINE_TARGETS := knudsen knudsen-bench-hydro_work_precision knudsen-bench-md_
 build-pipeline: deps-build $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target $(PIPELINE_TARGETS)
 
+# ctest runs each Catch2 test by its name, and a name it splits (at a ';') or joins (an unbalanced
+# bracket) matches no test, which Catch2 passes: so every test must be registered as one.
 unit-tests: build
+	@n=$$(ctest --test-dir $(BUILD) -N | sed -n 's/^Total Tests: //p'); \
+	  m=$$($(BUILD)/knudsen-tests --list-test-names-only | grep -c .); [ "$$n" = "$$m" ] || { \
+	  echo "unit-tests: ctest registers $$n tests, knudsen-tests has $$m: a test name with ';' or an unbalanced bracket" >&2; exit 1; }
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build

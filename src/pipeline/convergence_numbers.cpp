@@ -44,7 +44,7 @@ std::string verdict(const Estimate& e) {
   return e.converged ? "yes" : "no (" + short_reason(e.why) + ")";
 }
 
-std::vector<std::string> stems_at(const nlohmann::json& report, const char* key) {
+std::vector<std::string> report_stems_at(const nlohmann::json& report, const char* key) {
   std::vector<std::string> v;
   if (!report.contains(key)) return v;
   if (!report.at(key).is_array())
@@ -84,7 +84,7 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
   };
   std::string lifetimes, density;
   std::map<std::string, double> mean_of, residual_of, neps_of;
-  for (const auto& stem : stems_at(report, "expansions")) {
+  for (const auto& stem : report_stems_at(report, "expansions")) {
     const MdResult& m = run(stem);
     const nlohmann::json x =
         read_json_file(where.path(stem + "-expansion-stats"), "expansion statistics");
@@ -157,7 +157,7 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
 
   // The scaling test: the lifetimes of two scenes of "report"."gas_scaling" against what a loss
   // per pass in proportion to N epsilon would give, (N eps)_b / (N eps)_a.
-  const auto pair = stems_at(report, "gas_scaling");
+  const auto pair = report_stems_at(report, "gas_scaling");
   if (pair.size() == 2 && mean_of.count(pair[0]) && mean_of.count(pair[1])) {
     const auto &a = pair[0], &b = pair[1];
     out.number("gas", "scalemean", mean_of[a] / mean_of[b], 2);
@@ -213,7 +213,7 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
 
   // The convergence table and its slopes.
   std::string table;
-  for (const auto& stem : stems_at(report, "convergence")) {
+  for (const auto& stem : report_stems_at(report, "convergence")) {
     const MdResult& m = run(stem);
     const std::string f = where.path(stem + "-convergence");
     const nlohmann::json c = read_json_file(f, "convergence result");
@@ -234,7 +234,7 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
 
   // The shares the expansions carry.
   std::string shares;
-  for (const auto& stem : stems_at(report, "expansions")) {
+  for (const auto& stem : report_stems_at(report, "expansions")) {
     const std::string f = where.path(stem + "-expansion-stats");
     const nlohmann::json x = read_json_file(f, "expansion statistics");
     auto num = [](double v, int d = 2) { return "$" + latex_number(v, d) + "$"; };
@@ -251,7 +251,7 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
   // The multi-commuter states (meta.gas): the time at k >= 2, the independent episodes and
   // their rate with its Poisson 95% interval (3 / T for none), the longest closed one.
   std::string gas;
-  for (const auto& stem : stems_at(report, "expansions")) {
+  for (const auto& stem : report_stems_at(report, "expansions")) {
     const MdResult& m = run(stem);
     const auto* g = m.meta.contains("gas") ? &m.meta.at("gas") : nullptr;
     if (!g) {

@@ -121,7 +121,7 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
 }
 
 TEST_CASE(
-    "A run sent SIGTERM saves its state and exits with status 75; resumed, it gives the "
+    "A run sent SIGTERM saves its state and exits with status 75, and resumed it gives the "
     "uninterrupted run's bits",
     "[cli][checkpoint][kill]") {
   const std::string ref = scratch("term_ref.json"), out = scratch("term_out.json");

@@ -8,18 +8,18 @@
 using namespace knudsen::test;
 
 namespace {
-const std::string kOut = scratch("md_cli_out.json");
+const std::string kMdOut = scratch("md_cli_out.json");
 const std::string kBad = scratch("md_cli_bad.json"), kA = scratch("md_cli_a.json"),
                   kB = scratch("md_cli_b.json");
 
 void expect_refused(const std::string& args, const std::string& named) {
-  std::remove(kOut.c_str());
-  const CliRun r = run_cli("md " + args + " --out " + kOut + " --quiet");
+  std::remove(kMdOut.c_str());
+  const CliRun r = run_cli("md " + args + " --out " + kMdOut + " --quiet");
   INFO("knudsen md " << args << "\n  -> status " << r.status << ", stderr: " << r.err);
   CHECK(r.status == 2);
   CHECK(r.err.find(named) != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  CHECK_FALSE(file_exists(kOut));
+  CHECK_FALSE(file_exists(kMdOut));
 }
 }  // namespace
 
@@ -54,15 +54,15 @@ TEST_CASE("md refuses bad input with one line naming the parameter", "[cli][md]"
 TEST_CASE("md takes a scene file, with flags overriding it", "[cli][md]") {
   const std::string scene = write_temp(scratch("md_cli_scene.json"),
                                        "{\"N\": 5, \"L\": 50, \"e\": 0.9, \"duration\": 2}");
-  const CliRun r = run_cli("md --scene " + scene + " --e 0.8 --out " + kOut + " --quiet");
+  const CliRun r = run_cli("md --scene " + scene + " --e 0.8 --out " + kMdOut + " --quiet");
   REQUIRE(r.status == 0);
-  std::ifstream in(kOut);
+  std::ifstream in(kMdOut);
   const auto j = nlohmann::json::parse(in);
   CHECK(j["meta"]["params"]["N"] == 5);
   CHECK(j["meta"]["params"]["e"] == 0.8);
   CHECK(j["meta"]["params"]["bin"] == 1.0);  // derived from d, and recorded
   CHECK(j["profile"]["n"].size() == 50);
-  std::remove(kOut.c_str());
+  std::remove(kMdOut.c_str());
   std::remove(scene.c_str());
 }
 
@@ -95,14 +95,14 @@ TEST_CASE("A cut to fewer replicas keeps the total averaging time in longer ones
 TEST_CASE("merge refuses shards of different runs and repeated replicas", "[cli][merge]") {
   REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --out " + kA + " --quiet").status == 0);
   REQUIRE(run_cli("md --N 5 --L 50 --duration 2 --e 0.5 --out " + kB + " --quiet").status == 0);
-  CliRun r = run_cli("merge " + kA + " " + kB + " --out " + kOut);
+  CliRun r = run_cli("merge " + kA + " " + kB + " --out " + kMdOut);
   INFO(r.err);
   CHECK(r.status == 2);
   CHECK(r.err.find("other parameters") != std::string::npos);
-  r = run_cli("merge " + kA + " " + kA + " --out " + kOut);
+  r = run_cli("merge " + kA + " " + kA + " --out " + kMdOut);
   CHECK(r.status == 2);
   CHECK(r.err.find("more than one input") != std::string::npos);
-  CHECK_FALSE(file_exists(kOut));
+  CHECK_FALSE(file_exists(kMdOut));
   std::remove(kA.c_str());
   std::remove(kB.c_str());
 }

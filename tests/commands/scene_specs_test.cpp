@@ -11,15 +11,15 @@ using namespace knudsen::test;
 
 namespace {
 
-const std::string kOut = scratch("scene_specs_out.json");
+const std::string kSpecsOut = scratch("scene_specs_out.json");
 
 // What a command says about bad input, without the "knudsen CMD: error: " that names it.
-std::string refusal(const std::string& command, const std::string& args) {
-  std::remove(kOut.c_str());
-  const CliRun r = run_cli(command + " " + args + " --out " + kOut);
+std::string cli_refusal(const std::string& command, const std::string& args) {
+  std::remove(kSpecsOut.c_str());
+  const CliRun r = run_cli(command + " " + args + " --out " + kSpecsOut);
   INFO("knudsen " << command << " " << args << "\n  -> status " << r.status << ": " << r.err);
   CHECK(r.status == 2);
-  CHECK_FALSE(file_exists(kOut));
+  CHECK_FALSE(file_exists(kSpecsOut));
   const std::string prefix = "knudsen " + command + ": error: ";
   REQUIRE(r.err.rfind(prefix, 0) == 0);
   return r.err.substr(prefix.size());
@@ -34,10 +34,10 @@ const std::pair<std::string, std::string> kCommands[] = {
 TEST_CASE("Every command refuses the same bad system with the same message", "[cli][params]") {
   for (const std::string bad : {"--N 0", "--N 1000000000000", "--d -1", "--L -3", "--N 100 --L 50",
                                 "--e 0", "--e 1.5", "--e nan", "--T0 0", "--T0 -1"}) {
-    const std::string md = refusal("md", bad + " --duration 1 --quiet");
+    const std::string md = cli_refusal("md", bad + " --duration 1 --quiet");
     for (const auto& [cmd, flags] : kCommands) {
       INFO(cmd << " " << bad);
-      CHECK(refusal(cmd, bad + " " + flags) == md);
+      CHECK(cli_refusal(cmd, bad + " " + flags) == md);
     }
   }
 }
@@ -53,7 +53,7 @@ TEST_CASE("A scene key with a wrong value is refused by every command that reads
     std::string first;
     for (const auto& [cmd, flags] : kCommands) {
       INFO(cmd << " with " << key);
-      const std::string said = refusal(cmd, "--scene " + scene + " " + flags);
+      const std::string said = cli_refusal(cmd, "--scene " + scene + " " + flags);
       if (first.empty()) first = said;
       CHECK(said == first);
     }
@@ -87,21 +87,21 @@ TEST_CASE("merge accepts shards that differ only in run control and refuses othe
               .status == 0);
   REQUIRE(run_cli(run + "--replicas 3 --out " + all).status == 0);
   SECTION("shards of one run merge into the run of all their replicas") {
-    const CliRun r = run_cli("merge " + a + " " + b + " --out " + kOut);
+    const CliRun r = run_cli("merge " + a + " " + b + " --out " + kSpecsOut);
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK(read_json(kOut)["profile"] == read_json(all)["profile"]);
+    CHECK(read_json(kSpecsOut)["profile"] == read_json(all)["profile"]);
   }
   SECTION("a shard of other physics is refused") {
     REQUIRE(run_cli("md --N 5 --L 50 --e 0.8 --duration 20 --seed 3 --quiet --first-replica 1 "
                     "--out " +
                     c)
                 .status == 0);
-    std::remove(kOut.c_str());
-    const CliRun r = run_cli("merge " + a + " " + c + " --out " + kOut);
+    std::remove(kSpecsOut.c_str());
+    const CliRun r = run_cli("merge " + a + " " + c + " --out " + kSpecsOut);
     CHECK(r.status == 2);
     CHECK(r.err.find("other parameters") != std::string::npos);
-    CHECK_FALSE(file_exists(kOut));
+    CHECK_FALSE(file_exists(kSpecsOut));
   }
-  for (const auto& f : {a, b, c, all, ckpt, csv, kOut}) std::remove(f.c_str());
+  for (const auto& f : {a, b, c, all, ckpt, csv, kSpecsOut}) std::remove(f.c_str());
 }

@@ -29,7 +29,7 @@ void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-std::string refusal(const std::string& path, const std::string& params) {
+std::string read_refusal(const std::string& path, const std::string& params) {
   try {
     read_checkpoint(path, params);
   } catch (const UsageError& e) {
@@ -56,7 +56,7 @@ TEST_CASE("A checkpoint that does not fit is refused with one line saying why",
   const std::string good = slurp(path);
   std::string msg;
   SECTION("other parameters") {
-    msg = refusal(path, "N=187 e=0.99");
+    msg = read_refusal(path, "N=187 e=0.99");
     CHECK(msg.find("other parameters") != std::string::npos);
   }
   SECTION("another version") {
@@ -65,26 +65,26 @@ TEST_CASE("A checkpoint that does not fit is refused with one line saying why",
     REQUIRE(at != std::string::npos);
     other[at] = 'X';
     spit(path, other);
-    msg = refusal(path, "N=187 e=0.9");
+    msg = read_refusal(path, "N=187 e=0.9");
     CHECK(msg.find("written by knudsen") != std::string::npos);
   }
   SECTION("a damaged payload") {
     std::string other = good;
     other[other.size() - 12] ^= 1;
     spit(path, other);
-    msg = refusal(path, "N=187 e=0.9");
+    msg = read_refusal(path, "N=187 e=0.9");
     CHECK(msg.find("damaged") != std::string::npos);
   }
   SECTION("a truncated file, an empty file, no file, another file") {
     for (const std::string& bytes :
          {good.substr(0, good.size() / 2), std::string(), std::string("{\"N\": 1}")}) {
       spit(path, bytes);
-      msg = refusal(path, "N=187 e=0.9");
+      msg = read_refusal(path, "N=187 e=0.9");
       CAPTURE(bytes.size(), msg);
       CHECK(!msg.empty());
     }
     std::remove(path.c_str());
-    msg = refusal(path, "N=187 e=0.9");
+    msg = read_refusal(path, "N=187 e=0.9");
     CHECK(msg.find("cannot be read") != std::string::npos);
   }
   CAPTURE(msg);

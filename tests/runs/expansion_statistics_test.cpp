@@ -50,7 +50,7 @@ TEST_CASE("Survival functions start at one and fall by one over the sample each 
   CHECK(s.p.back() == approx(0.25));
 }
 
-TEST_CASE("Waiting times run from start to start within a replica; open ones have no duration",
+TEST_CASE("Waiting times run from start to start within a replica, and open ones have no duration",
           "[runs]") {
   auto a = record(), b = record();
   b.expansions = runs::digest_expansions(

@@ -54,7 +54,7 @@ TEST_CASE("The gas statistics of replicas add their times and keep each episode'
   CHECK(s.replica_index == std::vector<int>{0, 3, 5});
 }
 
-TEST_CASE("A replica's gas count survives its JSON record; records without one are skipped",
+TEST_CASE("A replica's gas count survives its JSON record, and records without one are skipped",
           "[runs][gas]") {
   auto r = replica(2, 1000, 250, 2, true);
   r.gas.episodes_dropped = 4;

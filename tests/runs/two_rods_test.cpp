@@ -46,7 +46,8 @@ TEST_CASE("Elastic rods of equal mass exchange their velocities", "[runs][collis
   CHECK(m.closest == approx(2.0, 1e-12, 1e-12));  // d = 2
 }
 
-TEST_CASE("Rods that do not approach, or an e outside (0, 1], are refused", "[runs][collision]") {
+TEST_CASE("Rods that do not approach, or an e not in 0 < e <= 1, are refused",
+          "[runs][collision]") {
   CHECK_THROWS_WITH(runs::two_rod_collision({0.9, -0.4, 1.0, 1.0, 101}),
                     Catch::Contains("parameter v2"));
   CHECK_THROWS_WITH(runs::two_rod_collision({1.5, 1.0, -0.4, 1.0, 101}),
