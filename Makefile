@@ -13,7 +13,7 @@ KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
 .PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
-        sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm clean distclean help
+        sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm test-e2e clean distclean help
 .DEFAULT_GOAL := build
 
 help:
@@ -173,4 +173,9 @@ test-slurm: deps-slurm build
 # What CI runs (.ci/run). In a fresh clone on 2 cores about 30 CPU minutes, half of them the two builds
 # (README, Testing).
 test: FUZZ_SECONDS = 20
-test: format-check unit-tests check-quick release-check test-slurm sanitize fuzz bad-input-check
+test: format-check unit-tests check-quick release-check test-e2e test-slurm sanitize fuzz bad-input-check
+
+# The main job end to end in a fresh clone of HEAD, with this build's binary (tools/e2e-test.sh):
+# make all from the release, a second make all, one scene edited, two makes on one MD run.
+test-e2e: deps-report build-pipeline
+	tools/e2e-test.sh $(BUILD)

@@ -10,7 +10,7 @@
 # Every data file carries its fidelity in its name (data/fig1-quick.json, data/fig1.json,
 # data/fig1-paper.json), so the levels never overwrite one another.
 
-FIDELITY ?= default
+FIDELITY ?= best
 SCENES   := paper/scenes
 # Quick: 1/20 of each scene's total averaging time, for CI, in at most QUICK_REPLICAS replicas:
 # the cut takes replicas before length, since a replica's length decides which of the cluster's
@@ -25,15 +25,23 @@ PAPER_DURATION := 5e7
 # at every fidelity.
 TRACE_SCENES := fig3a fig3b fig1ab
 
-ifeq ($(FIDELITY),quick)
+# best (make all's own level): every MD run the release holds for an unchanged scene is taken
+# from it, the others are run at default fidelity (below, "Where each MD run comes from").
+# quick, default and paper force that level on every run. RUN_FIDELITY: the level of the runs
+# this build makes.
+ifeq ($(FIDELITY),best)
+  SFX :=
+  RUN_FIDELITY := default
+else ifeq ($(FIDELITY),quick)
   SFX := -quick
 else ifeq ($(FIDELITY),default)
-  SFX :=
+  SFX := -default
 else ifeq ($(FIDELITY),paper)
   SFX := -paper
 else
-  $(error FIDELITY must be quick, default or paper (got '$(FIDELITY)'))
+  $(error FIDELITY must be best, quick, default or paper (got '$(FIDELITY)'))
 endif
+RUN_FIDELITY ?= $(FIDELITY)
 
 # At paper fidelity, and under a scheduler, the runs write a checkpoint every 10 minutes and when
 # stopped by SIGTERM or SIGINT, and resume from it (a checkpoint of other parameters is refused
@@ -75,13 +83,13 @@ endif
 # Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
 NOPLAN_GOALS := build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
                 format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input release-check release-checks \
-                bad-input-check test-slurm clean distclean help
+                bad-input-check test-slurm test-e2e clean distclean help
 PLANNED := $(and $(if $(FROM_RELEASE),,yes),$(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
 plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
 # A plan is remade when these settings change.
 PLAN_SETTINGS      := data/plan/settings$(SFX).txt
 PLAN_SETTINGS_TEXT := SHARD_HOURS=$(SHARD_HOURS) QUICK_SCALE=$(QUICK_SCALE) QUICK_REPLICAS=$(QUICK_REPLICAS) PAPER_DURATION=$(PAPER_DURATION)
-ifneq ($(PLANNED),)
+ifneq ($(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),)
   $(shell mkdir -p data/plan data/calibration && { echo '$(PLAN_SETTINGS_TEXT)' | cmp -s - $(PLAN_SETTINGS) \
     || echo '$(PLAN_SETTINGS_TEXT)' > $(PLAN_SETTINGS); })
 endif
@@ -191,12 +199,13 @@ FIG_DATA_relaxation := $(foreach s,$(RELAX_SCENES),$(call d,$(s)-relax-cluster).
 FIG_PDF := $(FIGURES:%=figures/%$(SFX).pdf)
 FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 
-.PHONY: all data md-data figures report check clean check-quick pipeline-all plan
+.PHONY: all banner data md-data figures report check clean check-quick pipeline-all plan
 .DELETE_ON_ERROR:
 .SECONDARY:
 
 # `make all` builds once, then runs the pipeline on every core.
 all: deps-report build-pipeline
+	@$(MAKE) --no-print-directory FIDELITY=$(FIDELITY) banner
 	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=$(FIDELITY) pipeline-all
 pipeline-all: report figures
 
@@ -217,26 +226,23 @@ $(KNUDSEN):
 
 $(shell mkdir -p data paper/generated)
 
-# --- the release (results/paper/; README, "The release") ------------------------------------
-# make from-release: every figure and the report at paper fidelity from the published MD results
-# (tools/release.sh unpack), without running MD; the models, figures and text are made here, so
-# a change of style or text gives the paper-fidelity report back. An MD result the release lacks
-# stops it with a message rather than running the MD. make release-check (part of make test):
-# this binary re-runs one published replica to the end of its transient and must give its
-# state fingerprint, and the figure-data checks run on the published results, a check whose data
-# are not yet published counted apart.
+# --- the release (results/paper/; docs/release.md) --------------------------------------------
+# make from-release: every figure and the report at paper fidelity from the published MD results,
+# without running MD; the models, figures and text are made here, so a change of style or text
+# gives the paper-fidelity report back. An MD result the release lacks stops it with a message
+# rather than running the MD. make release-check (part of make test): this binary re-runs one
+# published replica to the end of its transient and must give its state fingerprint, and the
+# figure-data checks run on the published results, a check whose data are not yet published
+# counted apart.
 RELEASE := results/paper
 RELEASE_CHECK_RUN     := fig5-N187
 RELEASE_CHECK_REPLICA := 1
 FROM_RELEASE ?=
 MD_GUARD = $(if $(FROM_RELEASE),echo "from-release: $@ is not in $(RELEASE)/data (it would need MD)" >&2; exit 1; )
-RELEASE_DATA := $(patsubst $(RELEASE)/data/%.gz,data/%,$(wildcard $(RELEASE)/data/*.gz))
 ifneq ($(FROM_RELEASE),)
   ifneq ($(FIDELITY),paper)
     $(error FROM_RELEASE is for FIDELITY=paper (got '$(FIDELITY)'))
   endif
-$(RELEASE_DATA): data/%: $(RELEASE)/data/%.gz
-	gzip -dc $< > $@.tmp && mv $@.tmp $@
 endif
 
 .PHONY: from-release release-check release-checks
@@ -262,22 +268,91 @@ release_checks = rm -rf $(BUILD)/release && tools/release.sh unpack $(RELEASE) $
   { $(KNUDSEN) check --plan paper/checks.json --data $(BUILD)/release --suffix -paper --missing unpublished \
     > $(BUILD)/release-checks.txt; test $$? -le 1; }
 
+# --- where each MD run comes from -------------------------------------------------------------
+# The release is a cache of the expensive MD, keyed on its inputs: a scene whose file is byte for
+# byte the one the release ran (results/paper/scenes.sha256) is, at FIDELITY=best, taken from it
+# with its relaxation runs (TAKEN); every other scene is run (RUN_SCENES). FROM_RELEASE takes
+# every published run. Each MD run's decision is data/decision[-fidelity]/<scene>, rewritten only
+# when it changes and a prerequisite of the run, so that editing a scene, or undoing the edit,
+# remakes exactly that scene's data and what reads them.
+RELEASE_UNCHANGED := $(shell tools/release.sh unchanged $(RELEASE) $(SCENES))
+ifneq ($(FROM_RELEASE),)
+  TAKEN := $(filter $(patsubst $(RELEASE)/data/%-paper.json.gz,%,$(wildcard $(RELEASE)/data/*-paper.json.gz)),$(MD_SCENES))
+else ifeq ($(FIDELITY),best)
+  TAKEN := $(filter $(RELEASE_UNCHANGED),$(MD_SCENES))
+else
+  TAKEN :=
+endif
+RUN_SCENES := $(filter-out $(TAKEN),$(MD_SCENES))
+DECISIONS := data/decision$(SFX)
+decision_of = $(if $(filter $(1),$(TAKEN)),release,run $(RUN_FIDELITY))
+$(shell mkdir -p $(DECISIONS) $(foreach s,$(MD_SCENES),&& { echo '$(call decision_of,$(s))' | cmp -s - $(DECISIONS)/$(s) \
+  || echo '$(call decision_of,$(s))' > $(DECISIONS)/$(s); }))
+
+# The files a taken scene brings, and the MD work-precision series (a benchmark of the release's
+# engine) wherever the MD comes from the release.
+taken_files = data/$(1)$(SFX).json data/$(1)$(SFX).csv \
+  $(if $(filter $(1),$(RELAX_SCENES)),data/$(1)-relax-cluster$(SFX).json) \
+  $(if $(filter $(1),$(RELAX_HOMOGENEOUS)),data/$(1)-relax-homogeneous$(SFX).json)
+TAKEN_MDWP := $(if $(and $(or $(FROM_RELEASE),$(filter best,$(FIDELITY))),$(wildcard $(RELEASE)/data/md-work-precision-paper.json.gz)),$(call d,md-work-precision).json)
+define taken_rule
+$(filter %.json,$(call taken_files,$(1))): data/%$(SFX).json: $(RELEASE)/data/%-paper.json.gz $(DECISIONS)/$(1)
+	tools/release.sh take $$< $$@
+$(filter %.csv,$(call taken_files,$(1))): data/%$(SFX).csv: $(RELEASE)/data/%-paper.csv.gz $(DECISIONS)/$(1)
+	tools/release.sh take $$< $$@
+endef
+$(foreach s,$(TAKEN),$(eval $(call taken_rule,$(s))))
+$(TAKEN_MDWP): data/%$(SFX).json: $(RELEASE)/data/%-paper.json.gz
+	tools/release.sh take $< $@
+
+# Whether this binary still makes a taken scene's bits: one published replica re-run to the end
+# of its transient (tools/release.sh bits). If not, the scene is still taken, as published: the
+# release is the result of a named binary, and re-running it costs CPU hours; make says so in one
+# line and the report on its title page and in the scene's captions.
+data/release-bits/%.txt: $(RELEASE)/data/%-paper.json.gz $(KNUDSEN)
+	@mkdir -p $(@D)
+	tools/release.sh bits $(KNUDSEN) $(RELEASE) $* $@
+
+# The source of every MD run as the report states it: "release match|stale" or "run FIDELITY".
+SOURCES := data/sources$(SFX)
+define source_rule
+$(SOURCES)/$(1).txt: $(DECISIONS)/$(1) $(if $(filter $(1),$(TAKEN)),data/release-bits/$(1).txt)
+	@mkdir -p $$(@D)
+	$(if $(filter $(1),$(TAKEN)),echo "release $$$$(cat data/release-bits/$(1).txt)",cat $$<) > $$@
+endef
+$(foreach s,$(MD_SCENES),$(eval $(call source_rule,$(s))))
+SOURCE_FILES := $(MD_SCENES:%=$(SOURCES)/%.txt)
+
+# What make all will take and run, with the CPU the runs need by their calibration (a few
+# seconds of each run scene, remade when the scene changes).
+banner: $(foreach s,$(RUN_SCENES),data/plan/$(s)$(SFX).mk)
+	@tools/pipeline-banner.sh "$(FIDELITY)" "$(RUN_FIDELITY)" "$(TAKEN)" "$(RELEASE)" \
+	  $(foreach s,$(RUN_SCENES),$(s):$(if $(filter $(s),$(RELAX_SCENES)),$(RELAX_REPLICAS)x$(RELAX_DURATION_$(s))x$(if $(filter $(s),$(RELAX_HOMOGENEOUS)),2,1),0x0x0))
+
 # --- data ---------------------------------------------------------------------------------
 # The rate of multi-commuter states is known from a longer run of a scene, when there is one: the
-# paper-fidelity release (results/paper/, unpacked into data/release/), else make reference's
-# run. Below paper fidelity an MD run passes it to md --rare-reference, so that a run too short to
-# have met those states says so, and it is remade when the reference changes.
-rare_reference_of = $(if $(filter paper,$(FIDELITY)),,$(firstword $(patsubst $(RELEASE)/data/%.gz,data/release/%,$(wildcard $(RELEASE)/data/$(1)-paper.json.gz)) $(wildcard $(REF)/$(1)-long.json)))
+# paper-fidelity release (results/paper/, unpacked into data/release/) where the scene is the one
+# the release ran, else make reference's run. Below paper fidelity an MD run passes it to md
+# --rare-reference, so that a run too short to have met those states says so, and it is remade
+# when the reference changes (a prerequisite of both its files).
+rare_reference_of = $(if $(filter paper,$(FIDELITY)),,$(firstword $(if $(filter $(1),$(RELEASE_UNCHANGED)),data/release/$(1)-paper.json) $(wildcard $(REF)/$(1)-long.json)))
 data/release/%: $(RELEASE)/data/%.gz
 	@mkdir -p data/release
-	gzip -dc $< > $@.tmp && mv $@.tmp $@
+	tools/release.sh take $< $@
 rare_reference_flag = $(if $(call rare_reference_of,$(1)),--rare-reference $(call rare_reference_of,$(1)))
-$(foreach s,$(MD_SCENES),$(if $(call rare_reference_of,$(s)),$(eval data/$(s)$(SFX).json: $(call rare_reference_of,$(s)))))
+$(foreach s,$(RUN_SCENES),$(if $(call rare_reference_of,$(s)),$(eval data/$(s)$(SFX).json data/$(s)$(SFX).csv: $(call rare_reference_of,$(s)))))
+# An MD run holds a lock in data/locks/ while it runs (tools/md-lock.sh): a second make in the same
+# tree that wants the same run waits for it and then takes its result instead of running it again.
+# Its outputs are precious: md writes them atomically, so killing a make never deletes one that a
+# run, this make's or another's, has finished.
+md_lock = tools/md-lock.sh $(1) $^ --
+MD_THREADS ?= $(if $(SCHEDULER),1,$(JOBS))
+.PRECIOUS: data/%.json data/%.csv
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
 # (A run that the shard plan splits into several shards has its own rules, below.)
-data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(call plan_of,%) | $(KNUDSEN)
-	$(MD_GUARD)$(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(call rare_reference_flag,$*) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
+data/%$(SFX).json data/%$(SFX).csv: $(SCENES)/%.json $(DECISIONS)/% $(call plan_of,%) | $(KNUDSEN)
+	$(MD_GUARD)$(call md_lock,data/$*$(SFX).json) $(call md_launch,$*,$*_0,data/$*$(SFX)) $(KNUDSEN) md --scene $< $(call md_fidelity,$*) $(call md_checkpoint,data/$*$(SFX)) $(call rare_reference_flag,$*) --threads $(MD_THREADS) $(MD_QUIET) --out data/$*$(SFX).json --csv data/$*$(SFX).csv
 	rm -f data/$*$(SFX).ckpt
 
 # The calibration of each scene, the plan of each run, and the rules of the runs split in shards.
@@ -297,18 +372,18 @@ endef
 define sharded_rule
 SHARD_FILES_$(1) := $(foreach k,$(PLAN_SHARDS_$(1)),data/$(1)-shard$(k)$(SFX).json)
 $$(SHARD_FILES_$(1)): data/$(1)-shard%$(SFX).json: $(SCENES)/$(1).json data/plan/$(1)$(SFX).mk | $(KNUDSEN)
-	$$(call md_launch,$(1)-shard$$*,$(1)_$$*,data/$(1)-shard$$*$(SFX)) $(KNUDSEN) md --scene $$< \
+	$$(call md_lock,$$@) $$(call md_launch,$(1)-shard$$*,$(1)_$$*,data/$(1)-shard$$*$(SFX)) $(KNUDSEN) md --scene $$< \
 	  $(call md_averaging,$(1)) $$(PLAN_FLAGS_$(1)_$$*) \
-	  $$(call md_checkpoint,data/$(1)-shard$$*$(SFX)) $(MD_QUIET) --out $$@
+	  $$(call md_checkpoint,data/$(1)-shard$$*$(SFX)) --threads $(MD_THREADS) $(MD_QUIET) --out $$@
 	rm -f data/$(1)-shard$$*$(SFX).ckpt
 data/$(1)$(SFX).json data/$(1)$(SFX).csv &: $$(SHARD_FILES_$(1)) | $(KNUDSEN)
 	$(KNUDSEN) merge $$^ --out data/$(1)$(SFX).json --csv data/$(1)$(SFX).csv
 endef
 
+$(foreach s,$(MD_SCENES),$(eval $(call calibration_rule,$(s))))
+$(foreach r,$(MD_SCENES),$(eval $(call plan_rule,$(r))))
 ifneq ($(PLANNED),)
   PLAN_FILES := $(MD_SCENES:%=data/plan/%$(SFX).mk)
-  $(foreach s,$(MD_SCENES),$(eval $(call calibration_rule,$(s))))
-  $(foreach r,$(MD_SCENES),$(eval $(call plan_rule,$(r))))
   include $(PLAN_FILES)
   $(foreach r,$(MD_SCENES),$(if $(word 2,$(PLAN_SHARDS_$(r))),$(eval $(call sharded_rule,$(r)))))
 endif
@@ -387,9 +462,9 @@ data/%-convergence$(SFX).dat: data/%-convergence$(SFX).json | $(KNUDSEN)
 
 # The relaxation runs and their analysis ($(1) the start).
 define relax_rule
-data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json | $(KNUDSEN)
-	$(MD_GUARD)$(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
-	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) --quiet --out $$@
+data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json $(DECISIONS)/% | $(KNUDSEN)
+	$(MD_GUARD)$$(call md_lock,$$@) $(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
+	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) --threads $(MD_THREADS) --quiet --out $$@
 data/%-relaxation-$(1)$(SFX).json: data/%-relax-$(1)$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) relaxation --in $$< --out $$@
 # Per window: its bounds, then for S and x_CM the fraction of the fitted amplitude left, its
@@ -435,10 +510,10 @@ $(call d,work-precision-exact).dat: $(call d,work-precision).json | $(KNUDSEN)
 	  && printf '%s %s\n' "$$c" "$$p" > $@
 
 # MD error against CPU time, our protocol against the paper's (bench/md_work_precision.cpp).
-# (An explicit rule: from the release, only when the release lacks the series.)
-ifeq ($(and $(FROM_RELEASE),$(filter $(call d,md-work-precision).json,$(RELEASE_DATA))),)
+# (An explicit rule where the series is not taken from the release.)
+ifeq ($(TAKEN_MDWP),)
 $(call d,md-work-precision).json: | $(KNUDSEN)
-	$(MD_GUARD)$(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
+	$(MD_GUARD)$(call md_lock,$@) $(BUILD)/knudsen-bench-md_work_precision $(MDWP_FLAGS) --out $@ > /dev/null
 endif
 
 $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
@@ -447,8 +522,9 @@ $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 
 # The numbers of the report and the transition-width table, from every data file (cheap, so
 # also remade whenever the binary that computes them is rebuilt).
-$(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json $(KNUDSEN)
-	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(FIDELITY) \
+$(NUMBERS) $(WIDTHS) &: $(ALL_DATA) $(SOURCE_FILES) paper/checks.json $(KNUDSEN)
+	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(RUN_FIDELITY) \
+	  --sources $(SOURCES) \
 	  --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS)
 
 # --- figures ------------------------------------------------------------------------------
@@ -476,5 +552,5 @@ $(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) | dep
 
 clean:
 	rm -f data/*.json data/*.csv data/*.dat figures/*.pdf figures/*.png figures/*.tex figures/*.aux figures/*.log
-	rm -rf paper/generated data/plan data/calibration data/release
+	rm -rf paper/generated data/plan data/calibration data/release data/release-bits data/decision* data/sources* data/locks
 	cd paper && rm -f report*.pdf report*.aux report*.log report*.fls report*.fdb_latexmk report*.out

@@ -16,6 +16,14 @@
 #     work-precision series) as RELEASE/data/FILE.gz; md results go through knudsen merge first.
 #   tools/release.sh unpack RELEASE DATA
 #     writes every published file into DATA, uncompressed (make from-release).
+#   tools/release.sh unchanged RELEASE SCENES
+#     prints the published runs whose scene file in SCENES is byte for byte the one the release
+#     ran (RELEASE/scenes.sha256): those make all takes from the release.
+#   tools/release.sh take FILE.gz OUT
+#     writes FILE.gz uncompressed into OUT, atomically.
+#   tools/release.sh bits KNUDSEN RELEASE RUN OUT
+#     verify (below) of the run's first published replica, as one word in OUT: "match", or
+#     "stale" with one line on stderr naming the release's binary.
 #   tools/release.sh verify KNUDSEN RELEASE RUN REPLICA
 #     re-runs replica REPLICA of the published run RUN to the end of its transient with KNUDSEN,
 #     from the physical parameters in the record (not the scene file, which a user may have
@@ -33,6 +41,44 @@ die() {
 
 # gunzip_to FILE FILE.gz
 gunzip_to() { gzip -dc "$2" > "$1"; }
+
+unchanged() {
+  local rel=$1 scenes=$2
+  [ -f "$rel/scenes.sha256" ] || return 0
+  while read -r sum name; do
+    local run=${name%.json}
+    [ -f "$rel/data/$run-paper.json.gz" ] && [ -f "$scenes/$name" ] || continue
+    [ "$(sha256sum < "$scenes/$name" | cut -d' ' -f1)" = "$sum" ] && echo "$run"
+  done < "$rel/scenes.sha256"
+}
+
+take() {
+  gunzip_to "$2.tmp" "$1" && mv "$2.tmp" "$2"
+}
+
+bits() {
+  local kn=$1 rel=$2 run=$3 out=$4 tmp first version rc=0
+  tmp=$(mktemp -d)
+  gunzip_to "$tmp/run.json" "$rel/data/$run-paper.json.gz"
+  first=$("$kn" extract --in "$tmp/run.json" --key /replicas/0/index)
+  version=$("$kn" extract --in "$tmp/run.json" --key /meta/version)
+  (verify "$kn" "$rel" "$run" "$first") > "$tmp/log" 2>&1 || rc=$?
+  case $rc in
+    0) echo match > "$out.tmp" ;;
+    1)
+      echo "release: this build no longer makes the bits of $run as $version published them;" \
+        "its published results are used all the same, and the report says so" >&2
+      echo stale > "$out.tmp"
+      ;;
+    *)
+      cat "$tmp/log" >&2
+      rm -rf "$tmp"
+      exit 2
+      ;;
+  esac
+  rm -rf "$tmp"
+  mv "$out.tmp" "$out"
+}
 
 machine() {
   local model
@@ -165,12 +211,16 @@ verify() {
   gunzip_to "$tmpdir/release.json" "$g"
   local r=$tmpdir/release.json x version i=-1 k
   version=$("$kn" extract --in "$r" --key /meta/version)
-  # The record of the replica: its position in the list.
+  # The record of the replica: its position in the list, where merged runs keep it, else found.
   local n
   n=$("$kn" extract --in "$r" --key /meta/replica_count)
-  for ((k = 0; k < n; k++)); do
-    if [ "$("$kn" extract --in "$r" --key "/replicas/$k/index")" = "$replica" ]; then i=$k; fi
-  done
+  if [ "$replica" -lt "$n" ] && [ "$("$kn" extract --in "$r" --key "/replicas/$replica/index")" = "$replica" ]; then
+    i=$replica
+  else
+    for ((k = 0; k < n; k++)); do
+      if [ "$("$kn" extract --in "$r" --key "/replicas/$k/index")" = "$replica" ]; then i=$k; fi
+    done
+  fi
   [ "$i" -ge 0 ] || die "$run has no replica $replica"
   local want
   want=$("$kn" extract --in "$r" --key "/replicas/$i/fingerprint/transient_end")
@@ -195,7 +245,7 @@ verify() {
     --key /meta/params/transient) t0) by $mine: state fingerprint $got, as published by $version"
 }
 
-[ $# -ge 1 ] || die "usage: tools/release.sh add|add-file|unpack|verify ..."
+[ $# -ge 1 ] || die "usage: tools/release.sh add|add-file|unpack|verify|unchanged|take|bits ..."
 cmd=$1
 shift
 case $cmd in
@@ -203,5 +253,8 @@ case $cmd in
   add-file) [ $# -ge 4 ] || die "usage: add-file KNUDSEN SRC RELEASE FILE..."; add_file "$@" ;;
   unpack) [ $# -eq 2 ] || die "usage: unpack RELEASE DATA"; unpack "$@" ;;
   verify) [ $# -eq 4 ] || die "usage: verify KNUDSEN RELEASE RUN REPLICA"; verify "$@" ;;
-  *) die "unknown command $cmd (add, add-file, unpack, verify)" ;;
+  unchanged) [ $# -eq 2 ] || die "usage: unchanged RELEASE SCENES"; unchanged "$@" ;;
+  take) [ $# -eq 2 ] || die "usage: take FILE.gz OUT"; take "$@" ;;
+  bits) [ $# -eq 4 ] || die "usage: bits KNUDSEN RELEASE RUN OUT"; bits "$@" ;;
+  *) die "unknown command $cmd (add, add-file, unpack, verify, unchanged, take, bits)" ;;
 esac

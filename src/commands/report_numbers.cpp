@@ -9,6 +9,7 @@
 #include "pipeline/claims.h"
 #include "pipeline/convergence_numbers.h"
 #include "pipeline/figure_numbers.h"
+#include "pipeline/provenance.h"
 #include "pipeline/relaxation_numbers.h"
 #include "pipeline/run_data.h"
 
@@ -24,7 +25,8 @@ int run_report_numbers(const Params& p, int, char**) {
   pipeline::convergence_numbers(r.numbers, plan, where);
   pipeline::relaxation_numbers(r.numbers, plan, where);
   pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
-  r.numbers.set("build", "fidelity", p.text("fidelity"));
+  pipeline::provenance_numbers(r.numbers, pipeline::read_sources(p.text("sources"), where),
+                               p.text("fidelity"));
   const double shard_hours = p.real("shard-hours");
   if (!(shard_hours > 0))
     throw UsageError("--shard-hours must be > 0 (the CPU hours of one paper shard, SHARD_HOURS)");
@@ -52,8 +54,15 @@ const CommandRegistration reg{
      {"fidelity",
       K::Choice,
       "default",
-      "the fidelity named in the report",
+      "the fidelity of the runs made by this build",
       {"quick", "default", "paper"},
+      false,
+      false},
+     {"sources",
+      K::Text,
+      nullptr,
+      "directory of the MD runs' sources, <stem>.txt: release match|stale, or run FIDELITY",
+      {},
       false,
       false},
      {"shard-hours",

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# make test-e2e: the main job as a newcomer meets it, in a fresh clone of this repository's HEAD,
+# with the binary of BUILD (made from the same sources) so that knudsen is not compiled twice.
+#
+#   tools/e2e-test.sh BUILD
+#
+#   1. make all (FIDELITY=best): every MD run is taken from the release, none is run, and the
+#      report is built and names the release on its title page;
+#   2. a second make all runs nothing;
+#   3. one scene edited (fig1's e): exactly fig1's MD and relaxation runs run, at default
+#      fidelity, the models, figures and report that read them are remade, and the report marks
+#      fig1 as run now;
+#   4. two makes want one MD run: the second waits for the first and takes its result; a make
+#      killed while it waits leaves the finished result in place.
+# A failure names the step and keeps the clone and its logs.
+set -uo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=$(realpath "${1:-$here/build}")
+fail() {
+  echo "test-e2e: $*" >&2
+  exit 1
+}
+[ -x "$build/knudsen" ] || fail "no binary $build/knudsen (make build)"
+work=$(mktemp -d /tmp/knudsen-e2e.XXXXXX)
+git clone --quiet "$here" "$work/clone" || fail "git clone of $here failed"
+cd "$work/clone" || exit 1
+mk() { make --no-print-directory BUILD="$build" "$@"; }
+md_runs() { grep -E "knudsen md |knudsen-bench-md_work_precision" "$1" | grep -v "md-lock: " || true; }
+
+# 1. From the release.
+t=$(date +%s)
+mk all > "$work/all.log" 2>&1 || { tail -30 "$work/all.log"; fail "make all failed in a fresh clone (log: $work/all.log)"; }
+[ -f paper/report.pdf ] || fail "make all made no paper/report.pdf (log: $work/all.log)"
+[ -z "$(md_runs "$work/all.log")" ] || fail "make all ran MD although the release holds every scene: $(md_runs "$work/all.log" | head -3)"
+grep -q "make all: from the release" "$work/all.log" || fail "make all did not say what it takes from the release"
+grep -q "Taken from the paper-fidelity release" paper/generated/report-numbers.tex \
+  || fail "the report does not name the release on its title page"
+echo "test-e2e: make all in a fresh clone: the report from the release, no MD, $(($(date +%s) - t)) s"
+
+# 2. Nothing left to do.
+# (make -n: every recipe a second make all would run; the package check runs every time.)
+again=$(mk -n FIDELITY=best pipeline-all | grep -v '^tools/ensure-packages.sh ')
+[ -z "$again" ] || fail "a second make all would run again: $(head -5 <<< "$again")"
+echo "test-e2e: a second make all runs nothing"
+
+# 3. One scene edited.
+sed -i 's/"e": 0.99,/"e": 0.995,/' paper/scenes/fig1.json
+grep -q '"e": 0.995,' paper/scenes/fig1.json || fail "could not edit paper/scenes/fig1.json"
+t=$(date +%s)
+mk all > "$work/edit.log" 2>&1 || { tail -30 "$work/edit.log"; fail "make all after editing fig1 failed (log: $work/edit.log)"; }
+ran=$(md_runs "$work/edit.log")
+[ "$(grep -c . <<< "$ran")" -eq 3 ] && [ -z "$(grep -v 'scenes/fig1.json' <<< "$ran")" ] \
+  || fail "editing fig1 should run fig1's MD and its two relaxation runs, nothing else; it ran: $ran"
+[ "$(cat data/sources/fig1.txt)" = "run default" ] || fail "data/sources/fig1.txt says '$(cat data/sources/fig1.txt)', not 'run default'"
+[ "$(cat data/sources/fig5-N187.txt)" = "release match" ] || fail "fig5-N187 is no longer taken from the release"
+grep -q 'kn@fig1@source\\endcsname{run by this build at default' paper/generated/report-numbers.tex \
+  || fail "the report does not mark fig1 as run by this build at default fidelity"
+[ paper/report.pdf -nt paper/scenes/fig1.json ] || fail "the report was not remade after the edit"
+grep -q "figures/fig5" "$work/edit.log" && fail "editing fig1 remade a figure of the N = 187/567 scenes"
+echo "test-e2e: editing fig1 ran exactly its MD (3 runs) and remade its figures and the report, $(($(date +%s) - t)) s"
+
+# 4. Two makes, one MD run.
+target=data/fig3a-quick.json
+mk FIDELITY=quick "$target" > "$work/first.log" 2>&1 &
+first=$!
+for _ in $(seq 100); do [ -e data/locks/fig3a-quick.json.lock ] && break; sleep 0.1; done
+mk FIDELITY=quick "$target" > "$work/second.log" 2>&1 &
+second=$!
+wait $first || fail "the first make of $target failed (log: $work/first.log)"
+wait $second || fail "the second make of $target failed (log: $work/second.log)"
+grep -q "was made by the other make" "$work/second.log" \
+  || fail "the second make did not wait for the first and take its result (log: $work/second.log)"
+# The other make finishes the run while this one waits; this one is then killed. make deletes a
+# target whose file changed under a killed recipe unless it is precious: the MD outputs are.
+touch paper/scenes/fig3a.json
+( flock 9; sleep 2; cp "$target" "$target.new" && mv "$target.new" "$target"; sleep 60 ) 9> data/locks/fig3a-quick.json.lock &
+holder=$!
+sleep 0.5
+setsid make --no-print-directory BUILD="$build" FIDELITY=quick "$target" > "$work/killed.log" 2>&1 &
+waiter=$!
+for _ in $(seq 100); do grep -q "waiting for it" "$work/killed.log" && break; sleep 0.1; done
+grep -q "waiting for it" "$work/killed.log" || fail "the make did not wait for the lock (log: $work/killed.log)"
+for _ in $(seq 100); do [ "$target" -nt paper/scenes/fig3a.json ] && break; sleep 0.1; done
+[ "$target" -nt paper/scenes/fig3a.json ] || fail "the lock's holder did not rewrite $target"
+kill -TERM -- -"$waiter"
+wait "$waiter" 2> /dev/null
+kill "$holder" 2> /dev/null
+wait "$holder" 2> /dev/null
+[ -f "$target" ] || fail "killing a waiting make deleted $target, which the other make had finished (log: $work/killed.log)"
+echo "test-e2e: a second make waited for the running MD and took its result; killing a waiting make deleted nothing"
+cd / && rm -rf "$work"
+echo "test-e2e: passed"
