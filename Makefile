@@ -55,9 +55,16 @@ build: deps-build $(BUILD)/CMakeCache.txt
 
 # Only what the pipeline runs: knudsen and the two work-precision benchmarks, not the tests
 # (about half of a fresh build).
+# PREBUILT=1 takes them from $(BUILD) as they are, built from another checkout of the same
+# sources (make test-e2e runs a fresh clone's pipeline with the binaries of the tree under test).
 PIPELINE_TARGETS := knudsen knudsen-bench-hydro_work_precision knudsen-bench-md_work_precision
+ifeq ($(PREBUILT),1)
+build-pipeline:
+	@for t in $(PIPELINE_TARGETS); do test -x $(BUILD)/$$t || { echo "PREBUILT=1: no $(BUILD)/$$t" >&2; exit 2; }; done
+else
 build-pipeline: deps-build $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target $(PIPELINE_TARGETS)
+endif
 
 # ctest runs each Catch2 test by its name, and a name it splits (at a ';') or joins (an unbalanced
 # bracket) matches no test, which Catch2 passes: so every test must be registered as one.

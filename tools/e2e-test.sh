@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # make test-e2e: the main job as a newcomer meets it, in a fresh clone of this repository's HEAD,
-# with the binary of BUILD (made from the same sources) so that knudsen is not compiled twice.
+# with the binaries of BUILD (made from the same sources, make PREBUILT=1) so that knudsen is
+# not compiled twice.
 #
 #   tools/e2e-test.sh BUILD
 #
@@ -24,7 +25,7 @@ fail() {
 work=$(mktemp -d /tmp/knudsen-e2e.XXXXXX)
 git clone --quiet "$here" "$work/clone" || fail "git clone of $here failed"
 cd "$work/clone" || exit 1
-mk() { make --no-print-directory BUILD="$build" "$@"; }
+mk() { make --no-print-directory BUILD="$build" PREBUILT=1 "$@"; }
 md_runs() { grep -E "knudsen md |knudsen-bench-md_work_precision" "$1" | grep -v "md-lock: " || true; }
 
 # 1. From the release.
@@ -76,7 +77,7 @@ touch paper/scenes/fig3a.json
 ( flock 9; sleep 2; cp "$target" "$target.new" && mv "$target.new" "$target"; sleep 60 ) 9> data/locks/fig3a-quick.json.lock &
 holder=$!
 sleep 0.5
-setsid make --no-print-directory BUILD="$build" FIDELITY=quick "$target" > "$work/killed.log" 2>&1 &
+setsid make --no-print-directory BUILD="$build" PREBUILT=1 FIDELITY=quick "$target" > "$work/killed.log" 2>&1 &
 waiter=$!
 for _ in $(seq 100); do grep -q "waiting for it" "$work/killed.log" && break; sleep 0.1; done
 grep -q "waiting for it" "$work/killed.log" || fail "the make did not wait for the lock (log: $work/killed.log)"
