@@ -18,8 +18,10 @@ CMAKE_FLAGS ?=
 
 help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
-	@echo "make all         reproduce every figure and paper/report.pdf (FIDELITY=quick|default|paper)"
-	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, release-check, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make all         every figure and paper/report.pdf: the release where it holds, the rest at default fidelity"
+	@echo "                 (FIDELITY=quick|default|paper: every scene run at that level)"
+	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, release-check, test-e2e, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make test-e2e    the main job in a fresh clone of HEAD: make all from the release, again, one scene edited, two makes on one run"
 	@echo "make from-release  every figure and the report at paper fidelity from results/paper/, without MD"
 	@echo "make release-check this binary against the release's state fingerprint, and the checks on its data"
 	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"

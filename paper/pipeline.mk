@@ -347,7 +347,9 @@ $(foreach s,$(RUN_SCENES),$(if $(call rare_reference_of,$(s)),$(eval data/$(s)$(
 # run, this make's or another's, has finished.
 md_lock = tools/md-lock.sh $(1) $^ --
 MD_THREADS ?= $(if $(SCHEDULER),1,$(JOBS))
-.PRECIOUS: data/%.json data/%.csv
+# (.PRECIOUS names each MD rule's own target pattern: make matches the pattern, not the file.)
+.PRECIOUS: data/%$(SFX).json data/%$(SFX).csv data/%-relax-cluster$(SFX).json data/%-relax-homogeneous$(SFX).json \
+  $(call d,md-work-precision).json
 # Pattern rules of a scene: the most specific (longest suffix) wins, so "fig5-N187-hydro" is a
 # hydro run of the scene fig5-N187, never an MD run of a scene of that name.
 # (A run that the shard plan splits into several shards has its own rules, below.)
@@ -371,6 +373,7 @@ endef
 # $(1) the run.
 define sharded_rule
 SHARD_FILES_$(1) := $(foreach k,$(PLAN_SHARDS_$(1)),data/$(1)-shard$(k)$(SFX).json)
+.PRECIOUS: $$(SHARD_FILES_$(1))
 $$(SHARD_FILES_$(1)): data/$(1)-shard%$(SFX).json: $(SCENES)/$(1).json data/plan/$(1)$(SFX).mk | $(KNUDSEN)
 	$$(call md_lock,$$@) $$(call md_launch,$(1)-shard$$*,$(1)_$$*,data/$(1)-shard$$*$(SFX)) $(KNUDSEN) md --scene $$< \
 	  $(call md_averaging,$(1)) $$(PLAN_FLAGS_$(1)_$$*) \
