@@ -12,7 +12,7 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format format-check test unit-tests bench \
+.PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm deps-test format format-check test unit-tests bench \
         sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm test-e2e clean distclean help
 .DEFAULT_GOAL := build
 
@@ -48,6 +48,10 @@ deps-lint:
 	@tools/ensure-packages.sh lint
 deps-slurm:
 	@tools/ensure-packages.sh slurm
+# Every package make test needs, installed at once before its lanes run side by side (two apt-gets
+# at once would fight over dpkg's lock).
+deps-test:
+	@tools/ensure-packages.sh build figures report sanitize lint slurm
 
 $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -179,10 +183,20 @@ distclean: clean
 test-slurm: deps-slurm build
 	tools/slurm-test.sh $(KNUDSEN)
 
-# What CI runs (.ci/run). In a fresh clone on 2 cores about 30 CPU minutes, half of them the two builds
-# (README, Testing).
+# What CI runs (.ci/run), as two lanes side by side so that neither core idles while the other
+# lane runs a serial step (docs/testing.md): the release build and everything that runs it, and
+# the sanitized tree. Each lane's output is printed whole when it ends; any failure fails the test.
+TEST_LANE_RELEASE  := unit-tests check-quick release-check test-e2e test-slurm
+TEST_LANE_SANITIZE := sanitize fuzz bad-input-check
 test: FUZZ_SECONDS = 20
-test: format-check unit-tests check-quick release-check test-e2e test-slurm sanitize fuzz bad-input-check
+test: format-check deps-test
+	@echo "make test: two lanes side by side, each printed when it ends: [$(TEST_LANE_RELEASE)] and [$(TEST_LANE_SANITIZE)]"
+	@$(MAKE) --no-print-directory -j2 --output-sync=recurse FUZZ_SECONDS=$(FUZZ_SECONDS) test-lane-release test-lane-sanitize
+.PHONY: test-lane-release test-lane-sanitize
+test-lane-release:
+	@$(MAKE) --no-print-directory -j1 $(TEST_LANE_RELEASE)
+test-lane-sanitize:
+	@$(MAKE) --no-print-directory -j1 FUZZ_SECONDS=$(FUZZ_SECONDS) $(TEST_LANE_SANITIZE)
 
 # The main job end to end in a fresh clone of HEAD, with this build's binary (tools/e2e-test.sh):
 # make all from the release, a second make all, one scene edited, two makes on one MD run.

@@ -60,8 +60,10 @@ grep -q 'kn@fig1@source\\endcsname{run by this build at default' paper/generated
 grep -q "figures/fig5" "$work/edit.log" && fail "editing fig1 remade a figure of the N = 187/567 scenes"
 echo "test-e2e: editing fig1 ran exactly its MD (3 runs) and remade its figures and the report, $(($(date +%s) - t)) s"
 
-# 4. Two makes, one MD run.
-target=data/fig3a-quick.json
+# 4. Two makes, one MD run. (Asked for by its .csv, as a figure asks: a prerequisite of the run
+# given to one of its two files only, such as the rare-event reference data/release/fig3a-paper.json,
+# fails here.)
+target=data/fig3a-quick.csv
 mk FIDELITY=quick "$target" > "$work/first.log" 2>&1 &
 first=$!
 for _ in $(seq 100); do [ -e data/locks/fig3a-quick.json.lock ] && break; sleep 0.1; done
@@ -87,7 +89,9 @@ kill -TERM -- -"$waiter"
 wait "$waiter" 2> /dev/null
 kill "$holder" 2> /dev/null
 wait "$holder" 2> /dev/null
-[ -f "$target" ] || fail "killing a waiting make deleted $target, which the other make had finished (log: $work/killed.log)"
+for f in "$target" data/fig3a-quick.json; do
+  [ -f "$f" ] || fail "killing a waiting make deleted $f, which the other make had finished (log: $work/killed.log)"
+done
 echo "test-e2e: a second make waited for the running MD and took its result; killing a waiting make deleted nothing"
 cd / && rm -rf "$work"
 echo "test-e2e: passed"
