@@ -97,7 +97,8 @@ $(REF)/%-long.json: paper/scenes/%.json | build
 	@mkdir -p $(REF)
 	$(KNUDSEN) md --scene $< --replicas $(word 1,$(ref_run_$*)) --duration $(word 2,$(ref_run_$*)) \
 	  --seed 9001 --threads $(JOBS) --out $@ --csv $(@:.json=.csv)
-bench-reference: build reference $(foreach s,$(REF_SCENES),data/$(s).json)
+bench-reference: build reference
+	$(MAKE) --no-print-directory FIDELITY=default $(foreach s,$(REF_SCENES),data/$(s)-default.json)
 	KNUDSEN=$(KNUDSEN) bench/against-reference.sh --ref $(REF) --scenes "$(REF_SCENES)"
 
 # The sanitizers and the fuzzer share one clang tree, build-sanitize/: AddressSanitizer (with

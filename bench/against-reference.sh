@@ -5,7 +5,7 @@
 #
 #   bench/against-reference.sh [--seeds S1,S2,...] [--scenes "A B ..."] [--ref DIR] [--data DIR]
 #
-# Without --seeds it reads data/<scene>.json (made by `make data`); with --seeds it runs the
+# Without --seeds it reads data/<scene>-default.json (made by `make data FIDELITY=default`); with --seeds it runs the
 # scene at default fidelity once per seed (into a temporary directory) and compares each. Runs
 # and references (REF/<scene>-long.json) are both read through `knudsen merge`, so that their
 # summaries are made by this binary's rules, whichever build ran them. Exit status 1 when any
@@ -45,7 +45,7 @@ compare() {  # scene, seed label, run file, reference file
 for s in $SCENES; do
   "$KNUDSEN" merge "$REF/$s-long.json" --out "$tmp/$s-ref.json"
   if [ -z "$SEEDS" ]; then
-    "$KNUDSEN" merge "$DATA/$s.json" --out "$tmp/$s.json"
+    "$KNUDSEN" merge "$DATA/$s-default.json" --out "$tmp/$s.json"
     compare "$s" "scene" "$tmp/$s.json" "$tmp/$s-ref.json"
   else
     for seed in $SEEDS; do

@@ -229,8 +229,9 @@ verify() {
     x=$("$kn" extract --in "$r" --key "/meta/params/$p")
     flags+=("--$p" "$x")
   done
+  # Only a fingerprint that differs says "stale" (exit 1); a re-run that fails is an error.
   "$kn" md "${flags[@]}" --replicas 1 --first-replica "$replica" --duration 1 --quiet \
-    --out "$tmpdir/again.json"
+    --out "$tmpdir/again.json" || die "the re-run of $run replica $replica by $kn failed"
   local got
   got=$("$kn" extract --in "$tmpdir/again.json" --key /replicas/0/fingerprint/transient_end)
   local mine
