@@ -11,8 +11,9 @@
 #   3. one scene edited (fig1's e): exactly fig1's MD and relaxation runs run, at default
 #      fidelity, the models, figures and report that read them are remade, and the report marks
 #      fig1 as run now;
-#   4. two makes want one MD run: the second waits for the first and takes its result; a make
-#      killed while it waits leaves the finished result in place.
+#   4. an MD run asked for by its .csv in a fresh clone; a second make that wants a run another
+#      make is running waits and takes its result; a make killed while it waits leaves the
+#      other's finished result in place.
 # A failure names the step and keeps the clone and its logs.
 set -uo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -60,31 +61,39 @@ grep -q 'kn@fig1@source\\endcsname{run by this build at default' paper/generated
 grep -q "figures/fig5" "$work/edit.log" && fail "editing fig1 remade a figure of the N = 187/567 scenes"
 echo "test-e2e: editing fig1 ran exactly its MD (3 runs) and remade its figures and the report, $(($(date +%s) - t)) s"
 
-# 4. Two makes, one MD run. (Asked for by its .csv, as a figure asks: a prerequisite of the run
-# given to one of its two files only, such as the rare-event reference data/release/fig3a-paper.json,
-# fails here.)
+# 4. Two makes, one MD run. The run is asked for by its .csv, as a figure asks: a prerequisite
+# given to one of an MD run's two files only (as the rare-event reference data/release/... once
+# was) fails here. The other make is played by a process that holds the run's lock and writes its
+# result (a copy of the first one) when it lets go, so that the order of events is fixed.
 target=data/fig3a-quick.csv
-mk FIDELITY=quick "$target" > "$work/first.log" 2>&1 &
-first=$!
-for _ in $(seq 100); do [ -e data/locks/fig3a-quick.json.lock ] && break; sleep 0.1; done
-mk FIDELITY=quick "$target" > "$work/second.log" 2>&1 &
-second=$!
-wait $first || fail "the first make of $target failed (log: $work/first.log)"
-wait $second || fail "the second make of $target failed (log: $work/second.log)"
-grep -q "was made by the other make" "$work/second.log" \
-  || fail "the second make did not wait for the first and take its result (log: $work/second.log)"
-# The other make finishes the run while this one waits; this one is then killed. make deletes a
+mk FIDELITY=quick "$target" > "$work/first.log" 2>&1 || fail "make $target failed in a fresh clone (log: $work/first.log)"
+cp data/fig3a-quick.json "$work/" && cp "$target" "$work/"
+lock=data/locks/fig3a-quick.json.lock
+# other_make SECONDS: takes the lock, says so, writes the result after SECONDS and keeps the lock
+# for as long again.
+other_make() {
+  ( flock 9; touch "$work/locked"; sleep "$1"; cp "$work/fig3a-quick.json" "$work/fig3a-quick.csv" data/; sleep "$1" ) 9> "$lock" &
+  holder=$!
+  for _ in $(seq 600); do [ -e "$work/locked" ] && break; sleep 0.1; done
+  [ -e "$work/locked" ] || fail "the stand-in for the other make did not get the lock"
+  rm -f "$work/locked"
+}
+touch paper/scenes/fig3a.json
+other_make 3
+mk FIDELITY=quick "$target" > "$work/second.log" 2>&1 || fail "the second make of $target failed (log: $work/second.log)"
+wait "$holder"
+grep -q "waiting for it" "$work/second.log" && grep -q "was made by the other make" "$work/second.log" \
+  || fail "the second make did not wait for the running MD and take its result (log: $work/second.log)"
+# The other make finishes the run while this one waits, and this one is then killed. make deletes a
 # target whose file changed under a killed recipe unless it is precious: the MD outputs are.
 touch paper/scenes/fig3a.json
-( flock 9; sleep 2; cp "$target" "$target.new" && mv "$target.new" "$target"; sleep 60 ) 9> data/locks/fig3a-quick.json.lock &
-holder=$!
-sleep 0.5
+other_make 30
 setsid make --no-print-directory BUILD="$build" PREBUILT=1 FIDELITY=quick "$target" > "$work/killed.log" 2>&1 &
 waiter=$!
-for _ in $(seq 100); do grep -q "waiting for it" "$work/killed.log" && break; sleep 0.1; done
+for _ in $(seq 600); do grep -q "waiting for it" "$work/killed.log" && break; sleep 0.1; done
 grep -q "waiting for it" "$work/killed.log" || fail "the make did not wait for the lock (log: $work/killed.log)"
-for _ in $(seq 100); do [ "$target" -nt paper/scenes/fig3a.json ] && break; sleep 0.1; done
-[ "$target" -nt paper/scenes/fig3a.json ] || fail "the lock's holder did not rewrite $target"
+for _ in $(seq 600); do [ "$target" -nt paper/scenes/fig3a.json ] && break; sleep 0.1; done
+[ "$target" -nt paper/scenes/fig3a.json ] || fail "the stand-in for the other make did not write $target"
 kill -TERM -- -"$waiter"
 wait "$waiter" 2> /dev/null
 kill "$holder" 2> /dev/null
