@@ -186,18 +186,20 @@ test-slurm: deps-slurm build
 
 # What CI runs (.ci/run), as two lanes side by side so that neither core idles while the other
 # lane runs a serial step (docs/testing.md): the release build and everything that runs it, and
-# the sanitized tree. Each lane's output is printed whole when it ends; any failure fails the test.
-TEST_LANE_RELEASE  := unit-tests check-quick release-check test-e2e test-slurm
-TEST_LANE_SANITIZE := sanitize fuzz bad-input-check
+# the sanitized tree. Every line says its lane; each stage is followed by its wall and CPU time;
+# any failure fails the test.
+TEST_LANE_RELEASE  := build unit-tests check-quick release-check test-e2e test-slurm
+TEST_LANE_SANITIZE := sanitize-build sanitize fuzz bad-input-check
 test: FUZZ_SECONDS = 20
 test: format-check deps-test
-	@echo "make test: two lanes side by side, each printed when it ends: [$(TEST_LANE_RELEASE)] and [$(TEST_LANE_SANITIZE)]"
-	@$(MAKE) --no-print-directory -j2 --output-sync=recurse FUZZ_SECONDS=$(FUZZ_SECONDS) test-lane-release test-lane-sanitize
+	@echo "make test: two lanes side by side: [release] $(TEST_LANE_RELEASE); [sanitize] $(TEST_LANE_SANITIZE)"
+	@$(MAKE) --no-print-directory -j2 FUZZ_SECONDS=$(FUZZ_SECONDS) test-lane-release test-lane-sanitize
+	@echo "stages: $(words format-check $(TEST_LANE_RELEASE) $(TEST_LANE_SANITIZE)) passed, 0 failed"
 .PHONY: test-lane-release test-lane-sanitize
 test-lane-release:
-	@$(MAKE) --no-print-directory -j1 $(TEST_LANE_RELEASE)
+	@tools/test-lane.sh release "$(MAKE) --no-print-directory -j1" $(TEST_LANE_RELEASE)
 test-lane-sanitize:
-	@$(MAKE) --no-print-directory -j1 FUZZ_SECONDS=$(FUZZ_SECONDS) $(TEST_LANE_SANITIZE)
+	@tools/test-lane.sh sanitize "$(MAKE) --no-print-directory -j1 FUZZ_SECONDS=$(FUZZ_SECONDS)" $(TEST_LANE_SANITIZE)
 
 # The main job end to end in a fresh clone of HEAD, with this build's binary (tools/e2e-test.sh):
 # make all from the release, a second make all, one scene edited, two makes on one MD run.
