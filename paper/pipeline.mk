@@ -74,7 +74,7 @@ ifneq ($(filter-out slurm,$(SCHEDULER)),)
 endif
 # Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
 NOPLAN_GOALS := build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm format \
-                format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input release-check release-checks \
+                format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input release-check release-checks release-claims \
                 bad-input-check test-slurm clean distclean help
 PLANNED := $(and $(if $(FROM_RELEASE),,yes),$(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
 plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
@@ -126,6 +126,8 @@ CHECK_DATA  := $(MD_DATA) $(MODEL_DATA) $(COLLISION_DATA)
 ALL_DATA    := $(CHECK_DATA) $(ERRFIT_DATA) $(CFIT_DATA) $(BENCH_DATA)
 REPORT      := paper/report$(SFX).pdf
 NUMBERS     := paper/generated/report$(SFX)-numbers.tex
+# The claims table as data, beside the report (src/pipeline/claims.h, docs/claims.md).
+CLAIMS      := paper/claims$(SFX).json
 WIDTHS      := $(call d,transition-width).dat
 
 # Which data each figure draws.
@@ -239,9 +241,14 @@ $(RELEASE_DATA): data/%: $(RELEASE)/data/%.gz
 	gzip -dc $< > $@.tmp && mv $@.tmp $@
 endif
 
-.PHONY: from-release release-check release-checks
+.PHONY: from-release release-check release-checks release-claims
 from-release: deps-report build-pipeline
 	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=paper FROM_RELEASE=1 RELEASE=$(RELEASE) pipeline-all
+
+# The claims as this binary makes them from the release's data (the models fitted here, as
+# make from-release does): paper/claims-paper.json, which $(RELEASE)/claims.json publishes.
+release-claims: build-pipeline
+	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=paper FROM_RELEASE=1 RELEASE=$(RELEASE) paper/claims-paper.json
 
 release-check: build-pipeline
 	tools/release.sh verify $(KNUDSEN) $(RELEASE) $(RELEASE_CHECK_RUN) $(RELEASE_CHECK_REPLICA)
@@ -249,12 +256,18 @@ release-check: build-pipeline
 	@diff $(RELEASE)/checks.txt $(BUILD)/release-checks.txt > /dev/null || { diff $(RELEASE)/checks.txt $(BUILD)/release-checks.txt; \
 	  echo "release-check: the checks on the published data ($(BUILD)/release-checks.txt) no longer say what the release says ($(RELEASE)/checks.txt); if the change is meant, make release-checks and commit it" >&2; exit 1; }
 	@echo "release-check: the checks on the published data say what $(RELEASE)/checks.txt says: $$(tail -1 $(RELEASE)/checks.txt)"
+	@$(MAKE) --no-print-directory release-claims
+	@diff $(RELEASE)/claims.json paper/claims-paper.json > /dev/null || { diff $(RELEASE)/claims.json paper/claims-paper.json | head -40; \
+	  echo "release-check: the claims made from the published data (paper/claims-paper.json) are not the release's ($(RELEASE)/claims.json); if the change is meant, make release-checks and commit it" >&2; exit 1; }
+	@echo "release-check: the claims made from the published data are the release's ($(RELEASE)/claims.json)"
 
 # The release's own record of its checks (a failed check there is a published finding, one the
 # paper's statement disagrees with; release-check asks that they stay what they were).
 release-checks: build-pipeline
 	$(release_checks)
 	cp $(BUILD)/release-checks.txt $(RELEASE)/checks.txt
+	@$(MAKE) --no-print-directory release-claims
+	cp paper/claims-paper.json $(RELEASE)/claims.json
 	@tail -1 $(RELEASE)/checks.txt
 
 # Exit status 1 is a failed check, a result; 2 a usage error.
@@ -447,9 +460,9 @@ $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 
 # The numbers of the report and the transition-width table, from every data file (cheap, so
 # also remade whenever the binary that computes them is rebuilt).
-$(NUMBERS) $(WIDTHS) &: $(ALL_DATA) paper/checks.json $(KNUDSEN)
+$(NUMBERS) $(WIDTHS) $(CLAIMS) &: $(ALL_DATA) paper/checks.json $(KNUDSEN)
 	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(FIDELITY) \
-	  --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS)
+	  --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS) --claims $(CLAIMS)
 
 # --- figures ------------------------------------------------------------------------------
 # One gnuplot script per figure: cairolatex (LaTeX fonts) compiled to a standalone vector PDF,

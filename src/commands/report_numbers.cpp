@@ -23,7 +23,9 @@ int run_report_numbers(const Params& p, int, char**) {
   pipeline::figure_numbers(r.numbers, plan, where);
   pipeline::convergence_numbers(r.numbers, plan, where);
   pipeline::relaxation_numbers(r.numbers, plan, where);
-  pipeline::claims_numbers(r.numbers, pipeline::measure_claims(plan, where, r.widths));
+  const auto claims = pipeline::measure_claims(plan, where, r.widths);
+  pipeline::claims_numbers(r.numbers, claims);
+  auto one_commuter = pipeline::one_commuter_numbers(r.numbers, where, r.md_scenes);
   r.numbers.set("build", "fidelity", p.text("fidelity"));
   const double shard_hours = p.real("shard-hours");
   if (!(shard_hours > 0))
@@ -33,6 +35,9 @@ int run_report_numbers(const Params& p, int, char**) {
   r.numbers.set("build", "version", version());
   write_file_atomically(p.text("out"), r.numbers.text());
   if (p.has("widths")) write_file_atomically(p.text("widths"), pipeline::width_table(r.widths));
+  if (p.has("claims"))
+    write_file_atomically(p.text("claims"),
+                          pipeline::claims_json(claims, std::move(one_commuter)).dump(1) + "\n");
   return 0;
 }
 
@@ -64,7 +69,8 @@ const CommandRegistration reg{
       false,
       false},
      {"out", K::Text, nullptr, "the LaTeX macros", {}, false, false},
-     {"widths", K::Text, nullptr, "the transition-width table", {}, true, false}},
+     {"widths", K::Text, nullptr, "the transition-width table", {}, true, false},
+     {"claims", K::Text, nullptr, "the claims table as data (claims.json)", {}, true, false}},
     &run_report_numbers};
 
 }  // namespace

@@ -2,14 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <optional>
 
 #include "common/error.h"
 #include "common/json_file.h"
+#include "models/exact_solution.h"
 #include "observers/blocking.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "runs/gas_statistics.h"
+#include "runs/jackknife.h"
+#include "runs/summaries.h"
 
 namespace knudsen::pipeline {
 namespace {
@@ -39,6 +46,87 @@ std::vector<std::string> stems_at(const nlohmann::json& claims, const char* key)
 bool all_bins_converged(const MdResult& m) {
   const auto* e = m.meta.contains("errors") ? &m.meta.at("errors") : nullptr;
   return e && e->contains("all_converged") && e->at("all_converged").get<bool>();
+}
+
+// The run's averaging time in all (t0), for the time to settle a claim read off its profile.
+double averaged_t0(const MdResult& m) {
+  return m.meta.contains("averaged_time_t0") ? m.meta.at("averaged_time_t0").get<double>() : NAN;
+}
+
+// Every replica's record of an md result (its raw sums and batch series).
+std::vector<runs::ReplicaRecord> records_of(const MdResult& m) {
+  return runs::read_md_result(m.path, runs::MdContent::Records).records;
+}
+
+// Each replica's own value of the run's summary `name` (runs/summaries.h); `keep`: of the
+// batches it marks only.
+std::vector<double> replica_numbers(const MdResult& m, const std::vector<runs::ReplicaRecord>& r,
+                                    const char* name, const runs::BatchMasks& keep = {}) {
+  std::vector<double> out;
+  for (const auto& v : runs::replica_values(r, m.sys, m.bin * m.sys.d, name, keep))
+    out.push_back(v.value);
+  return out;
+}
+
+// f of each replica's own profile (runs/jackknife.h).
+std::vector<double> per_replica(const MdResult& m, const std::vector<runs::ReplicaRecord>& r,
+                                const std::function<double(const runs::ReplicaProfile&)>& f) {
+  std::vector<double> out;
+  for (int j = 0; j < static_cast<int>(r.size()); ++j)
+    out.push_back(f(runs::replica_profile(m, r, j)));
+  return out;
+}
+
+// Element by element f(a_j, b_j) of two runs' replica values, the first min(R_a, R_b) of each:
+// independent runs, so every pair is an independent replica of the difference.
+std::vector<double> paired(const std::vector<double>& a, const std::vector<double>& b,
+                           const std::function<double(double, double)>& f) {
+  std::vector<double> out;
+  for (std::size_t j = 0; j < std::min(a.size(), b.size()); ++j) out.push_back(f(a[j], b[j]));
+  return out;
+}
+
+// The C each replica allows: the jackknife pseudo-values R C - (R - 1) C_(-j) of the fit.
+std::vector<double> replica_cs(const ModelData& fit) {
+  std::vector<double> out;
+  const auto* f = fit.meta.contains("fit") ? &fit.meta.at("fit") : nullptr;
+  if (!f || !f->contains("C_leave_one_out") || !f->contains("C")) return out;
+  const auto loo = f->at("C_leave_one_out").get<std::vector<double>>();
+  const double R = static_cast<double>(loo.size()), C = f->at("C").get<double>();
+  for (double c : loo) out.push_back(R * C - (R - 1) * c);
+  return out;
+}
+
+// The closed-form model of `m` (its scene and closure) at another C; nullopt for C <= 0, where
+// the model has no cluster.
+std::optional<models::ExactSolution> model_at(const ModelData& m, double C) {
+  if (!(C > 0)) return std::nullopt;
+  models::HydroProblem pb;
+  const auto* params = m.meta.contains("params") ? &m.meta.at("params") : nullptr;
+  pb.model = models::parse_model(params && params->contains("model")
+                                     ? params->at("model").get<std::string>()
+                                     : std::string("vdw"));
+  pb.N = m.sys.N;
+  pb.L = m.sys.L_over_d();
+  pb.epsilon = models::epsilon_of(m.sys.e);
+  pb.C = C;
+  return models::ExactSolution(pb);
+}
+
+// f of the model of `m` at each replica's C of `fit` (NaN where that C is not positive).
+std::vector<double> through_c(const ModelData& m, const ModelData& fit,
+                              const std::function<double(const models::ExactSolution&)>& f) {
+  std::vector<double> out;
+  for (double C : replica_cs(fit)) {
+    const auto sol = model_at(m, C);
+    out.push_back(sol ? f(*sol) : NAN);
+  }
+  return out;
+}
+
+// The model's S (measures.h) in closed form: the rods left of x̃1 beyond the commuter's share.
+double exact_spread(const models::ExactSolution& sol, const System& s) {
+  return sol.mass_left_of(s.x1_packed()) - commuter_density(s) * s.x1_packed();
 }
 
 // The run's own summary of an observable; a value or error written as null reads as NaN and
@@ -104,26 +192,28 @@ Claim interval_claim(std::string statement, std::string measured, std::string al
 // The dilute density of one rod over the free length, Eq. (17), allowed half the one-diameter
 // difference from one rod over the range of its centre, 1/(L/d - N), which a continuum
 // description does not resolve.
-Claim dilute_density_claim(const MdResult& m, const std::string& stem) {
+Claim dilute_density_claim(const MdResult& m, const std::string& stem, const Observed& o,
+                           const std::string& state) {
   const double p = commuter_density(m.sys), half = 0.5 * (commuter_centre_density(m.sys) - p);
-  return interval_claim("dilute density $1/(L/d-(N-1))$, Eq.~(17)",
+  return interval_claim("dilute density $1/(L/d-(N-1))$, Eq.~(17)" + state,
                         "$\\tilde n$, $2\\le\\tilde x\\le0.1\\,\\tilde x_1$, " + scene(stem),
                         "$" + latex_number(p, 5) + "\\pm" + latex_number(half, 2) +
                             "$ (half the one-rod difference to $1/(L/d-N)$)",
-                        observed_dilute_n(m), p - half, p + half, 5);
+                        o, p - half, p + half, 5);
 }
 
 // Footnote 27: the plateau T̃ ≈ 1 - (N - 1)(1 - e), the leading order of [1 - (1 - e)/2]^{2(N-1)};
 // allowed: both forms and their leading-order ambiguity.
-Claim plateau_claim(const MdResult& m, const std::string& stem) {
+Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& o,
+                    const std::string& state) {
   const double lin = 1 - (m.sys.N - 1) * (1 - m.sys.e), fn = footnote27_temperature(m.sys);
   const double amb = footnote27_ambiguity(m.sys);
   const double lo = std::min(lin, fn) - amb, hi = std::max(lin, fn) + amb;
   return interval_claim(
-      "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
+      "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)" + state,
       "$\\tilde T$ in the dilute window, " + scene(stem) + ", " + system_text(m.sys),
-      "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)",
-      observed_plateau_T(m), lo, hi, 5);
+      "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)", o,
+      lo, hi, 5);
 }
 
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
@@ -133,6 +223,23 @@ Claim five_percent_claim(const MdResult& m, const std::string& stem) {
       "about 5\\,\\% energy loss at $N=567$ (footnote 27)",
       "$1-\\tilde T$ in the dilute window, " + scene(stem), "$[0.045, 0.055]$ (``about 5\\,\\%'')",
       {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0}, 0.045, 0.055, 3);
+}
+
+// The paper's steady state is always one rod in the gas: the fraction of the time with k >= 2,
+// allowed below 1 %. Its error is the replicas' scatter (runs/gas_statistics.h), converged when
+// every replica met kDeep episodes (the rule of ten of runs/summaries.h).
+Claim one_rod_claim(const std::vector<runs::ReplicaRecord>& records, const std::string& stem) {
+  const runs::GasStatistics g = runs::gas_statistics(records);
+  const runs::HighFraction f = runs::high_fraction(g);
+  const bool enough = !g.episodes_per_replica.empty() &&
+                      std::all_of(g.episodes_per_replica.begin(), g.episodes_per_replica.end(),
+                                  [](std::uint64_t n) { return n >= runs::kDeep; });
+  Claim c = interval_claim("the steady state is one rod in the gas (Sec.~II)",
+                           "fraction of the time with $k\\ge2$ rods in the gas, " + scene(stem),
+                           "$[0, 0.01]$ (``always'': under 1\\,\\% of the time)",
+                           {f.value, f.error, enough}, 0.0, 0.01, 3);
+  c.replicas = g.high_fraction_per_replica;
+  return c;
 }
 
 // The largest x_CM of the traces against the close-packed bound: a strict bound, exact.
@@ -170,24 +277,44 @@ Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std
       0.0, kInf, 3);
 }
 
-// Fig. 4: the MD spread S falls and the hydrodynamic one grows from the smallest e to the largest.
-std::vector<Claim> width_claims(std::vector<WidthRow> w) {
+// Fig. 4: from the smallest e to the largest the MD spread S falls and the hydrodynamic one
+// grows, each by a relative change a reader of the figure sees (kVisible). The MD rows' replica
+// values are paired across the two runs; the model's are the closed form at each replica's C.
+std::vector<Claim> width_claims(std::vector<WidthRow> w, const ModelData& fit) {
   if (w.size() < 2) throw UsageError("check plan: the claims need at least two width scenes");
   std::sort(w.begin(), w.end(), [](const WidthRow& a, const WidthRow& b) { return a.e < b.e; });
   const WidthRow &lo = w.front(), &hi = w.back();
-  const std::string es = "$e=" + latex_exact(hi.e) + "$ minus $e=" + latex_exact(lo.e) + "$";
-  // Each S is its run's summary spread_S, with the larger of its blocking and replica errors.
-  return {interval_claim(
-              "MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
-              "MD spread $S$, " + es + ", the runs' errors", "$<0$",
-              {hi.md - lo.md, std::hypot(hi.md_err, lo.md_err), hi.md_converged && lo.md_converged},
-              -kInf, 0.0, 3),
-          interval_claim("hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
-                         "hydrodynamic spread $S$ at one $C$, " + es, "$>0$",
-                         {hi.hydro - lo.hydro, 0.0, true}, 0.0, kInf, 3)};
+  const std::string es = "$e=" + latex_exact(hi.e) + "$ over $e=" + latex_exact(lo.e) + "$";
+  const auto change = [](double a, double b) { return b / a - 1; };
+  const std::string visible = latex_number(100 * kVisible, 2) + "\\,\\%";
+  // Each S is its run's summary spread_S, with the larger of its blocking and replica errors;
+  // the error of the ratio by first-order propagation.
+  const double rel = std::hypot(hi.md_err / hi.md, lo.md_err / lo.md) * hi.md / lo.md;
+  Claim md = interval_claim(
+      "MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
+      "relative change of the MD spread $S$, " + es + ", the runs' errors",
+      "$\\le-" + latex_number(kVisible, 2) + "$ (a visible narrowing, " + visible + ")",
+      {change(lo.md, hi.md), rel, hi.md_converged && lo.md_converged}, -kInf, -kVisible, 3);
+  md.key = "narrows";
+  md.replicas = paired(lo.md_replicas, hi.md_replicas, change);
+  Claim hydro = interval_claim(
+      "hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
+      "relative change of the hydrodynamic spread $S$ at one $C$, " + es,
+      "$\\ge" + latex_number(kVisible, 2) + "$ (a visible widening, " + visible + ")",
+      {change(lo.hydro, hi.hydro), 0.0, true}, kVisible, kInf, 3);
+  hydro.key = "widens";
+  if (lo.hydro_model && hi.hydro_model) {
+    const auto S = [&](const ModelData& m) {
+      return through_c(m, fit,
+                       [&](const models::ExactSolution& sol) { return exact_spread(sol, m.sys); });
+    };
+    hydro.replicas = paired(S(*lo.hydro_model), S(*hi.hydro_model), change);
+    hydro.through_c = true;
+  }
+  return {md, hydro};
 }
 
-// Fig. 6: no energy exchange in the gas, relative to the peak.
+// Fig. 6: no energy exchange in the gas, relative to the peak (a magnitude: no lower end).
 Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
   const double largest = dil.value, err = dil.err;
@@ -198,7 +325,8 @@ Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   return interval_claim(
       "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
       "largest $|E_{\\mathrm{exch}}|$ in the dilute window over the peak, " + scene(stem),
-      "$[0, 0.01]$", {largest / peak, err / peak, exact || all_bins_converged(m)}, 0.0, 0.01, 2);
+      "$\\le0.01$", {largest / peak, err / peak, exact || all_bins_converged(m), averaged_t0(m)},
+      -kInf, 0.01, 2);
 }
 
 // Fig. 6: E_exch peaks at the cluster's edge: within a tenth of the cluster's length of x̃1.
@@ -213,69 +341,116 @@ Claim exchange_peak_claim(const MdResult& m, const std::string& stem) {
       "$\\pm" + latex_number(tenth, 3) + "$ (a tenth of the cluster)", o, -tenth, tenth, 3);
 }
 
+// Where the dilute region ends, from the MD profile itself: the first bin, scanning from the
+// hot wall, whose density exceeds its value in the dilute window next to the wall by kVisible.
+double dilute_region_end(const MdResult& m) {
+  const double wall = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)).value;
+  return first_reaching(m.x, m.n, (1 + kVisible) * wall).value_or(m.sys.x1_packed());
+}
+
 // Figs. 4, 5: across the dilute region the MD T̃ is flat while the model's falls almost linearly.
-// MD: the mean T̃ over the last tenth of the gas, [0.8, 0.9] x̃½ (x̃½: where the MD density
-// reaches one half), minus that in the dilute window next to the hot wall. Model: T̃ halfway to
-// x̃½, against the straight line from T̃(0) = 1 to 0 at x̃½.
-std::vector<Claim> temperature_shape_claims(const MdResult& md, const ModelData& h,
+// MD: the relative change of the mean T̃ from the dilute window next to the hot wall to the last
+// fifth of the dilute region, [0.8, 1] x̃_g (x̃_g: dilute_region_end), each replica's from its
+// own profile. Model: T̃ halfway to x̃½ (where the MD density reaches one half), against the
+// straight line from T̃(0) = 1 to 0 at x̃½, at the fitted C and at each replica's.
+std::vector<Claim> temperature_shape_claims(const MdResult& md,
+                                            const std::vector<runs::ReplicaRecord>& records,
+                                            const ModelData& h, const ModelData& fit,
                                             const std::string& md_stem, const std::string& h_stem) {
   const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
-  const Window near = dilute_window(md.sys);
+  const double xg = dilute_region_end(md);
+  const Window near = dilute_window(md.sys), far{0.8 * xg, xg};
   const Estimate a = window_mean(md.x, md.T, md.T_err, near);
-  const Estimate b = window_mean(md.x, md.T, md.T_err, {0.8 * xh, 0.9 * xh});
+  const Estimate b = window_mean(md.x, md.T, md.T_err, far);
   const double mid = interpolate(h.x, h.T, 0.5 * xh);
-  return {
-      interval_claim("MD $\\tilde T$ flat across the dilute region (Figs.~4, 5)",
-                     "$\\tilde T$ over $[0.8, 0.9]\\,\\tilde x_{1/2}$ minus next to the wall, " +
-                         scene(md_stem),
-                     "$[-0.05, 0.05]$ (within 5\\,\\% of $T_0$)",
-                     {b.value - a.value, std::hypot(a.err, b.err), all_bins_converged(md)}, -0.05,
-                     0.05, 3),
-      interval_claim("hydrodynamic $\\tilde T$ falls almost linearly over the dilute region "
-                     "(Figs.~4, 5)",
-                     "model $\\tilde T$ at $\\tilde x_{1/2}/2$, " + scene(h_stem),
-                     "$0.5\\pm0.1$ (the straight line from 1 to 0 at $\\tilde x_{1/2}$)",
-                     {mid, 0.0, true}, 0.4, 0.6, 3)};
+  Claim flat = interval_claim(
+      "MD $\\tilde T$ flat across the dilute region (Figs.~4, 5)",
+      "relative change of $\\tilde T$ from $2\\le\\tilde x\\le" + latex_number(near.hi, 3) +
+          "$ to $[" + latex_number(far.lo, 3) + ", " + latex_number(far.hi, 3) +
+          "]$, the dilute region ending where $\\tilde n$ first exceeds its wall value by " +
+          latex_number(100 * kVisible, 2) + "\\,\\%, " + scene(md_stem),
+      "$(-" + latex_number(kVisible, 2) + ", " + latex_number(kVisible, 2) +
+          ")$ (no visible change)",
+      {b.value / a.value - 1, std::hypot(a.err / a.value, b.err / b.value) * b.value / a.value,
+       all_bins_converged(md), averaged_t0(md)},
+      -kVisible, kVisible, 3);
+  flat.key = "flat";
+  flat.replicas = per_replica(md, records, [&](const runs::ReplicaProfile& p) {
+    const double t0 = window_mean(md.x, p.T, md.T_err, near).value;
+    return window_mean(md.x, p.T, md.T_err, far).value / t0 - 1;
+  });
+  Claim linear = interval_claim(
+      "hydrodynamic $\\tilde T$ falls almost linearly over the dilute region (Figs.~4, 5)",
+      "model $\\tilde T$ at $\\tilde x_{1/2}/2$, " + scene(h_stem),
+      "$0.5\\pm0.1$ (the straight line from 1 to 0 at $\\tilde x_{1/2}$)", {mid, 0.0, true}, 0.4,
+      0.6, 3);
+  linear.key = "linear";
+  linear.replicas = through_c(
+      h, fit, [&](const models::ExactSolution& sol) { return sol.at_position(0.5 * xh).T; });
+  linear.through_c = true;
+  return {flat, linear};
+}
+
+// Where ñ first reaches one half (bin centre), the error of the crossing from the bin error and
+// the local slope (δx = σ_n / |dñ/dx̃|); NaN if it never does.
+Estimate half_crossing(const std::vector<double>& x, const std::vector<double>& n,
+                       const std::vector<double>& n_err) {
+  for (std::size_t i = 1; i + 1 < x.size(); ++i)
+    if (n[i] >= 0.5) {
+      const double slope = (n[i + 1] - n[i - 1]) / (x[i + 1] - x[i - 1]);
+      return {x[i], std::abs(slope) > 0 ? n_err[i] / std::abs(slope) : NAN};
+    }
+  return {NAN, NAN};
 }
 
 // Fig. 7: the hybrid model's density jumps to the packed value at x̃1 = L/d - (N - 1). The MD's
-// reaches one half at x̃½, with the error of the crossing from the bin error and the local slope
-// (δx = σ_n / |dñ/dx̃|); allowed within 1 % of the tube, what the paper's figure can show.
-Claim hybrid_density_claim(const MdResult& m, const std::string& stem) {
-  Observed o{NAN, NAN, all_bins_converged(m)};
-  for (std::size_t i = 1; i + 1 < m.x.size(); ++i)
-    if (m.n[i] >= 0.5) {
-      const double slope = (m.n[i + 1] - m.n[i - 1]) / (m.x[i + 1] - m.x[i - 1]);
-      o.value = m.x[i] - m.sys.x1_packed();
-      o.error = std::abs(slope) > 0 ? m.n_err[i] / std::abs(slope) : NAN;
-      break;
-    }
-  const double tol = 0.01 * m.sys.L_over_d();
-  return interval_claim("localised-exchange model matches the MD density (Fig.~7)",
-                        "MD $\\tilde x_{1/2}$ minus the model's step at $\\tilde x_1$, " +
-                            scene(stem) + ", " + system_text(m.sys),
-                        "$\\pm" + latex_number(tol, 2) + "$ (1\\,\\% of $L/d$)", o, -tol, tol, 3);
+// reaches one half at x̃½; allowed within 1 % of the tube, what the paper's figure can show.
+Claim hybrid_density_claim(const MdResult& m, const std::vector<runs::ReplicaRecord>& records,
+                           const std::string& stem) {
+  const Estimate h = half_crossing(m.x, m.n, m.n_err);
+  const double tol = 0.01 * m.sys.L_over_d(), x1 = m.sys.x1_packed();
+  Claim c =
+      interval_claim("localised-exchange model matches the MD density (Fig.~7)",
+                     "MD $\\tilde x_{1/2}$ minus the model's step at $\\tilde x_1$, " +
+                         scene(stem) + ", " + system_text(m.sys),
+                     "$\\pm" + latex_number(tol, 2) + "$ (1\\,\\% of $L/d$)",
+                     {h.value - x1, h.err, all_bins_converged(m), averaged_t0(m)}, -tol, tol, 3);
+  c.key = "hybrid";
+  c.replicas = per_replica(m, records, [&](const runs::ReplicaProfile& p) {
+    return half_crossing(m.x, p.n, m.n_err).value - x1;
+  });
+  return c;
 }
 
 // Sec. III: the model's Φ̃ and T̃ vanish at a point x̃1 before the wall. The closed form's T̃ at
 // the wall is sech²(sN/2) > 0; its log is exact (no statistics).
-Claim vanishing_claim(const ModelData& h, const std::string& stem) {
+Claim vanishing_claim(const ModelData& h, const ModelData& fit, const std::string& stem) {
   const double lnTL = h.meta.value("lnT_L", NAN);
-  return interval_claim(
+  Claim c = interval_claim(
       "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ (Sec.~III)",
       "$\\log_{10}\\tilde T$ at the elastic wall (closed form), " + scene(stem),
       "$-\\infty$ ($\\tilde T=0$)", {lnTL / std::log(10.0), 0.0, true}, -kInf, -kInf, 4);
+  c.key = "vanish";
+  c.replicas = through_c(
+      h, fit, [](const models::ExactSolution& sol) { return sol.lnT_L() / std::log(10.0); });
+  c.through_c = true;
+  return c;
 }
 
-// Sec. III: one C serves every scene: C fitted on each scene alone, the same within 10 %.
+// Sec. III: one C serves every scene: C fitted on each scene alone, the same within 10 %. The
+// replicas' Cs of the two fits, paired.
 Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
                   const std::string& sb) {
   const Estimate ca = fitted_C(a), cb = fitted_C(b);
   const double tol = 0.1 * ca.value;
-  return interval_claim("one constant $C$ serves every scene (Sec.~III)",
-                        "$C$ fitted on " + scene(sb) + " minus on " + scene(sa),
-                        "$\\pm" + latex_number(tol, 2) + "$ (10\\,\\% of $C$)",
-                        {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
+  Claim c = interval_claim("one constant $C$ serves every scene (Sec.~III)",
+                           "$C$ fitted on " + scene(sb) + " minus on " + scene(sa),
+                           "$\\pm" + latex_number(tol, 2) + "$ (10\\,\\% of $C$)",
+                           {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
+  c.key = "onec";
+  c.replicas = paired(replica_cs(a), replica_cs(b), [](double x, double y) { return y - x; });
+  c.through_c = true;
+  return c;
 }
 
 // The data stem of a model result's path (data/<stem>[-fidelity].json without the directory).
@@ -285,17 +460,18 @@ std::string stem_of(const ModelData& m) {
   return s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0 ? s.substr(0, s.size() - 5) : s;
 }
 
-// A claim that uses the fitted C is not settled while that C is not (its fit ran to the bound,
-// or the profile it was fitted on is not converged or not stationary), and says why.
+// A claim that uses the fitted C has no error route while that C is not settled (its fit ran to
+// the bound, or the profile it was fitted on is not converged or not stationary), and says why.
 Claim unless_c_settled(Claim c, const ModelData& fit) {
   if (!fit_at_bound(fit).empty()) {
     c.converged = false;
-    c.measured += " (not settled: the fit of $C$ ran to its bound, no $C$ fits the MD profile)";
+    c.replicas.clear();  // no C fits: the replicas' Cs say nothing either
+    c.unsettled = "the fit of $C$ ran to its bound, no $C$ fits the MD profile";
   } else if (c.converged && !fitted_C(fit).converged) {
     // Why the profile's S is not converged, the convergence table says.
     c.converged = false;
-    c.measured += " (not settled: $C$ of \\texttt{" + latex_text(stem_of(fit)) +
-                  "} is not converged, nor is the $S$ of the profile it was fitted on)";
+    c.unsettled = "$C$ of \\texttt{" + latex_text(stem_of(fit)) +
+                  "} is not converged, nor is the $S$ of the profile it was fitted on";
   }
   return c;
 }
@@ -327,13 +503,43 @@ const char* verdict_name(Verdict v) {
   return "";
 }
 
-Verdict verdict(const Claim& c) {
-  if (!c.converged || !std::isfinite(c.value) || !std::isfinite(c.error) || c.error < 0)
-    return Verdict::NotSettled;
-  const double a = c.value - kClaimSigmas * c.error, b = c.value + kClaimSigmas * c.error;
-  if (a >= c.lo && b <= c.hi) return Verdict::Confirmed;
-  if (b < c.lo || a > c.hi) return Verdict::Disagrees;
-  return Verdict::NotSettled;
+const char* route_name(Route r) {
+  switch (r) {
+    case Route::Error:
+      return "error";
+    case Route::Replicas:
+      return "replicas";
+    case Route::ThroughC:
+      return "through C";
+    case Route::None:
+      return "none";
+  }
+  return "";
+}
+
+Verdict sign_test(const std::vector<double>& values, double lo, double hi) {
+  if (static_cast<int>(values.size()) < kMinReplicas) return Verdict::NotSettled;
+  bool below = true, above = true, inside = true;
+  for (double v : values) {
+    if (std::isnan(v)) return Verdict::NotSettled;
+    below = below && v < lo;
+    above = above && v > hi;
+    inside = inside && v >= lo && v <= hi;
+  }
+  return inside ? Verdict::Confirmed : below || above ? Verdict::Disagrees : Verdict::NotSettled;
+}
+
+Decision decide(const Claim& c) {
+  if (c.converged) {
+    if (!std::isfinite(c.value) || !std::isfinite(c.error) || c.error < 0) return {};
+    const double a = c.value - kClaimSigmas * c.error, b = c.value + kClaimSigmas * c.error;
+    if (a >= c.lo && b <= c.hi) return {Verdict::Confirmed, Route::Error};
+    if (b < c.lo || a > c.hi) return {Verdict::Disagrees, Route::Error};
+    return {};
+  }
+  const Verdict v = sign_test(c.replicas, c.lo, c.hi);
+  if (v == Verdict::NotSettled) return {};
+  return {v, c.through_c ? Route::ThroughC : Route::Replicas};
 }
 
 std::string settling_time(const Claim& c) {
@@ -359,41 +565,75 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
     throw UsageError("check plan needs a \"claims\" object naming the data of each claim");
   const auto& cl = plan.at("claims");
   std::vector<Claim> out;
+  // The key of a claim of scene `stem`: "dilute-fig5-N187".
+  const auto keyed = [&out](const std::string& what, const std::string& stem) {
+    out.back().key = what + "-" + stem;
+  };
+  const std::string k1 = " at $k=1$ (one-commuter batches)";
   for (const auto& s : stems_at(cl, "dilute")) {
-    out.push_back(dilute_density_claim(load_md(where.path(s)), s));
+    const MdResult m = load_md(where.path(s));
+    const auto records = records_of(m);
+    out.push_back(dilute_density_claim(m, s, observed_dilute_n(m), ""));
     attach_error_law(out.back(), where, s, "dilute_n");
+    out.back().replicas = replica_numbers(m, records, "dilute_n");
+    keyed("dilute", s);
+    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
+    out.push_back(dilute_density_claim(m, s, {one.n.value, one.n.error, one.n.converged}, k1));
+    out.back().replicas = one.n_replicas;
+    keyed("dilute1", s);
+    out.push_back(one_rod_claim(records, s));
+    keyed("onerod", s);
   }
-  const auto plateau = stems_at(cl, "plateau");
-  for (const auto& s : plateau) {
-    out.push_back(plateau_claim(load_md(where.path(s)), s));
+  for (const auto& s : stems_at(cl, "plateau")) {
+    const MdResult m = load_md(where.path(s));
+    const auto records = records_of(m);
+    out.push_back(plateau_claim(m, s, observed_plateau_T(m), ""));
     attach_error_law(out.back(), where, s, "plateau_T");
+    out.back().replicas = replica_numbers(m, records, "plateau_T");
+    keyed("plateau", s);
+    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
+    out.push_back(plateau_claim(m, s, {one.T.value, one.T.error, one.T.converged}, k1));
+    out.back().replicas = one.T_replicas;
+    keyed("plateau1", s);
   }
   const std::string loss = stem_at(cl, "loss");
-  out.push_back(five_percent_claim(load_md(where.path(loss)), loss));
+  const MdResult lossr = load_md(where.path(loss));
+  out.push_back(five_percent_claim(lossr, loss));
   attach_error_law(out.back(), where, loss, "plateau_T");
+  for (double T : replica_numbers(lossr, records_of(lossr), "plateau_T"))
+    out.back().replicas.push_back(1 - T);
+  out.back().key = "loss";
   const auto traces = stems_at(cl, "traces");
   std::vector<MdResult> tr;
   for (const auto& s : traces) tr.push_back(load_md(where.path(s)));
   out.push_back(x_cm_bound_claim(tr, traces));
+  out.back().key = "xcmbound";
   if (tr.size() < 2) throw UsageError("check plan: \"claims\".\"traces\" needs two scenes");
   out.push_back(x_cm_closer_claim(tr[0], tr[1], traces[0], traces[1]));
+  out.back().key = "xcmcloser";
   const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
   const ModelData ca = load_model(where.path(c0)), cb = load_model(where.path(c1));
-  auto widths_claims = width_claims(widths);
+  auto widths_claims = width_claims(widths, ca);
   out.push_back(std::move(widths_claims.at(0)));
   out.push_back(unless_c_settled(std::move(widths_claims.at(1)), ca));  // the hydro spread
   const std::string ex = stem_at(cl, "exchange");
   const MdResult exr = load_md(where.path(ex));
   out.push_back(exchange_zero_claim(exr, ex));
+  out.back().key = "exchzero";
   out.push_back(exchange_peak_claim(exr, ex));
+  out.back().key = "exchpeak";
+  for (double x : replica_numbers(exr, records_of(exr), "exch_peak_x"))
+    out.back().replicas.push_back(x - exr.sys.x1_packed());
   const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
   const ModelData hydro_t = load_model(where.path(th));
-  for (auto& c : temperature_shape_claims(load_md(where.path(tm)), hydro_t, tm, th))
-    out.push_back(unless_c_settled(std::move(c), ca));
-  out.push_back(
-      hybrid_density_claim(load_md(where.path(stem_at(cl, "hybrid"))), stem_at(cl, "hybrid")));
+  const MdResult tmr = load_md(where.path(tm));
+  for (auto& c : temperature_shape_claims(tmr, records_of(tmr), hydro_t, ca, tm, th))
+    out.push_back(c.through_c ? unless_c_settled(std::move(c), ca) : std::move(c));
+  const std::string hy = stem_at(cl, "hybrid");
+  const MdResult hyr = load_md(where.path(hy));
+  out.push_back(hybrid_density_claim(hyr, records_of(hyr), hy));
   const ModelData vanishing = load_model(where.path(stem_at(cl, "vanishing")));
-  out.push_back(unless_c_settled(vanishing_claim(vanishing, stem_at(cl, "vanishing")), ca));
+  out.push_back(unless_c_settled(vanishing_claim(vanishing, ca, stem_at(cl, "vanishing")), ca));
   out.push_back(unless_c_settled(unless_c_settled(one_c_claim(ca, cb, c0, c1), ca), cb));
   return out;
 }
@@ -402,17 +642,35 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
   std::string table;
   int counts[3] = {0, 0, 0};
   for (const auto& c : claims) {
-    const Verdict v = verdict(c);
-    ++counts[static_cast<int>(v)];
+    const Decision d = decide(c);
+    ++counts[static_cast<int>(d.verdict)];
     std::string value = cell(c.value, c.digits);
     if (c.error > 0 && std::isfinite(c.error) && std::isfinite(c.value))
       value = "$" + latex_pm(c.value, c.error) + "$";
     if (!c.converged) value += "\\,(n.c.)";
-    table += c.statement + " & " + c.measured + " & " + value + " & " + c.allowed + " & " +
-             (v == Verdict::Confirmed   ? "confirmed"
-              : v == Verdict::Disagrees ? "\\textbf{disagrees}"
-                                        : "\\emph{not settled}") +
-             (settling_time(c).empty() ? "" : ": " + settling_time(c)) + "\\\\\n";
+    std::string why;
+    if (d.verdict == Verdict::NotSettled) {
+      why = settling_time(c);
+      if (!c.unsettled.empty()) why = c.unsettled + (why.empty() ? "" : "; " + why);
+    }
+    const std::string word = d.verdict == Verdict::Confirmed   ? "confirmed"
+                             : d.verdict == Verdict::Disagrees ? "\\textbf{disagrees}"
+                                                               : "\\emph{not settled}";
+    table += c.statement + " & " + c.measured + " & " + value + " & " + c.allowed + " & " + word +
+             (d.route == Route::None ? "" : std::string(" (") + route_name(d.route) + ")") +
+             (why.empty() ? "" : ": " + why) + "\\\\\n";
+    if (!c.key.empty()) {
+      out.set("claims", c.key, verdict_name(d.verdict));
+      out.set("claims", c.key + "route", route_name(d.route));
+      out.set("claims", c.key + "v",
+              c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
+                                                    : latex_number(c.value, c.digits));
+      if (!c.replicas.empty()) {
+        const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
+        out.number("claims", c.key + "lo", *a, c.digits);
+        out.number("claims", c.key + "hi", *b, c.digits);
+      }
+    }
   }
   out.set("claims", "table", table);
   out.set("claims", "rows", std::to_string(claims.size()));
@@ -427,6 +685,119 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
               plural(counts[1] == 0 ? 1 : counts[1], "disagrees", "disagree") + " and " +
               some(counts[2]) + " " + plural(counts[2], "is", "are") + " not settled");
   out.number("claims", "sigmas", kClaimSigmas, 1);
+  out.number("claims", "level", kSignLevel, 2);
+  out.set("claims", "minreplicas", std::to_string(kMinReplicas));
+  out.number("claims", "visible", 100 * kVisible, 2);
+}
+
+namespace {
+// Six significant digits: what the table shows and more, and the same text on every build of
+// the same data (claims.json is compared as text by make release-check). Infinite ends as
+// "inf"/"-inf" strings, NaN as null.
+nlohmann::json rounded(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return std::stod(b);
+}
+}  // namespace
+
+nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& c : claims) {
+    const Decision d = decide(c);
+    nlohmann::json values = nlohmann::json::array();
+    for (double v : c.replicas) values.push_back(rounded(v));
+    rows.push_back(
+        {{"key", c.key},
+         {"claim", c.statement},
+         {"measured", c.measured},
+         {"value", rounded(c.value)},
+         {"error", rounded(c.error)},
+         {"converged", c.converged},
+         {"allowed", {rounded(c.lo), rounded(c.hi)}},
+         {"allowed_text", c.allowed},
+         {"verdict", verdict_name(d.verdict)},
+         {"route", route_name(d.route)},
+         {"sign_test_values", values},
+         {"sign_test_values_are",
+          c.through_c ? "the model at each replica's C" : "each replica's own value"},
+         {"time_to_settle", d.verdict == Verdict::NotSettled ? nlohmann::json(settling_time(c))
+                                                             : nlohmann::json(nullptr)},
+         {"not_settled_because", c.unsettled.empty() || d.verdict != Verdict::NotSettled
+                                     ? nlohmann::json(nullptr)
+                                     : nlohmann::json(c.unsettled)}});
+  }
+  return {{"rule",
+           {{"sigmas", kClaimSigmas},
+            {"sign_test_level", kSignLevel},
+            {"sign_test_min_replicas", kMinReplicas},
+            {"visible_change", kVisible},
+            {"definition", "docs/claims.md"}}},
+          {"claims", rows},
+          {"one_commuter", std::move(one_commuter)}};
+}
+
+nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where,
+                                    const std::vector<std::string>& md_scenes) {
+  nlohmann::json j = nlohmann::json::object();
+  std::string table;
+  for (const auto& stem : md_scenes) {
+    const MdResult m = load_md(where.path(stem));
+    const auto records = records_of(m);
+    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
+    const runs::HighFraction high = runs::high_fraction(runs::gas_statistics(records));
+    const Observed n = observed_dilute_n(m), T = observed_plateau_T(m);
+    const double K = commuter_density(m.sys), Cc = commuter_centre_density(m.sys);
+    const double fn = footnote27_temperature(m.sys);
+    out.pm(stem, "ndilone", one.n.value, one.n.error);
+    out.pm(stem, "Tdilone", one.T.value, one.T.error);
+    out.pm(stem, "highfrac", high.value, high.error);
+    out.number(stem, "ndiloneKsig", (one.n.value - K) / one.n.error, 2);
+    out.number(stem, "ndiloneCrel", 100 * (one.n.value / Cc - 1), 2);
+    out.number(stem, "ndilCrel", 100 * (n.value / Cc - 1), 2);
+    out.number(stem, "Tdilonefn", (one.T.value - fn) / one.T.error, 2);
+    out.number(stem, "keptpct", 100 * one.time, 3);
+    const auto all = replica_numbers(m, records, "dilute_n");
+    if (!all.empty()) {
+      const auto [a, b] = std::minmax_element(all.begin(), all.end());
+      out.number(stem, "ndilrepmin", 100 * (*a / Cc - 1), 2);
+      out.number(stem, "ndilrepmax", 100 * (*b / Cc - 1), 2);
+    }
+    out.number(stem, "ndiloneCsig", (one.n.value - Cc) / one.n.error, 2);
+    const auto pm = [](double v, double e) {
+      return std::isfinite(e) && e > 0 ? "$" + latex_pm(v, e) + "$"
+                                       : "$" + latex_number(v, 4) + "$";
+    };
+    const auto conv = [](bool c) { return std::string(c ? "" : "\\,(n.c.)"); };
+    table += "\\texttt{" + latex_text(stem) + "} & " + pm(high.value, high.error) + " & " +
+             latex_number(100 * one.time, 3) + "\\,\\% & " + pm(n.value, n.error) +
+             conv(n.converged) + " & " + pm(one.n.value, one.n.error) + conv(one.n.converged) +
+             " & $" + latex_number((one.n.value - K) / one.n.error, 2) + "$ & $" +
+             latex_number((one.n.value - Cc) / one.n.error, 2) + "$ & " + pm(T.value, T.error) +
+             conv(T.converged) + " & " + pm(one.T.value, one.T.error) + conv(one.T.converged) +
+             " & $" + latex_number(fn, 4) + "$\\\\\n";
+    const auto summary = [](const runs::Summary& x, const std::vector<double>& reps) {
+      nlohmann::json r = nlohmann::json::array();
+      for (double v : reps) r.push_back(rounded(v));
+      return nlohmann::json{{"value", rounded(x.value)},
+                            {"error", rounded(x.error)},
+                            {"converged", x.converged},
+                            {"not_converged_because", x.reason()},
+                            {"replicas", r}};
+    };
+    j[stem] = {
+        {"time_kept", rounded(one.time)},
+        {"fraction_k_ge_2", {{"value", rounded(high.value)}, {"error", rounded(high.error)}}},
+        {"dilute_n", summary(one.n, one.n_replicas)},
+        {"plateau_T", summary(one.T, one.T_replicas)},
+        {"eq17_free_length", rounded(K)},
+        {"centre_range", rounded(Cc)},
+        {"footnote27", rounded(fn)}};
+  }
+  out.set("onecommuter", "table", table);
+  return j;
 }
 
 }  // namespace knudsen::pipeline

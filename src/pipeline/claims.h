@@ -1,17 +1,28 @@
 #pragma once
 // The paper's testable statements, each measured on this build's data and given a verdict by one
-// stated rule, for the report's claims table.
+// stated rule, for the report's claims table and claims.json (docs/claims.md).
 //
 // A claim is a measured number v with its standard error s (0 for a number that is exact to
 // round-off, such as a model's or a strict bound over a whole trace) and the interval [lo, hi]
-// of values the paper's statement allows, its own stated precision included. With the 3s range
-// R = [v - 3s, v + 3s]:
-//   confirmed       R lies inside [lo, hi];
-//   disagrees       R lies wholly outside [lo, hi];
-//   not settled     R straddles an end of the interval, or the error estimate is not converged
-//                   (or not finite).
-// So a verdict is given only when the measurement is precise enough to decide it, and the same
-// claim moves from "not settled" to a verdict as the fidelity of the build rises.
+// of values the paper's statement allows, its own stated precision included. A verdict is
+// reached by the first of three routes that applies:
+//   error     (s converged, or exact) with R = [v - 3s, v + 3s]: confirmed when R lies inside
+//             [lo, hi], disagrees when it lies wholly outside, else not settled;
+//   replicas  (s not converged; an MD number with each independent replica's own value): the
+//             sign test. Every one of the R >= kMinReplicas values inside [lo, hi]: confirmed;
+//             every one below lo, or every one above hi: disagrees. If the replicas' median sat
+//             at an end, each outcome has probability <= 2^-R, so a false verdict has
+//             probability <= 2^(1-R) <= kSignLevel, whatever the distribution's tails (it
+//             tests the median of a replica's value; where rare states make that distribution
+//             skewed, the median and the mean differ, which the tests of the rule measure);
+//   through C (a model number that uses the fitted C, not converged): the model evaluated at
+//             the C each replica allows, the jackknife pseudo-value C_j = R C - (R - 1) C_(-j)
+//             (C_(-j) fitted with replica j left out, meta.fit.C_leave_one_out), and the same
+//             sign test on those R values.
+// A claim no route decides is not settled, with the time that would settle it. Qualitative
+// statements ("narrows", "widens", "flat") are relative changes, and a change counts as one a
+// reader of the paper's figure sees when it is at least kVisible: "narrows" allows
+// (S' - S)/S <= -kVisible, "flat" allows |dT/T| < kVisible.
 //
 // How long a not-settled claim of an MD summary needs (settling_time): with the run's averaging
 // time T (in all, over its replicas) and its error falling as s(t) = s (T/t)^beta, the range
@@ -35,11 +46,17 @@ namespace knudsen::pipeline {
 
 constexpr double kClaimSigmas = 3.0;
 constexpr double kMinBeta = 0.2, kMaxBeta = 1.5, kAtEnd = 0.1;
+constexpr double kSignLevel = 0.01;
+constexpr int kMinReplicas = 8;  // the fewest R with 2^(1-R) <= kSignLevel
+constexpr double kVisible = 0.1;
 
 enum class Verdict { Confirmed, Disagrees, NotSettled };
 const char* verdict_name(Verdict v);
+enum class Route { Error, Replicas, ThroughC, None };
+const char* route_name(Route r);  // "error", "replicas", "through C", "none"
 
 struct Claim {
+  std::string key;        // a short name for the report's macros and claims.json
   std::string statement;  // the paper's statement (LaTeX)
   std::string measured;   // what is measured, on which scene (LaTeX)
   std::string allowed;    // the interval the statement allows, in words (LaTeX)
@@ -51,13 +68,29 @@ struct Claim {
   // summary's needed time (t0), and the exponent of its error's law in t.
   double averaged_t0 = NAN, needed_t0 = NAN, beta = 0.5;
   bool beta_measured = false;
+  // The sign test's values: each independent replica's own measured number (route replicas),
+  // or the model's number at each replica's C (route through C); empty: no such route.
+  std::vector<double> replicas;
+  bool through_c = false;
+  std::string unsettled;  // why the error route cannot decide, said when nothing decides (LaTeX)
 };
 
 // The averaging time that would settle a not-settled claim, in words for the table (LaTeX); ""
 // for a settled claim or one with no law in t.
 std::string settling_time(const Claim& c);
 
-Verdict verdict(const Claim& c);
+// The sign test of the rule on R values: a verdict when every value is on one side of an end
+// (or all inside) and R >= kMinReplicas, else NotSettled.
+Verdict sign_test(const std::vector<double>& values, double lo, double hi);
+
+struct Decision {
+  Verdict verdict = Verdict::NotSettled;
+  Route route = Route::None;
+};
+Decision decide(const Claim& c);
+inline Verdict verdict(const Claim& c) {
+  return decide(c).verdict;
+}
 
 // A measured MD quantity: from the result's meta.observables summary when the run wrote one
 // ({"value", "error", "converged"}), else from the profile (window mean or spread, with the
@@ -75,8 +108,20 @@ Observed observed_plateau_T(const MdResult& m);  // "plateau_T", else the dilute
 std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where,
                                   const std::vector<WidthRow>& widths);
 
-// The table body (one row per claim: statement & measured & value +- error & allowed & verdict)
-// as \kn{claims}{table}, the counts of each verdict as \kn{claims}{confirmed} etc.
+// The table body (one row per claim: statement & measured & value +- error & allowed & verdict
+// and route) as \kn{claims}{table}, the counts of each verdict as \kn{claims}{confirmed} etc.,
+// and each claim's verdict and route as \kn{claims}{<key>} and \kn{claims}{<key>route}: the
+// one source of every verdict word of the report.
 void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims);
+
+// The one-commuter state of every MD scene (runs::one_commuter) beside the unconditional
+// values: per scene \kn{<stem>}{ndilone}, \kn{<stem>}{Tdilone}, \kn{<stem>}{highfrac}, and the
+// table \kn{onecommuter}{table}; as JSON for claims.json's "one_commuter".
+nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where,
+                                    const std::vector<std::string>& md_scenes);
+
+// claims.json: per claim its key, statement, measured, value, error, converged, allowed
+// interval, verdict, route, the values of the sign test and the time to settle (docs/claims.md).
+nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter);
 
 }  // namespace knudsen::pipeline

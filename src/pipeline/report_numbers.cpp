@@ -10,6 +10,7 @@
 #include "common/json_file.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "runs/summaries.h"
 
 namespace knudsen::pipeline {
 namespace {
@@ -478,9 +479,14 @@ std::vector<WidthRow> width_numbers(LatexNumbers& out, const std::vector<WidthSc
     if (!all.count(w.md)) all.emplace(w.md, load_md(where.path(w.md)));
     const MdResult& m = all.at(w.md);
     const Estimate S = md_summary(m, "spread_S");
-    const double hydro = model_spread(load_model(where.path(w.hydro)));
+    ModelData model = load_model(where.path(w.hydro));
+    const double hydro = model_spread(model);
     const int replicas = value_at(m.meta, "/replica_count", m.path).get<int>();
-    rows.push_back({m.sys.e, S.value, S.err, hydro, S.converged, replicas});
+    std::vector<double> own;
+    const auto records = runs::read_md_result(m.path, runs::MdContent::Records).records;
+    for (const auto& v : runs::replica_values(records, m.sys, m.bin * m.sys.d, "spread_S"))
+      own.push_back(v.value);
+    rows.push_back({m.sys.e, S.value, S.err, hydro, S.converged, replicas, own, std::move(model)});
     out.pm(w.md, "width", S.value, S.err);
     out.number(w.md, "widthhydro", hydro, 3);
   }
@@ -559,6 +565,7 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
 ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where) {
   const Manifest files = read_manifest(plan);
   ReportNumbers r;
+  r.md_scenes = files.md;
   MdRuns scenes;
   for (const auto& stem : files.md) {
     scenes.emplace(stem, load_md(where.path(stem)));

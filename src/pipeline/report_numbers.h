@@ -4,11 +4,13 @@
 // spread of the cluster and where E_exch peaks; per model run C, ñ(0), p̃ and the spread; the
 // MD transition width from independent replicas; the outcome of every check.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/checks.h"
 #include "pipeline/latex_numbers.h"
+#include "pipeline/run_data.h"
 
 namespace knudsen::pipeline {
 
@@ -17,11 +19,14 @@ struct WidthRow {
   double md = 0, md_err = 0, hydro = 0;  // md: the scene's summary spread_S and its error
   bool md_converged = false;
   int replicas = 0;
+  std::vector<double> md_replicas;       // each replica's own S
+  std::optional<ModelData> hydro_model;  // the hydro run (for the model at other Cs)
 };
 
 struct ReportNumbers {
   LatexNumbers numbers;
   std::vector<WidthRow> widths;
+  std::vector<std::string> md_scenes;  // the MD scenes of the checks
 };
 
 // Every data file is named by the plan (paper/checks.json): the MD scenes of its checks, and its

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <numeric>
+#include <tuple>
 
 #include "common/error.h"
 #include "runs/md_result.h"
@@ -105,19 +106,49 @@ GasEpisodeDistributions gas_episode_distributions(const GasStatistics& s) {
   return d;
 }
 
+std::vector<char> episode_batches(const ReplicaRecord& r, double t0) {
+  const double tb = r.batch_length / t0;
+  std::vector<char> marked(r.series.window_time.size(), 0);
+  for (const auto& e : r.gas.episodes) {
+    const double end = std::isnan(e.duration) ? r.averaged_time / t0 : e.start + e.duration;
+    for (std::size_t b = static_cast<std::size_t>(std::max(0.0, std::floor(e.start / tb)));
+         b < marked.size() && static_cast<double>(b) * tb < end; ++b)
+      marked[b] = 1;
+  }
+  return marked;
+}
+
+OneCommuter one_commuter(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                         double bin) {
+  BatchMasks keep;
+  for (const auto& r : records) {
+    keep.push_back(episode_batches(r, s.t0()));
+    for (auto& k : keep.back()) k = !k;
+  }
+  OneCommuter out;
+  for (auto [name, sum, values] : {std::tuple{"dilute_n", &out.n, &out.n_replicas},
+                                   std::tuple{"plateau_T", &out.T, &out.T_replicas}}) {
+    const auto v = replica_values(records, s, bin, name, keep);
+    *sum = summarise(v);
+    require_no_concentration(*sum, v);
+    for (const auto& x : v) values->push_back(x.value);
+  }
+  double kept = 0, all = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    all += static_cast<double>(keep[i].size());
+    for (char k : keep[i]) kept += k;
+  }
+  out.time = all > 0 ? kept / all : NAN;
+  return out;
+}
+
 GasEffect gas_effect(const std::vector<ReplicaRecord>& records, double t0) {
   // [0]: batches outside every episode, [1]: batches overlapping one.
   double time[2] = {0, 0}, occ[2] = {0, 0}, vel2[2] = {0, 0}, S[2] = {0, 0};
   for (const auto& r : records) {
     const auto& ser = r.series;
     const double tb = r.batch_length / t0;
-    std::vector<char> marked(ser.window_time.size(), 0);
-    for (const auto& e : r.gas.episodes) {
-      const double end = std::isnan(e.duration) ? r.averaged_time / t0 : e.start + e.duration;
-      for (std::size_t b = static_cast<std::size_t>(std::max(0.0, std::floor(e.start / tb)));
-           b < marked.size() && static_cast<double>(b) * tb < end; ++b)
-        marked[b] = 1;
-    }
+    const std::vector<char> marked = episode_batches(r, t0);
     for (std::size_t b = 0; b < marked.size(); ++b) {
       const int m = marked[b];
       time[m] += tb;

@@ -80,6 +80,22 @@ struct GasEffect {
 };
 GasEffect gas_effect(const std::vector<ReplicaRecord>& records, double t0);
 
+// The batches of a replica that overlap one of its listed episodes (what gas_effect marks).
+std::vector<char> episode_batches(const ReplicaRecord& r, double t0);
+
+// The one-commuter state by itself: the dilute window's density and temperature
+// (summaries dilute_n, plateau_T) over the batches that no listed multi-commuter episode
+// overlaps, each replica a value (its blocking error over those batches); combined by
+// summarise, with the concentration test. Coarse by a batch at each end of every episode, which
+// errs on the side of leaving one-commuter time out. `time`: the share of the batches kept.
+struct OneCommuter {
+  Summary n, T;
+  std::vector<double> n_replicas, T_replicas;  // each replica's own value, in order
+  double time = 0;
+};
+OneCommuter one_commuter(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                         double bin);
+
 // The multi-commuter rate of the md result at `path`, a longer run of the system `sys` (the same
 // N, e and L/d; UsageError naming the flag otherwise, or when it recorded no gas count).
 KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys);

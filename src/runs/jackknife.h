@@ -18,6 +18,15 @@ namespace knudsen::runs {
 std::vector<double> density_without(const MdResult& m, const std::vector<ReplicaRecord>& records,
                                     int left_out);
 
+// Replica j's own profile, in the paper's units: each bin of the merged profile `m` rescaled by
+// that replica's share of the bin's sums (density and E_exch per its own averaging time, T by
+// its own <v^2> - <v>^2 over the merged one). T is NaN where the replica never visited the
+// bin; T and E are NaN and 0 for a result read without them.
+struct ReplicaProfile {
+  std::vector<double> n, T, E;
+};
+ReplicaProfile replica_profile(const MdResult& m, const std::vector<ReplicaRecord>& records, int j);
+
 // The estimate made on the density profile without each replica in turn (density_without).
 std::vector<double> leave_one_out(
     const MdResult& m, const std::vector<ReplicaRecord>& records,

@@ -179,20 +179,42 @@ void require_no_concentration(Summary& s, const std::vector<ReplicaValue>& reps)
 std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
                                          const engine::System& s, double bin,
                                          const std::string& name, int batches, int first) {
-  const bool prefix = batches != kAllBatches;
-  std::vector<ReplicaValue> out;
-  const double x1 = s.L - (s.N - 1) * s.d, unit = s.d > 0 ? s.d : s.L / 1000;
+  if (batches == kAllBatches) return replica_values(records, s, bin, name, BatchMasks{});
+  BatchMasks keep;
   for (const auto& r : records) {
-    const auto& ser = r.series;
-    const int K = static_cast<int>(r.totals.size()), B = static_cast<int>(ser.window_time.size());
-    if (prefix && (first < 0 || batches <= first || batches > B))
+    const int B = static_cast<int>(r.series.window_time.size());
+    if (first < 0 || batches <= first || batches > B)
       throw UsageError("batches " + std::to_string(first) + " to " + std::to_string(batches) +
                        " of replica " + std::to_string(r.index) + ", which has " +
                        std::to_string(B));
-    // Batches [b0, b0 + nb) of a series (all of them for the whole run).
-    const int b0 = prefix ? first : 0, nb = prefix ? batches - first : B;
-    auto head = [b0, nb](const std::vector<double>& v) {
-      return std::vector<double>(v.begin() + b0, v.begin() + b0 + nb);
+    keep.emplace_back(static_cast<std::size_t>(B), 0);
+    std::fill(keep.back().begin() + first, keep.back().begin() + batches, 1);
+  }
+  return replica_values(records, s, bin, name, keep);
+}
+
+std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
+                                         const engine::System& s, double bin,
+                                         const std::string& name, const BatchMasks& keep) {
+  const bool prefix = !keep.empty();
+  if (prefix && keep.size() != records.size())
+    throw UsageError("a batch selection for " + std::to_string(keep.size()) + " replicas of " +
+                     std::to_string(records.size()));
+  std::vector<ReplicaValue> out;
+  const double x1 = s.L - (s.N - 1) * s.d, unit = s.d > 0 ? s.d : s.L / 1000;
+  for (std::size_t ri = 0; ri < records.size(); ++ri) {
+    const auto& r = records[ri];
+    const auto& ser = r.series;
+    const int K = static_cast<int>(r.totals.size()), B = static_cast<int>(ser.window_time.size());
+    // The batches the value is made from, in order (all of them for the whole run).
+    std::vector<int> used;
+    for (int b = 0; b < B; ++b)
+      if (!prefix || (b < static_cast<int>(keep[ri].size()) && keep[ri][b])) used.push_back(b);
+    const int nb = static_cast<int>(used.size());
+    auto head = [&used](const std::vector<double>& v) {
+      std::vector<double> h;
+      for (int b : used) h.push_back(v[b]);
+      return h;
     };
     const double T = prefix ? nb * r.batch_length : r.averaged_time;
     const WindowBins win = window_bins(s, bin, K);
@@ -202,13 +224,14 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       width += std::min(bin, s.L - k * bin);
       if (!prefix) window += r.totals[k];
     }
-    for (int b = b0; prefix && b < b0 + nb; ++b)
-      window += observers::BinSums{ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
+    for (int b : used)
+      if (prefix)
+        window += observers::BinSums{ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0};
     ReplicaValue v;
     v.weight = T;
     v.index = r.index;
     // The blocking estimate from the batch series (results without them: none, no plateau).
-    const bool has_series = B > 0;
+    const bool has_series = nb > 0;
     v.error = std::numeric_limits<double>::quiet_NaN();
     auto from = [&](const observers::BlockingResult& b) {
       v.error = b.error;
@@ -220,9 +243,8 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       const double per_d = s.d > 0 ? s.d : 1.0;
       v.value = window.time * per_d / (T * width);
       if (has_series) {
-        std::vector<double> z(nb);
-        for (int b = 0; b < nb; ++b)
-          z[b] = ser.window_time[b0 + b] * per_d / (r.batch_length * width);
+        std::vector<double> z;
+        for (int b : used) z.push_back(ser.window_time[b] * per_d / (r.batch_length * width));
         from(observers::blocking_error(z));
       }
     } else if (name == "plateau_T") {
@@ -230,9 +252,9 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       v.value = (window.vel2 / window.time - u * u) / s.T0;
       v.weight = window.time;
       if (has_series) {
-        std::vector<observers::BinSums> sums(nb);
-        for (int b = 0; b < nb; ++b)
-          sums[b] = {ser.window_time[b0 + b], ser.window_vel[b0 + b], ser.window_vel2[b0 + b], 0};
+        std::vector<observers::BinSums> sums;
+        for (int b : used)
+          sums.push_back({ser.window_time[b], ser.window_vel[b], ser.window_vel2[b], 0});
         from(observers::velocity_moments(sums).T_err);
         v.error /= s.T0;
       }
@@ -242,13 +264,14 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
       for (int k = 0; k < K && !prefix; ++k)
         moment += r.totals[k].time * (k * bin + 0.5 * std::min(bin, s.L - k * bin));
       v.value = moment / (r.averaged_time * s.N) / unit;
-      for (int b = b0; prefix && b < b0 + nb; ++b) v.value += ser.x_cm[b] / nb;
+      for (int b : used)
+        if (prefix) v.value += ser.x_cm[b] / nb;
     } else if (name == "spread_S" || name == "exch_peak_x") {
       const bool S = name == "spread_S";
       if (has_series) from(observers::blocking_error(head(S ? ser.spread : ser.exch_peak)));
       // The value from the replica's whole profile (for S the same as the batch mean); a
-      // prefix's is the mean of its batches' (for the peak, whose batches do not add up to the
-      // whole run's, an estimate of the batch peak's mean, which the drift test compares).
+      // selection's is the mean of its batches' (for the peak, whose batches do not add up to
+      // the whole run's, an estimate of the batch peak's mean, which the drift test compares).
       double acc = 0, best = -std::numeric_limits<double>::infinity();
       for (int k = 0; k < K && !prefix; ++k) {
         const double w = std::min(bin, s.L - k * bin), lo = k * bin, hi = std::min(lo + w, x1);
@@ -257,7 +280,8 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
         const double E = t.exchange / (r.averaged_time * w);
         if (!S && E > best) best = E, acc = (lo + 0.5 * w) / unit;
       }
-      for (int b = b0; prefix && b < b0 + nb; ++b) acc += (S ? ser.spread : ser.exch_peak)[b] / nb;
+      for (int b : used)
+        if (prefix) acc += (S ? ser.spread : ser.exch_peak)[b] / nb;
       v.value = acc;
     } else {
       throw UsageError("no observable summary \"" + name + "\"");

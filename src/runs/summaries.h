@@ -175,6 +175,13 @@ std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& recor
                                          const engine::System& s, double bin,
                                          const std::string& name, int batches = kAllBatches,
                                          int first = 0);
+// The same from the batches each replica's mask marks (one mask a replica, in order; a batch
+// beyond its mask is left out): the value and its blocking error over those batches alone, as
+// for a prefix. Empty masks: the whole run.
+using BatchMasks = std::vector<std::vector<char>>;
+std::vector<ReplicaValue> replica_values(const std::vector<ReplicaRecord>& records,
+                                         const engine::System& s, double bin,
+                                         const std::string& name, const BatchMasks& keep);
 // The summary of `name` in meta.observables, with its expansion requirement (all but
 // exch_peak_x) and its stationarity test (kDriftLimit); with `batches`, that of the prefix
 // (replica_values, deep_expansions).

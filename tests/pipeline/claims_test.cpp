@@ -1,11 +1,15 @@
-// The verdict rule of the claims table: a verdict only when the 3-sigma range of the measurement
-// lies wholly inside or wholly outside what the claim allows.
+// The verdict rule of the claims table: a verdict by the error when the 3-sigma range of the
+// measurement lies wholly inside or wholly outside what the claim allows, else by the sign test
+// over the replicas.
 #include "pipeline/claims.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 using namespace knudsen::pipeline;
 
@@ -97,4 +101,134 @@ TEST_CASE("A claim that is not settled says how long a run would settle it", "[p
     Claim untimed = claim(1.0, 0.1, 0.9, 2.0);
     CHECK(settling_time(untimed).empty());
   }
+}
+
+namespace {
+// A claim whose error is not converged, with these replica values.
+Claim unconverged(std::vector<double> replicas, double lo, double hi) {
+  Claim c = claim(0.0, 1.0, lo, hi, false);
+  c.replicas = std::move(replicas);
+  return c;
+}
+}  // namespace
+
+TEST_CASE("A claim whose error is not converged is decided when every replica lies on one side",
+          "[pipeline][claims]") {
+  const std::vector<double> above = {2.1, 2.5, 3.0, 2.2, 9.0, 2.05, 2.7, 2.3};
+  SECTION("all replicas above the interval: disagrees, by the replicas") {
+    const Decision d = decide(unconverged(above, 0.0, 2.0));
+    CHECK(d.verdict == Verdict::Disagrees);
+    CHECK(d.route == Route::Replicas);
+  }
+  SECTION("all replicas inside: confirmed, one replica far out on the same side included") {
+    CHECK(verdict(unconverged(above, 2.0, 10.0)) == Verdict::Confirmed);
+  }
+  SECTION("one replica on the other side of the end: not settled") {
+    auto v = above;
+    v[3] = 1.9;
+    CHECK(decide(unconverged(v, 0.0, 2.0)).route == Route::None);
+  }
+  SECTION("fewer than kMinReplicas replicas decide nothing") {
+    const std::vector<double> seven(above.begin(), above.begin() + kMinReplicas - 1);
+    CHECK(verdict(unconverged(seven, 0.0, 2.0)) == Verdict::NotSettled);
+    CHECK(std::pow(2.0, 1 - kMinReplicas) <= kSignLevel);
+    CHECK(std::pow(2.0, 2 - kMinReplicas) > kSignLevel);
+  }
+  SECTION("a replica whose value is not a number decides nothing") {
+    auto v = above;
+    v[0] = NAN;
+    CHECK(verdict(unconverged(v, 0.0, 2.0)) == Verdict::NotSettled);
+  }
+  SECTION("a model's values at the replicas' C are decided through C") {
+    Claim c = unconverged(above, 0.0, 2.0);
+    c.through_c = true;
+    CHECK(decide(c).route == Route::ThroughC);
+  }
+  SECTION("a converged error is decided by the error alone, whatever the replicas") {
+    Claim c = unconverged(above, 0.0, 2.0);
+    c.converged = true;
+    c.value = 2.1;
+    c.error = 1.0;
+    CHECK(decide(c).verdict == Verdict::NotSettled);
+  }
+}
+
+namespace {
+// The fraction of `trials` sets of kMinReplicas replicas, drawn by `draw`, that the rule decides
+// against [lo, hi].
+template <class Draw>
+double decided_fraction(std::mt19937_64& rng, int trials, double lo, double hi, Draw draw) {
+  int decided = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> v(kMinReplicas);
+    for (auto& x : v) x = draw(rng);
+    decided += verdict(unconverged(v, lo, hi)) != Verdict::NotSettled;
+  }
+  return static_cast<double>(decided) / trials;
+}
+}  // namespace
+
+TEST_CASE(
+    "On heavy-tailed replicas whose median sits at an end the rule decides falsely less "
+    "often than its level",
+    "[pipeline][claims]") {
+  // Any verdict is false here: the truth lies on the end. Three binomial standard errors of
+  // slack on the rate.
+  const std::uint64_t seed = 20261221;
+  const int trials = 40000;
+  std::mt19937_64 rng(seed);
+  const double slack = 3 * std::sqrt(kSignLevel / trials);
+  SECTION("Cauchy replicas (no mean, no variance)") {
+    std::cauchy_distribution<double> cauchy(0.0, 1.0);
+    const double rate = decided_fraction(rng, trials, 0.0, 1.0, cauchy);
+    CAPTURE(seed, trials, kMinReplicas, rate, kSignLevel);
+    CHECK(rate <= kSignLevel + slack);
+  }
+  SECTION("normal replicas, one in eight a thousand times wider (one replica far out)") {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::bernoulli_distribution far(1.0 / kMinReplicas);
+    const double rate = decided_fraction(rng, trials, 0.0, 1.0, [&](std::mt19937_64& g) {
+      return normal(g) * (far(g) ? 1000.0 : 1.0);
+    });
+    CAPTURE(seed, trials, kMinReplicas, rate, kSignLevel);
+    CHECK(rate <= kSignLevel + slack);
+  }
+}
+
+TEST_CASE(
+    "On replicas made of rare heavy-tailed events whose mean sits at an end the rule's "
+    "false-decision rate is what docs/claims.md states",
+    "[pipeline][claims]") {
+  // Each replica: the mean of its Poisson(events) rare events, each of Pareto(2.5) size (finite
+  // variance, infinite skewness), plus a small normal noise; the true mean (the interval's lower
+  // end) lies above the median, so "every replica below" comes too often when events are few.
+  const std::uint64_t seed = 7;
+  const int trials = 40000;
+  std::mt19937_64 rng(seed);
+  const double alpha = 2.5, mean_event = alpha / (alpha - 1);
+  const auto rate_at = [&](double events) {
+    std::poisson_distribution<int> count(events);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> noise(0.0, 0.05);
+    return decided_fraction(rng, trials, mean_event, mean_event + 10, [&](std::mt19937_64& g) {
+      const int k = count(g);
+      double sum = 0;
+      for (int i = 0; i < k; ++i) sum += std::pow(1 - u(g), -1 / alpha);
+      return sum / events + noise(g);
+    });
+  };
+  const double many = rate_at(100), few = rate_at(3);
+  CAPTURE(seed, trials, kMinReplicas, many, few, kSignLevel);
+  CHECK(many <= kSignLevel + 3 * std::sqrt(kSignLevel / trials));
+  CHECK(few > kSignLevel);  // the limitation docs/claims.md states
+}
+
+TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][claims]") {
+  const std::uint64_t seed = 11;
+  const int trials = 2000;
+  std::mt19937_64 rng(seed);
+  std::cauchy_distribution<double> far_above(1000.0, 1.0);
+  const double rate = decided_fraction(rng, trials, -1.0, 1.0, far_above);
+  CAPTURE(seed, trials, rate);
+  CHECK(rate > 0.99);
 }

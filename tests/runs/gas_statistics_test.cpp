@@ -1,10 +1,13 @@
 // The gas counts of several replicas together: times summed, episodes listed with their replica.
 #include "runs/gas_statistics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "approx.h"
 #include "runs/md_output.h"
+#include "runs/synthetic_records.h"
 
 using namespace knudsen;
 using knudsen::test::approx;
@@ -204,4 +207,30 @@ TEST_CASE("The episodes' distributions are in t0 whatever the time unit", "[runs
   // The second starts at sample 30301, (30300 x 0.5) t0, the first ended at 159.5 t0.
   CHECK(da.gap.x == std::vector<double>{15150 - 159.5});
   CHECK(da.k_max_value == std::vector<int>{2, 3});
+}
+
+TEST_CASE("The one-commuter state is measured on the batches no episode overlaps", "[runs][gas]") {
+  // 8 replicas of 100 batches (t0 = 1000 time units, batches of 1): the window holds 1 in every
+  // batch but batches 50..59, where an episode of 0.009 t0 from 0.0502 t0 puts three times as much.
+  const engine::System sys{10, 1000.0, 1.0, 0.9, 1.0};
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const auto clean = test::synthetic_records(8, 100, [&](int) { return 1.0 + noise(rng); });
+  auto records = clean;
+  for (auto& r : records) {
+    r.gas.episodes.push_back({0.0502, 0.009, 2, {0.009}});
+    for (int b = 50; b < 60; ++b) r.series.window_time[b] *= 3;
+  }
+  const runs::OneCommuter one = runs::one_commuter(records, sys, 1.0);
+  // The clean records' value over the same kept batches, and over all of them.
+  runs::BatchMasks keep(8, std::vector<char>(100, 1));
+  for (auto& k : keep) std::fill(k.begin() + 50, k.begin() + 60, 0);
+  const auto kept = runs::replica_values(clean, sys, 1.0, "dilute_n", keep);
+  const auto all = runs::replica_values(records, sys, 1.0, "dilute_n", 100, 0);
+  CAPTURE(one.n.value, kept[0].value, all[0].value);
+  CHECK(one.time == approx(0.9));
+  REQUIRE(one.n_replicas.size() == 8);
+  for (int i = 0; i < 8; ++i) CHECK(one.n_replicas[i] == approx(kept[i].value));
+  CHECK(all[0].value > 1.15 * one.n_replicas[0]);  // the episode's batches raise the mean by 20 %
+  CHECK(runs::gas_effect(records, sys.t0()).density == approx(3.0, 0.01));
 }

@@ -62,6 +62,18 @@ TEST_CASE("The profile without a replica is the merge of the others, in any unit
   }
 }
 
+TEST_CASE("A replica's own profile is its share of the merged one", "[runs]") {
+  const std::vector<std::vector<double>> p = {{0.1, 0.5, 1.0}, {0.3, 0.2, 0.9}, {0.0, 0.4, 1.0}};
+  const Run r = run_of(p, 2.0, 0.5, 10.0);
+  for (int j = 0; j < 3; ++j) {
+    const auto own = runs::replica_profile(r.m, r.records, j);
+    for (std::size_t k = 0; k < 3; ++k) {
+      CAPTURE(j, k);
+      CHECK(own.n[k] == approx(p[j][k], 1e-12, 1e-15));
+    }
+  }
+}
+
 TEST_CASE("The jackknife error of a mean is the standard error of the mean", "[runs]") {
   // For theta = the mean, the leave-one-out values are (R mean - x_j) / (R - 1).
   const std::vector<double> x = {1, 2, 4, 5};
