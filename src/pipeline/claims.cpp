@@ -578,10 +578,12 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
     out.back().replicas = replica_numbers(m, records, "dilute_n");
     keyed("dilute", s);
     const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
-    out.push_back(dilute_density_claim(m, s, {one.n.value, one.n.error, one.n.converged}, k1));
+    out.push_back(dilute_density_claim(
+        m, s, {one.n.value, one.n.error, one.n.converged, one.time * averaged_t0(m)}, k1));
     out.back().replicas = one.n_replicas;
     keyed("dilute1", s);
     out.push_back(one_rod_claim(records, s));
+    out.back().averaged_t0 = averaged_t0(m);
     keyed("onerod", s);
   }
   for (const auto& s : stems_at(cl, "plateau")) {
@@ -592,7 +594,8 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
     out.back().replicas = replica_numbers(m, records, "plateau_T");
     keyed("plateau", s);
     const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
-    out.push_back(plateau_claim(m, s, {one.T.value, one.T.error, one.T.converged}, k1));
+    out.push_back(plateau_claim(
+        m, s, {one.T.value, one.T.error, one.T.converged, one.time * averaged_t0(m)}, k1));
     out.back().replicas = one.T_replicas;
     keyed("plateau1", s);
   }
@@ -672,6 +675,18 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
       }
     }
   }
+  // The claims that disagree, as \item lines for the report's list of disagreements.
+  std::string disagree;
+  for (const auto& c : claims) {
+    const Decision d = decide(c);
+    if (d.verdict != Verdict::Disagrees) continue;
+    const std::string value = c.error > 0 && std::isfinite(c.error)
+                                  ? "$" + latex_pm(c.value, c.error) + "$"
+                                  : cell(c.value, c.digits);
+    disagree += "\\item " + c.statement + ": " + c.measured + ", " + value + " against " +
+                c.allowed + " (" + route_name(d.route) + ").\n";
+  }
+  out.set("claims", "disagreeitems", disagree.empty() ? "\\item none." : disagree);
   out.set("claims", "table", table);
   out.set("claims", "rows", std::to_string(claims.size()));
   out.set("claims", "confirmed", std::to_string(counts[0]));
@@ -754,6 +769,7 @@ nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where
     out.pm(stem, "ndilone", one.n.value, one.n.error);
     out.pm(stem, "Tdilone", one.T.value, one.T.error);
     out.pm(stem, "highfrac", high.value, high.error);
+    out.pm(stem, "highfracpct", 100 * high.value, 100 * high.error);
     out.number(stem, "ndiloneKsig", (one.n.value - K) / one.n.error, 2);
     out.number(stem, "ndiloneCrel", 100 * (one.n.value / Cc - 1), 2);
     out.number(stem, "ndilCrel", 100 * (n.value / Cc - 1), 2);
