@@ -684,7 +684,7 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
                                   ? "$" + latex_pm(c.value, c.error) + "$"
                                   : cell(c.value, c.digits);
     disagree += "\\item " + c.statement + ": " + c.measured + ", " + value + " against " +
-                c.allowed + " (" + route_name(d.route) + ").\n";
+                c.allowed + " (route: " + route_name(d.route) + ").\n";
   }
   out.set("claims", "disagreeitems", disagree.empty() ? "\\item none." : disagree);
   out.set("claims", "table", table);
@@ -706,14 +706,14 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
 }
 
 namespace {
-// Six significant digits: what the table shows and more, and the same text on every build of
+// Seven significant digits: what the table shows and more, and the same text on every build of
 // the same data (claims.json is compared as text by make release-check). Infinite ends as
 // "inf"/"-inf" strings, NaN as null.
 nlohmann::json rounded(double v) {
   if (std::isnan(v)) return nullptr;
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
+  std::snprintf(b, sizeof b, "%.7g", v);
   return std::stod(b);
 }
 }  // namespace
@@ -774,6 +774,7 @@ nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where
     out.number(stem, "ndiloneCrel", 100 * (one.n.value / Cc - 1), 2);
     out.number(stem, "ndilCrel", 100 * (n.value / Cc - 1), 2);
     out.number(stem, "Tdilonefn", (one.T.value - fn) / one.T.error, 2);
+    out.set(stem, "Tdilonewhere", one.T.value > fn ? "above" : "below");
     out.number(stem, "keptpct", 100 * one.time, 3);
     const auto all = replica_numbers(m, records, "dilute_n");
     if (!all.empty()) {
