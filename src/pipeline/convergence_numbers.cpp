@@ -123,17 +123,18 @@ void gas_episode_numbers(LatexNumbers& out, const nlohmann::json& report, const 
 
     lifetimes += row + " & " + std::to_string(count) + " & " + num(count / T * 1e6) + " & " +
                  num(mean) + " & " + num(resid) + " & " + num(cv) + " & " + num(gap) + "\\\\\n";
-    // The verdict on one rod over L/d - N for the time average.
+    // The comparison with one rod over L/d - N for the time average ("open" where the data cannot
+    // make it; the verdict words of the claims table are that table's alone).
     std::string verdict;
     const bool normal = coverage >= runs::kRareCoverage;
     if (count == 0)
       verdict = "none seen";
     else if (!normal && neff < kSettle)
-      verdict = "not settled: the episodes are worth " + latex_number(neff, 2) +
+      verdict = "open: the episodes are worth " + latex_number(neff, 2) +
                 " by their durations; $\\sim" + latex_number(T * kSettle / std::max(neff, 1.0), 1) +
                 "\\,t_0$ would settle it";
     else if (!n.converged)
-      verdict = "not settled: $\\tilde n$ not converged";
+      verdict = "open: $\\tilde n$ not converged";
     else if (std::abs(excess) <= 3 * excess_err)
       verdict = "holds within $3\\sigma$";
     else
