@@ -668,11 +668,12 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
       out.set("claims", c.key + "v",
               c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
                                                     : latex_number(c.value, c.digits));
-      if (!c.replicas.empty()) {
-        const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
-        out.number("claims", c.key + "lo", *a, c.digits);
-        out.number("claims", c.key + "hi", *b, c.digits);
-      }
+      // The range of the sign test's values ("--" without any), defined for every claim so
+      // that the report builds at every fidelity.
+      const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
+      const bool any = !c.replicas.empty();
+      out.set("claims", c.key + "lo", any ? latex_number(*a, c.digits) : "--");
+      out.set("claims", c.key + "hi", any ? latex_number(*b, c.digits) : "--");
     }
   }
   // The claims that disagree, as \item lines for the report's list of disagreements.
@@ -771,11 +772,9 @@ nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where
     out.pm(stem, "highfrac", high.value, high.error);
     out.pm(stem, "highfracpct", 100 * high.value, 100 * high.error);
     out.number(stem, "ndiloneKsig", (one.n.value - K) / one.n.error, 2);
-    out.number(stem, "ndiloneCrel", 100 * (one.n.value / Cc - 1), 2);
     out.number(stem, "ndilCrel", 100 * (n.value / Cc - 1), 2);
     out.number(stem, "Tdilonefn", (one.T.value - fn) / one.T.error, 2);
     out.set(stem, "Tdilonewhere", one.T.value > fn ? "above" : "below");
-    out.number(stem, "keptpct", 100 * one.time, 3);
     const auto all = replica_numbers(m, records, "dilute_n");
     if (!all.empty()) {
       const auto [a, b] = std::minmax_element(all.begin(), all.end());
