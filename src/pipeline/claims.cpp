@@ -189,6 +189,20 @@ Claim interval_claim(std::string statement, std::string measured, std::string al
   return c;
 }
 
+// Where the dilute region ends, from the MD profile itself: the first bin, scanning from the
+// hot wall, whose density exceeds its value in the dilute window next to the wall by kVisible.
+double dilute_region_end(const MdResult& m) {
+  const double wall = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)).value;
+  return first_reaching(m.x, m.n, (1 + kVisible) * wall).value_or(m.sys.x1_packed());
+}
+
+// The dilute window (runs/observables.h) as the measured column says it, with where the dilute
+// region of the profile ends, which the window must not reach.
+std::string window_text(const MdResult& m) {
+  return "$2\\le\\tilde x\\le0.1\\,\\tilde x_1=" + latex_number(dilute_window(m.sys).hi, 3) +
+         "$ (the dilute region ends at $\\tilde x=" + latex_number(dilute_region_end(m), 3) + "$)";
+}
+
 // The dilute density of one rod over the free length, Eq. (17), allowed half the one-diameter
 // difference from one rod over the range of its centre, 1/(L/d - N), which a continuum
 // description does not resolve.
@@ -196,7 +210,7 @@ Claim dilute_density_claim(const MdResult& m, const std::string& stem, const Obs
                            const std::string& state) {
   const double p = commuter_density(m.sys), half = 0.5 * (commuter_centre_density(m.sys) - p);
   return interval_claim("dilute density $1/(L/d-(N-1))$, Eq.~(17)" + state,
-                        "$\\tilde n$, $2\\le\\tilde x\\le0.1\\,\\tilde x_1$, " + scene(stem),
+                        "$\\tilde n$, " + window_text(m) + ", " + scene(stem),
                         "$" + latex_number(p, 5) + "\\pm" + latex_number(half, 2) +
                             "$ (half the one-rod difference to $1/(L/d-N)$)",
                         o, p - half, p + half, 5);
@@ -211,7 +225,7 @@ Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& 
   const double lo = std::min(lin, fn) - amb, hi = std::max(lin, fn) + amb;
   return interval_claim(
       "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)" + state,
-      "$\\tilde T$ in the dilute window, " + scene(stem) + ", " + system_text(m.sys),
+      "$\\tilde T$, " + window_text(m) + ", " + scene(stem) + ", " + system_text(m.sys),
       "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)", o,
       lo, hi, 5);
 }
@@ -219,10 +233,11 @@ Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& 
 // "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
 Claim five_percent_claim(const MdResult& m, const std::string& stem) {
   const Observed T = observed_plateau_T(m);
-  return interval_claim(
-      "about 5\\,\\% energy loss at $N=567$ (footnote 27)",
-      "$1-\\tilde T$ in the dilute window, " + scene(stem), "$[0.045, 0.055]$ (``about 5\\,\\%'')",
-      {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0}, 0.045, 0.055, 3);
+  return interval_claim("about 5\\,\\% energy loss at $N=567$ (footnote 27)",
+                        "$1-\\tilde T$, " + window_text(m) + ", " + scene(stem),
+                        "$[0.045, 0.055]$ (``about 5\\,\\%'')",
+                        {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0}, 0.045,
+                        0.055, 3);
 }
 
 // The paper's steady state is always one rod in the gas: the fraction of the time with k >= 2,
@@ -324,7 +339,7 @@ Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   const bool exact = largest == 0 && err == 0;
   return interval_claim(
       "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
-      "largest $|E_{\\mathrm{exch}}|$ in the dilute window over the peak, " + scene(stem),
+      "largest $|E_{\\mathrm{exch}}|$ over the peak, " + window_text(m) + ", " + scene(stem),
       "$\\le0.01$", {largest / peak, err / peak, exact || all_bins_converged(m), averaged_t0(m)},
       -kInf, 0.01, 2);
 }
@@ -339,13 +354,6 @@ Claim exchange_peak_claim(const MdResult& m, const std::string& stem) {
       "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
       "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " + where,
       "$\\pm" + latex_number(tenth, 3) + "$ (a tenth of the cluster)", o, -tenth, tenth, 3);
-}
-
-// Where the dilute region ends, from the MD profile itself: the first bin, scanning from the
-// hot wall, whose density exceeds its value in the dilute window next to the wall by kVisible.
-double dilute_region_end(const MdResult& m) {
-  const double wall = window_mean(m.x, m.n, m.n_err, dilute_window(m.sys)).value;
-  return first_reaching(m.x, m.n, (1 + kVisible) * wall).value_or(m.sys.x1_packed());
 }
 
 // Figs. 4, 5: across the dilute region the MD T̃ is flat while the model's falls almost linearly.
