@@ -232,3 +232,34 @@ TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][clai
   CAPTURE(seed, trials, rate);
   CHECK(rate > 0.99);
 }
+
+TEST_CASE("claims.json and the report's macros give every claim its verdict and route",
+          "[pipeline][claims]") {
+  Claim by_error = claim(0.05, 0.001, 0.045, 0.055);
+  by_error.key = "loss";
+  Claim by_replicas = unconverged({3, 4, 5, 6, 7, 8, 9, 10}, -kInf, 2.0);
+  by_replicas.key = "onec";
+  by_replicas.through_c = true;
+  const std::vector<Claim> claims = {by_error, by_replicas};
+  const auto j = claims_json(claims, nlohmann::json::object());
+  REQUIRE(j.at("claims").size() == 2);
+  const auto& a = j.at("claims").at(0);
+  const auto& b = j.at("claims").at(1);
+  CAPTURE(j.dump(1));
+  CHECK(a.at("verdict") == "confirmed");
+  CHECK(a.at("route") == "error");
+  CHECK(a.at("time_to_settle").is_null());
+  CHECK(b.at("verdict") == "disagrees");
+  CHECK(b.at("route") == "through C");
+  CHECK(b.at("allowed").at(0) == "-inf");
+  CHECK(b.at("sign_test_values").size() == 8);
+  CHECK(j.at("rule").at("sign_test_level") == kSignLevel);
+  LatexNumbers out;
+  claims_numbers(out, claims);
+  const std::string tex = out.text();
+  CAPTURE(tex);
+  CHECK(tex.find("kn@claims@loss\\endcsname{confirmed}") != std::string::npos);
+  CHECK(tex.find("kn@claims@onecroute\\endcsname{through C}") != std::string::npos);
+  CHECK(tex.find("kn@claims@onechi\\endcsname{10.0}") != std::string::npos);
+  CHECK(tex.find("(route: through C)") != std::string::npos);  // the list of disagreements
+}
