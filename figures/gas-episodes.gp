@@ -12,23 +12,30 @@ names = tex('"$N=20$, $e=0.99$" "$N=187$, $e=0.999$" "$N=187$, $e=0.9995$" "$N=1
 colours = "'#9467bd' '#d62728' '#ff7f0e' '#1f77b4' '#2ca02c'"
 f(i, k) = dat(word(scenes, i).'-gas-'.k)
 pos(x) = x > 0 ? x : 1/0
+# How many scenes have any row of kind k: a short run may have met no episode, or no second one in
+# a replica, and gnuplot cannot autoscale an axis without points.
+rows_of(k) = sum [i=1:5] int(system('grep -cv "^#" '.f(i, k).' || true'))
 set multiplot layout 2,2
 set logscale xy
 set format x tex('$10^{%T}$', '10^{%T}')
 set format y tex('$10^{%T}$', '10^{%T}')
 set ylabel tex('$P(X\ge x)$', 'P(X ≥ x)')
-set autoscale x
 set yrange [1e-3:1]
 set key bottom left
 set xlabel tex('(a) lifetime of an episode $/t_0$', '(a) lifetime of an episode / t0')
+# A panel without points gets a fixed axis and says why it is empty.
+none = 'no such interval in these runs'
+if (rows_of('duration') == 0) { set xrange [1:10]; set label 1 none at graph 0.5, 0.5 center } else { set autoscale x }
 plot for [i=1:5] f(i, 'duration') using (pos($1)):2 with steps lw 2 lc rgb word(colours, i) title word(names, i), \
      for [i=1:5] f(i, 'duration') using (pos($1)):3 with lines dt 3 lw 1.5 lc rgb word(colours, i) \
        title (i == 1 ? tex('$e^{-x/\text{mean}}$', 'exp(-x/mean)') : '')
 unset key
-set autoscale x
+unset label 1
 set xlabel tex('(b) gap from one episode to the next $/t_0$', '(b) gap from one episode to the next / t0')
+if (rows_of('gap') == 0) { set xrange [1:10]; set label 1 none at graph 0.5, 0.5 center } else { set autoscale x }
 plot for [i=1:5] f(i, 'gap') using (pos($1)):2 with steps lw 2 lc rgb word(colours, i) notitle, \
      for [i=1:5] f(i, 'gap') using (pos($1)):3 with lines dt 3 lw 1.5 lc rgb word(colours, i) notitle
+unset label 1
 set xlabel tex('(c) largest number of rods in the gas, $k_{\max}$', '(c) largest number of rods in the gas, k_{max}')
 set ylabel tex('$P(k_{\max}\ge k)$', 'P(k_{max} ≥ k)')
 set format x '%g'

@@ -216,9 +216,11 @@ md-data: $(MD_DATA)
 figures: $(FIG_PDF) $(FIG_PNG)
 report: $(REPORT)
 
-# The checks on freshly made quick data (C++ only), part of `make test`.
-check-quick: build
-	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=quick check
+# The checks on freshly made quick data, and the quick figures and report from them (so that a
+# figure or a sentence that a short run breaks, one with no episode in it say, fails here), part
+# of `make test`.
+check-quick: build deps-report
+	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=quick check pipeline-all
 
 check: $(CHECK_DATA) | $(KNUDSEN)
 	$(KNUDSEN) check --plan paper/checks.json --data data --suffix "$(SFX)"
