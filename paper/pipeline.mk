@@ -207,7 +207,7 @@ FIG_PNG := $(FIGURES:%=figures/%$(SFX).png)
 
 # `make all` builds once, then runs the pipeline on every core.
 all: deps-report build-pipeline
-	@$(MAKE) --no-print-directory FIDELITY=$(FIDELITY) banner
+	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=$(FIDELITY) banner
 	@$(MAKE) --no-print-directory -j$(JOBS) FIDELITY=$(FIDELITY) pipeline-all
 pipeline-all: report figures
 
