@@ -329,14 +329,14 @@ data/release-bits/%.txt: $(RELEASE)/data/%-paper.json.gz $(KNUDSEN)
 	tools/release.sh bits $(KNUDSEN) $(RELEASE) $* $@
 
 # The source of every MD run as the report states it: "release match|stale" or "run FIDELITY".
-SOURCES := data/sources$(SFX)
+SOURCES_DIR := data/sources$(SFX)
 define source_rule
-$(SOURCES)/$(1).txt: $(DECISIONS)/$(1) $(if $(filter $(1),$(TAKEN)),data/release-bits/$(1).txt)
+$(SOURCES_DIR)/$(1).txt: $(DECISIONS)/$(1) $(if $(filter $(1),$(TAKEN)),data/release-bits/$(1).txt)
 	@mkdir -p $$(@D)
 	$(if $(filter $(1),$(TAKEN)),echo "release $$$$(cat data/release-bits/$(1).txt)",cat $$<) > $$@
 endef
 $(foreach s,$(MD_SCENES),$(eval $(call source_rule,$(s))))
-SOURCE_FILES := $(MD_SCENES:%=$(SOURCES)/%.txt)
+SOURCE_FILES := $(MD_SCENES:%=$(SOURCES_DIR)/%.txt)
 
 # What make all will take and run, with the CPU the runs need by their calibration (a few
 # seconds of each run scene, remade when the scene changes).
@@ -542,7 +542,7 @@ $(call d,md-work-precision).dat: $(call d,md-work-precision).json | $(KNUDSEN)
 # also remade whenever the binary that computes them is rebuilt).
 $(NUMBERS) $(WIDTHS) $(CLAIMS) &: $(ALL_DATA) $(SOURCE_FILES) paper/checks.json $(KNUDSEN)
 	$(KNUDSEN) report-numbers --plan paper/checks.json --data data --suffix "$(SFX)" --fidelity $(RUN_FIDELITY) \
-	  --sources $(SOURCES) --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS) --claims $(CLAIMS)
+	  --sources $(SOURCES_DIR) --shard-hours $(SHARD_HOURS) --out $(NUMBERS) --widths $(WIDTHS) --claims $(CLAIMS)
 
 # --- figures ------------------------------------------------------------------------------
 # One gnuplot script per figure: cairolatex (LaTeX fonts) compiled to a standalone vector PDF,

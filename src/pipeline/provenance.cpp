@@ -42,7 +42,8 @@ std::map<std::string, Source> read_sources(const std::string& dir, const DataLoc
     const std::string stem = f.path().stem().string();
     if (s.from_release) {
       const std::string data = where.path(stem);
-      s.release_version = value_at(read_json_file(data, "md result"), "/meta/version", data).get<std::string>();
+      s.release_version =
+          value_at(read_json_file(data, "md result"), "/meta/version", data).get<std::string>();
     }
     out.emplace(stem, std::move(s));
   }
@@ -71,12 +72,14 @@ void provenance_numbers(LatexNumbers& out, const std::map<std::string, Source>& 
     }
   }
   out.set("build", "fidelity",
-          run.empty() ? "paper (the release)"
-                      : released.empty() ? fidelity : "mixed (per scene: the title page)");
+          run.empty()        ? "paper (the release)"
+          : released.empty() ? fidelity
+                             : "mixed (per scene: the title page)");
   std::string text;
   if (!released.empty())
     text += "Taken from the paper-fidelity release (\\texttt{results/paper/}, run by \\texttt{" +
-            latex_text(version) + "}), each with its relaxation runs: " + latex_join(released) + ".";
+            latex_text(version) + "}), each with its relaxation runs: " + latex_join(released) +
+            ".";
   for (const auto& [f, names] : run_at)
     text += std::string(text.empty() ? "" : " ") + "Run by this build at " + f +
             " fidelity: " + latex_join(names) + ".";

@@ -14,8 +14,8 @@ namespace knudsen::pipeline {
 
 struct Source {
   bool from_release = false;
-  bool stale = false;        // from the release, whose bits this build no longer makes
-  std::string fidelity;      // of a run by this build
+  bool stale = false;           // from the release, whose bits this build no longer makes
+  std::string fidelity;         // of a run by this build
   std::string release_version;  // the binary that made a released result
 };
 

@@ -33,7 +33,8 @@ std::string value(const LatexNumbers& n, const std::string& stem, const std::str
 }
 }  // namespace
 
-TEST_CASE("A sources line is one of the three forms the pipeline writes", "[pipeline][provenance]") {
+TEST_CASE("A sources line is one of the three forms the pipeline writes",
+          "[pipeline][provenance]") {
   CHECK(parse_source("release match", "f").from_release);
   CHECK_FALSE(parse_source("release match", "f").stale);
   CHECK(parse_source("release stale", "f").stale);
