@@ -320,20 +320,21 @@ $(foreach s,$(TAKEN),$(eval $(call taken_rule,$(s))))
 $(TAKEN_MDWP): data/%$(SFX).json: $(RELEASE)/data/%-paper.json.gz
 	tools/release.sh take $< $@
 
-# Whether this binary still makes a taken scene's bits: one published replica re-run to the end
-# of its transient (tools/release.sh bits). If not, the scene is still taken, as published: the
-# release is the result of a named binary, and re-running it costs CPU hours; make says so in one
-# line and the report on its title page and in the scene's captions.
-data/release-bits/%.txt: $(RELEASE)/data/%-paper.json.gz $(KNUDSEN)
-	@mkdir -p $(@D)
-	tools/release.sh bits $(KNUDSEN) $(RELEASE) $* $@
+# Whether this binary still makes the release's bits: release-check's published replica re-run to
+# the end of its transient and its state fingerprint compared (tools/release.sh bits; the engine
+# is one for every scene, and the fingerprint is the chain's whole state). If not, the scenes are
+# still taken, as published: the release is the result of a named binary, and re-running it costs
+# CPU hours; make says so in one line and the report on its title page and in the captions.
+RELEASE_BITS := data/release-bits.txt
+$(RELEASE_BITS): $(RELEASE)/data/$(RELEASE_CHECK_RUN)-paper.json.gz $(KNUDSEN)
+	tools/release.sh bits $(KNUDSEN) $(RELEASE) $(RELEASE_CHECK_RUN) $(RELEASE_CHECK_REPLICA) $@
 
 # The source of every MD run as the report states it: "release match|stale" or "run FIDELITY".
 SOURCES_DIR := data/sources$(SFX)
 define source_rule
-$(SOURCES_DIR)/$(1).txt: $(DECISIONS)/$(1) $(if $(filter $(1),$(TAKEN)),data/release-bits/$(1).txt)
+$(SOURCES_DIR)/$(1).txt: $(DECISIONS)/$(1) $(if $(filter $(1),$(TAKEN)),$(RELEASE_BITS))
 	@mkdir -p $$(@D)
-	$(if $(filter $(1),$(TAKEN)),echo "release $$$$(cat data/release-bits/$(1).txt)",cat $$<) > $$@
+	$(if $(filter $(1),$(TAKEN)),echo "release $$$$(cat $(RELEASE_BITS))",cat $$<) > $$@
 endef
 $(foreach s,$(MD_SCENES),$(eval $(call source_rule,$(s))))
 SOURCE_FILES := $(MD_SCENES:%=$(SOURCES_DIR)/%.txt)
@@ -569,5 +570,5 @@ $(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) | dep
 
 clean:
 	rm -f data/*.json data/*.csv data/*.dat figures/*.pdf figures/*.png figures/*.tex figures/*.aux figures/*.log
-	rm -rf paper/generated data/plan data/calibration data/release data/release-bits data/decision* data/sources* data/locks
+	rm -rf paper/generated data/plan data/calibration data/release data/release-bits.txt data/decision* data/sources* data/locks
 	cd paper && rm -f report*.pdf report*.aux report*.log report*.fls report*.fdb_latexmk report*.out

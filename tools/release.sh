@@ -21,9 +21,9 @@
 #     ran (RELEASE/scenes.sha256): those make all takes from the release.
 #   tools/release.sh take FILE.gz OUT
 #     writes FILE.gz uncompressed into OUT, atomically.
-#   tools/release.sh bits KNUDSEN RELEASE RUN OUT
-#     verify (below) of the run's first published replica, as one word in OUT: "match", or
-#     "stale" with one line on stderr naming the release's binary.
+#   tools/release.sh bits KNUDSEN RELEASE RUN REPLICA OUT
+#     verify (below), as one word in OUT: "match", or "stale" with one line on stderr naming the
+#     release's binary.
 #   tools/release.sh verify KNUDSEN RELEASE RUN REPLICA
 #     re-runs replica REPLICA of the published run RUN to the end of its transient with KNUDSEN,
 #     from the physical parameters in the record (not the scene file, which a user may have
@@ -57,17 +57,16 @@ take() {
 }
 
 bits() {
-  local kn=$1 rel=$2 run=$3 out=$4 tmp first version rc=0
+  local kn=$1 rel=$2 run=$3 replica=$4 out=$5 tmp version rc=0
   tmp=$(mktemp -d)
   gunzip_to "$tmp/run.json" "$rel/data/$run-paper.json.gz"
-  first=$("$kn" extract --in "$tmp/run.json" --key /replicas/0/index)
   version=$("$kn" extract --in "$tmp/run.json" --key /meta/version)
-  (verify "$kn" "$rel" "$run" "$first") > "$tmp/log" 2>&1 || rc=$?
+  (verify "$kn" "$rel" "$run" "$replica") > "$tmp/log" 2>&1 || rc=$?
   case $rc in
     0) echo match > "$out.tmp" ;;
     1)
-      echo "release: this build no longer makes the bits of $run as $version published them;" \
-        "its published results are used all the same, and the report says so" >&2
+      echo "release: this build no longer makes the release's bits ($run replica $replica, as $version" \
+        "published it); the published results are used all the same, and the report says so" >&2
       echo stale > "$out.tmp"
       ;;
     *)
@@ -256,6 +255,6 @@ case $cmd in
   verify) [ $# -eq 4 ] || die "usage: verify KNUDSEN RELEASE RUN REPLICA"; verify "$@" ;;
   unchanged) [ $# -eq 2 ] || die "usage: unchanged RELEASE SCENES"; unchanged "$@" ;;
   take) [ $# -eq 2 ] || die "usage: take FILE.gz OUT"; take "$@" ;;
-  bits) [ $# -eq 4 ] || die "usage: bits KNUDSEN RELEASE RUN OUT"; bits "$@" ;;
+  bits) [ $# -eq 5 ] || die "usage: bits KNUDSEN RELEASE RUN REPLICA OUT"; bits "$@" ;;
   *) die "unknown command $cmd (add, add-file, unpack, verify, unchanged, take, bits)" ;;
 esac
