@@ -24,7 +24,7 @@ help:
 	@echo "make release-check this binary against the release's state fingerprint, and the checks on its data"
 	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"
 	@echo "make test-slurm  the quick MD data through a one-node SLURM started here, against the local run (root)"
-	@echo "make bench       engine speed (collisions/s, ns per collision beside the floor of an event) and solver work-precision"
+	@echo "make bench       instructions per collision (callgrind), engine speed (collisions/s, ns per collision beside the floor of an event) and solver work-precision"
 	@echo "make NATIVE=1    build for this processor (-march=native) in build-native/ (opt-in)"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the parsing and on damaged checkpoints, FUZZ_SECONDS (60) each"
@@ -67,7 +67,10 @@ unit-tests: build
 	  echo "unit-tests: ctest registers $$n tests, knudsen-tests has $$m: a test name with ';' or an unbalanced bracket" >&2; exit 1; }
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# First the instructions per collision (bench/instructions.sh, callgrind; skipped without
+# valgrind), then the timed benchmarks.
 bench: build
+	@bench/instructions.sh $(BUILD)
 	@for b in $(BUILD)/knudsen-bench-*; do echo "== $$b"; $$b || exit 1; done
 
 # Default-fidelity summaries against long reference runs of other seeds (README, Benchmarks).

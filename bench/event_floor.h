@@ -111,6 +111,7 @@ class FloorChain {
   }
 
   double now() const { return base_ + now_; }
+  const Queue& queue() const { return q_; }
   double velocity(int i) const { return v_[i]; }
 
  private:

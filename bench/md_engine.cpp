@@ -4,6 +4,11 @@
 // of an event (bench/event_floor.h) and, with --parts, the engine with each observer off, so
 // that the cost of each part of an event can be read off in ns. Times are the thread's CPU time,
 // which a busy machine inflates less than wall time.
+//
+// With --count the program instead does one fixed piece of work and prints how many collisions
+// it made, for bench/instructions.sh, which counts its instructions under callgrind at two sizes
+// and divides the difference by the difference of collisions: instructions per collision, exact
+// and unaffected by the machine's load.
 #include <time.h>
 
 #include <algorithm>
@@ -121,11 +126,112 @@ Floor floor_ns(const Case& c, std::uint64_t events, int rounds) {
   return best;
 }
 
+// A queue that passes everything to the engine's tree and logs the updates, for replaying them.
+class LoggingTree {
+ public:
+  struct Update {
+    std::int32_t lo, hi;  // the settled range; lo < 0: a rebuild from snapshot hi
+    std::int32_t slot[3];
+    double t[3];  // the times set in it
+  };
+  struct Log {
+    std::vector<Update> updates;
+    std::vector<std::vector<double>> snapshots;  // every slot's time, at each rebuild
+  };
+  LoggingTree(int slots, Log& log) : tree_(slots), log_(log) {}
+  void set(int slot, double t) {
+    tree_.set(slot, t);
+    if (count_ < 3) {
+      pending_.slot[count_] = slot;
+      pending_.t[count_] = t;
+    }
+    ++count_;
+  }
+  void settle(int lo, int hi) {
+    tree_.settle(lo, hi);
+    pending_.lo = lo;
+    pending_.hi = hi;
+    log_.updates.push_back(pending_);
+    count_ = 0;
+  }
+  void rebuild() {
+    tree_.rebuild();
+    std::vector<double> times(tree_.slots());
+    for (int k = 0; k < tree_.slots(); ++k) times[k] = tree_.time(k);
+    log_.updates.push_back(Update{-1, static_cast<std::int32_t>(log_.snapshots.size()), {}, {}});
+    log_.snapshots.push_back(std::move(times));
+    count_ = 0;
+  }
+  int min_slot() const { return tree_.min_slot(); }
+  double min_time() const { return tree_.min_time(); }
+  const engine::EventTree& tree() const { return tree_; }
+
+ private:
+  engine::EventTree tree_;
+  Log& log_;
+  Update pending_{};
+  int count_ = 0;
+};
+
+// The collisions counted for bench/instructions.sh, after a transient of 10 t0 from a cluster
+// start (the same work at both sizes, so it cancels):
+//   engine: the chain with no observer for `amount` t0;
+//   tree: the tree's updates of a floor run of 10^6 events, logged once and replayed `amount`
+//         times into the tree (the log's reading costs a few instructions per event).
+std::uint64_t count_run(const std::string& what, const Case& c, double amount) {
+  const engine::System sys = system_of(c);
+  if (what == "engine") {
+    engine::Chain chain(sys, 1);
+    chain.init_cluster();
+    engine::NullObserver none;
+    chain.run_until(10 * sys.t0(), none);
+    const auto c0 = chain.counters().collisions;
+    chain.run_until(chain.time() + amount * sys.t0(), none);
+    return chain.counters().collisions - c0;
+  }
+  if (what != "tree") {
+    std::fprintf(stderr, "--count: engine or tree, not %s\n", what.c_str());
+    std::exit(2);
+  }
+  LoggingTree::Log log;
+  bench::FloorChain<LoggingTree> chain(c.N, c.e, 1, LoggingTree(c.N + 1, log));
+  chain.init_cluster(sys.free_length());
+  while (chain.now() < 10 * sys.t0()) chain.run(100000);
+  log = {};
+  const engine::EventTree start = chain.queue().tree();
+  constexpr std::uint64_t kEvents = 1000000;
+  chain.run(kEvents);
+  std::uint64_t collisions = 0, slots = 0;
+  for (const auto& u : log.updates) collisions += u.hi - u.lo == 2;
+  for (int r = 0; r < static_cast<int>(amount); ++r) {
+    engine::EventTree tree = start;
+    for (const auto& u : log.updates) {
+      if (u.lo < 0) {
+        const std::vector<double>& times = log.snapshots[u.hi];
+        for (int k = 0; k < tree.slots(); ++k) tree.set(k, times[k]);
+        tree.rebuild();
+        continue;
+      }
+      for (int m = 0; m <= u.hi - u.lo; ++m) tree.set(u.slot[m], u.t[m]);
+      tree.settle(u.lo, u.hi);
+      slots += static_cast<std::uint64_t>(tree.min_slot());
+    }
+  }
+  if (slots == 0) std::fprintf(stderr, "tree: no event left slot 0\n");
+  return collisions * static_cast<std::uint64_t>(amount);
+}
+
 }  // namespace
 
 // Usage: knudsen-bench-md_engine [SECONDS per measurement, default 1] [--parts]
 //   --parts: also the engine with each observer off (ns of each part of an event).
+//        knudsen-bench-md_engine --count engine|tree N e AMOUNT (see count_run)
 int main(int argc, char** argv) {
+  if (argc == 6 && std::string(argv[1]) == "--count") {
+    const Case c{std::atoi(argv[3]), std::atof(argv[4])};
+    std::printf("%llu\n", static_cast<unsigned long long>(count_run(argv[2], c, std::atof(argv[5]))));
+    return 0;
+  }
   double seconds = 1.0;
   bool parts = false;
   for (int a = 1; a < argc; ++a) {
