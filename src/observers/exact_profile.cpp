@@ -23,6 +23,34 @@ double ExactProfile::bin_size(int k) const {
   return k == nbins_ - 1 ? length_ - k * w_ : w_;
 }
 
+void ExactProfile::flush_rod(RodSums& r) {
+  if (r.key < 0) return;
+  BinSums& b = current_[clamped(r.key)];
+  b.time += r.time;
+  b.vel += r.vel;
+  b.vel2 += r.vel2;
+  r = RodSums{r.key};
+}
+
+void ExactProfile::flush_rods() {
+  for (RodSums& r : rods_) flush_rod(r);
+}
+
+void ExactProfile::change_bin(int rod, double x_a, double x_b, double dt, double v) {
+  if (rod >= rod_count_) {
+    rods_.resize(rod + 1);
+    rod_count_ = rod + 1;
+  }
+  RodSums& r = rods_[rod];
+  flush_rod(r);
+  r.key = key_of(x_b);
+  if (dt > 0 && bin_of(x_a) == bin_of(x_b)) {
+    add(r, dt, v);
+    return;
+  }
+  add_segment(x_a, x_b, dt, v);
+}
+
 void ExactProfile::add_crossing(double x_a, double x_b, double dt, double v) {
   // Ordered without a branch: the direction of a flight is a coin toss.
   const double lo = std::min(x_a, x_b), hi = std::max(x_a, x_b);
@@ -52,6 +80,7 @@ BinSums ExactProfile::total(int k) const {
 }
 
 void ExactProfile::close_batch() {
+  flush_rods();
   if (batch_count() == kMaxBatches) merge_pairs();
   // Room for every batch at once: a run fills all of them, and growing by doubling would copy
   // the batches and touch fresh pages each time (a tenth of a second per replica here).
@@ -113,6 +142,14 @@ void ExactProfile::save(StateWriter& out) const {
   save_sums(out, diff_);
   out.i64s(crossings_);
   save_sums(out, batches_);
+  std::vector<std::int64_t> keys;
+  std::vector<double> sums;
+  for (const RodSums& r : rods_) {
+    keys.push_back(r.key);
+    sums.insert(sums.end(), {r.time, r.vel, r.vel2});
+  }
+  out.i64s(keys);
+  out.f64s(sums);
 }
 
 void ExactProfile::load(StateReader& in) {
@@ -124,6 +161,14 @@ void ExactProfile::load(StateReader& in) {
   crossings_ = in.i64s(bins);
   batches_ = load_sums(in, StateReader::npos, bins * kMaxBatches);
   if (batches_.size() % bins != 0) throw CorruptState("the stored profile has a partial batch");
+  const std::vector<std::int64_t> keys = in.i64s(StateReader::npos);
+  const std::vector<double> sums = in.f64s(3 * keys.size());
+  rods_.assign(keys.size(), RodSums{});
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] < -1 || keys[i] > nbins_) throw CorruptState("a stored rod is in no bin");
+    rods_[i] = RodSums{static_cast<int>(keys[i]), sums[3 * i], sums[3 * i + 1], sums[3 * i + 2]};
+  }
+  rod_count_ = static_cast<int>(rods_.size());
 }
 
 }  // namespace knudsen::observers

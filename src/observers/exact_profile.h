@@ -5,6 +5,12 @@
 // completely get the same amount (w / |v|) and are added through a difference array, so a
 // flight across the whole tube costs O(1), not O(bins).
 //
+// A flight that stays in its bin (nearly every flight in the cluster) is not added to the bin
+// at once but to its rod's running sums, which go into the bin when the rod leaves it or the
+// batch closes: such a flight costs the bin of its end and three additions, not the bins of both
+// ends and the bin's sums. The sums are those of adding each flight at once, re-associated (per
+// rod, then into the bin), so they agree with them to round-off.
+//
 // The run is cut into batches of equal length; each batch keeps its own bin sums, from which
 // the standard errors are made by blocking (observers/blocking.h). At most kMaxBatches are
 // stored: when they are full, neighbours are merged pairwise and the batch length doubles.
@@ -52,6 +58,16 @@ class ExactProfile {
   }
   double averaged_time() const { return batch_count() * batch_length_; }
 
+  // A free flight of rod `rod`, which must start where its previous one ended (as the engine's
+  // do), into the rod's running sums when it stays in the bin they belong to.
+  void add_flight(int rod, double x_a, double x_b, double dt, double v) {
+    if (rod < rod_count_ && key_of(x_b) == rods_[rod].key) {
+      add(rods_[rod], dt, v);
+      return;
+    }
+    change_bin(rod, x_a, x_b, dt, v);
+  }
+  // A free flight into the bins at once.
   void add_segment(double x_a, double x_b, double dt, double v) {
     if (!(dt > 0)) return;
     // Most flights (those inside the cluster) stay in their bin: that test needs no ordering of
@@ -67,7 +83,7 @@ class ExactProfile {
   // A rod seen at x with velocity v, standing for `weight` time units (snapshot sampling).
   void add_point(double x, double v, double weight) { add(current_[bin_of(x)], weight, v); }
 
-  // Closes the current batch (its length is batch_length()).
+  // Closes the current batch (its length is batch_length()), every rod's running sums in it.
   void close_batch();
 
   // Everything accumulated (batches, the current batch's sums and difference arrays, the batch
@@ -76,11 +92,17 @@ class ExactProfile {
   void load(StateReader& in);
 
  private:
-  int bin_of(double x) const {
-    int k = static_cast<int>(x * inv_w_);
-    return k < 0 ? 0 : (k >= nbins_ ? nbins_ - 1 : k);
-  }
-  static void add(BinSums& b, double tau, double v) {
+  // A rod's flights since it entered bin `key` or since the last flush_rods(); key < 0: none yet.
+  struct RodSums {
+    int key = -1;
+    double time = 0, vel = 0, vel2 = 0;
+  };
+  // The bin of x before it is clamped into range: equal keys are the same bin.
+  int key_of(double x) const { return static_cast<int>(x * inv_w_); }
+  int clamped(int key) const { return key < 0 ? 0 : (key >= nbins_ ? nbins_ - 1 : key); }
+  int bin_of(double x) const { return clamped(key_of(x)); }
+  template <class Sums>
+  static void add(Sums& b, double tau, double v) {
     b.time += tau;
     b.vel += tau * v;
     b.vel2 += tau * v * v;
@@ -88,6 +110,9 @@ class ExactProfile {
   // The partial-bin share tau of a flight can exceed dt by round-off only.
   static void add(BinSums& b, double tau, double v, double dt) { add(b, tau > dt ? dt : tau, v); }
   void add_crossing(double x_a, double x_b, double dt, double v);
+  void change_bin(int rod, double x_a, double x_b, double dt, double v);
+  void flush_rod(RodSums& r);
+  void flush_rods();
   void merge_pairs();
   void clear_current();
 
@@ -100,6 +125,8 @@ class ExactProfile {
   // exactly zero and not the round-off of additions and subtractions elsewhere.
   std::vector<std::int64_t> crossings_;
   std::vector<BinSums> batches_;  // batch-major
+  std::vector<RodSums> rods_;     // per rod, grown as rods appear
+  int rod_count_ = 0;             // rods_.size(), one compare in add_flight
 };
 
 }  // namespace knudsen::observers

@@ -36,6 +36,7 @@ class Recorder {
         start_(start),
         trace_every_(trace_every),
         snapshot_every_(snapshot_every),
+        flights_(snapshot_every == 0),
         next_trace_(trace_every > 0 ? start : kNone),
         next_snapshot_(snapshot_every > 0 ? start + snapshot_every : kNone) {
     schedule();
@@ -62,7 +63,7 @@ class Recorder {
   template <bool kProfileOn>
   void segment_into(int i, double x_a, double x_b, double dt, double v) {
     if constexpr (kProfileOn)
-      if (snapshot_every_ == 0) profile.add_segment(x_a, x_b, dt, v);
+      if (flights_) profile.add_flight(i, x_a, x_b, dt, v);
     if (i < 2) expansions.segment(i, x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
@@ -150,6 +151,7 @@ class Recorder {
     return gas.enabled() ? start_ + (gas.samples() + 1) * gas.interval() : kNone;
   }
   double start_, trace_every_, snapshot_every_;
+  bool flights_;  // the profile from free flights, not snapshots
   double next_trace_, next_snapshot_;
   long long trace_count_ = 0, snapshot_count_ = 0;
   double next_batch_ = kNone, next_stop_ = kNone;

@@ -3,7 +3,9 @@
 // change of the order of events (a queue breaking ties otherwise, a different rounding of an
 // event time) or of the order in which the observer adds its sums changes the fingerprint, so a
 // speed-up that claims to leave the dynamics alone is checked to the last bit. A deliberate
-// change of the dynamics must update the pinned values and say why in its commit.
+// change of the dynamics must update the pinned values and say why in its commit. (Re-pinned
+// when the profile took its in-bin flights through per-rod running sums: the same sums
+// re-associated, tests/observers/exact_profile_test.cpp; the dynamics kept its bits.)
 #include <cstdint>
 #include <cstring>
 #include <ios>
@@ -71,10 +73,10 @@ TEST_CASE("Short runs give the pinned bits: the order of events and of the sums 
   // A dilute small system, the paper's N = 187 and N = 567 (a dense cluster, many exact ties of
   // event times after the cluster start), and the TC model.
   const Pinned runs[] = {
-      {20, 0.99, 0, 20000, 0x5d6d594a126491c9ull},
-      {187, 0.9999, 0, 2000, 0xc43988befd82a435ull},
-      {567, 0.9999, 0, 100, 0x6e72bc730fa1bf98ull},
-      {187, 0.99, 1e-5, 200, 0x72a66d2b0d99afa4ull},
+      {20, 0.99, 0, 20000, 0x3db9564d958f2beaull},
+      {187, 0.9999, 0, 2000, 0x8ea441fef429f763ull},
+      {567, 0.9999, 0, 100, 0x1b78806d9013074eull},
+      {187, 0.99, 1e-5, 200, 0xf167ddf7a75ff63dull},
   };
   for (const Pinned& p : runs) {
     const std::uint64_t got = fingerprint_of(p);
