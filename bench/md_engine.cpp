@@ -229,7 +229,8 @@ std::uint64_t count_run(const std::string& what, const Case& c, double amount) {
 int main(int argc, char** argv) {
   if (argc == 6 && std::string(argv[1]) == "--count") {
     const Case c{std::atoi(argv[3]), std::atof(argv[4])};
-    std::printf("%llu\n", static_cast<unsigned long long>(count_run(argv[2], c, std::atof(argv[5]))));
+    std::printf("%llu\n",
+                static_cast<unsigned long long>(count_run(argv[2], c, std::atof(argv[5]))));
     return 0;
   }
   double seconds = 1.0;
