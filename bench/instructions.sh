@@ -8,7 +8,7 @@
 #   engine:    the chain with no observer (knudsen-bench-md_engine --count engine);
 #   tree:      the engine's event tree alone, replaying the updates of a floor run
 #              (knudsen-bench-md_engine --count tree), per rod-rod collision of that run.
-# Usage: bench/instructions.sh [BUILD_DIR]   (SCALE=K multiplies every length; 1 takes ~2 min)
+# Usage: bench/instructions.sh [BUILD_DIR]   (SCALE=K multiplies every length; 1 takes 1-3 min)
 set -eu
 build=${1:-build}
 scale=${SCALE:-1}
@@ -50,9 +50,9 @@ marginal() {
 
 echo "instructions per collision (callgrind, marginal between two lengths; bench/instructions.sh)"
 printf "%5s %-7s %9s %8s %8s\n" N e observers engine tree
-# Lengths: md and engine in t0 (about 1-3 10^6 collisions more in the longer run), tree in
-# replays of 10^6 events.
-for row in "20 0.99 30000 30000 1" "187 0.9999 4000 4000 1" "567 0.9999 150 150 1"; do
+# Lengths: md and engine in t0 (about 0.5-1.5 10^6 collisions more in the longer run), tree in
+# replays of 3 10^5 events.
+for row in "20 0.99 15000 15000 1" "187 0.9999 2000 2000 1" "567 0.9999 75 75 1"; do
   set -- $row
   printf "%5d %-7s" "$1" "$2"
   marginal observers "$1" "$2" "$3"

@@ -176,7 +176,7 @@ class LoggingTree {
 // The collisions counted for bench/instructions.sh, after a transient of 10 t0 from a cluster
 // start (the same work at both sizes, so it cancels):
 //   engine: the chain with no observer for `amount` t0;
-//   tree: the tree's updates of a floor run of 10^6 events, logged once and replayed `amount`
+//   tree: the tree's updates of a floor run of 3 10^5 events, logged once and replayed `amount`
 //         times into the tree (the log's reading costs a few instructions per event).
 std::uint64_t count_run(const std::string& what, const Case& c, double amount) {
   const engine::System sys = system_of(c);
@@ -199,7 +199,7 @@ std::uint64_t count_run(const std::string& what, const Case& c, double amount) {
   while (chain.now() < 10 * sys.t0()) chain.run(100000);
   log = {};
   const engine::EventTree start = chain.queue().tree();
-  constexpr std::uint64_t kEvents = 1000000;
+  constexpr std::uint64_t kEvents = 300000;
   chain.run(kEvents);
   std::uint64_t collisions = 0, slots = 0;
   for (const auto& u : log.updates) collisions += u.hi - u.lo == 2;

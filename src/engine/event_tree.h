@@ -74,7 +74,7 @@ class EventTree {
   // by side until they meet, and one walk goes on from there. No sibling read lies on the other
   // walk (below the meeting point the walks are never siblings, and the middle leaf is a leaf),
   // so neither walk waits for the other's stores.
-  void settle_near(int lo, int hi) {
+  [[gnu::always_inline]] void settle_near(int lo, int hi) {
     unsigned a = leaves_ + lo, b = leaves_ + hi;
     Order xa = order_of(a), xb = order_of(b);
     while ((a >> 1) != (b >> 1)) {
