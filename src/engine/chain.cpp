@@ -20,9 +20,7 @@ Chain::Chain(const System& sys, std::uint64_t seed)
       t_(sys.N, 0.0),
       v_(sys.N, 0.0),
       offset_(sys.N),
-      g_(sys.N + 1, 0.0),
-      gt_(sys.N + 1, 0.0),
-      rate_(sys.N + 1, 0.0),
+      gap_(sys.N + 1, Gap{0.0, 0.0, 0.0}),
       tree_(sys.N + 1),
       watch_(sys) {
   sys_.validate();
@@ -43,12 +41,12 @@ double Chain::rate(int k) const {
 
 void Chain::reschedule_all() {
   const int N = sys_.N;
-  g_[0] = y_[0];
-  for (int k = 1; k < N; ++k) g_[k] = std::max(0.0, y_[k] - y_[k - 1]);
-  g_[N] = std::max(0.0, lf_ - y_[N - 1]);
+  gap_[0].g = y_[0];
+  for (int k = 1; k < N; ++k) gap_[k].g = std::max(0.0, y_[k] - y_[k - 1]);
+  gap_[N].g = std::max(0.0, lf_ - y_[N - 1]);
   for (int k = 0; k <= N; ++k) {
-    gt_[k] = now_;
-    rate_[k] = rate(k);
+    gap_[k].t = now_;
+    gap_[k].rate = rate(k);
     tree_.set(k, collision_time(k));
   }
   std::fill(t_.begin(), t_.end(), now_);
@@ -57,10 +55,10 @@ void Chain::reschedule_all() {
 
 void Chain::new_epoch() {
   const double shift = epoch_ * std::floor(now_ / epoch_);
-  for (int k = 0; k <= sys_.N; ++k) {
-    const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
-    g_[k] = g > 0 ? g : 0.0;
-    gt_[k] = now_ - shift;
+  for (Gap& a : gap_) {
+    const double g = a.g + a.rate * (now_ - a.t);
+    a.g = g > 0 ? g : 0.0;
+    a.t = now_ - shift;
   }
   for (int i = 0; i < sys_.N; ++i) t_[i] -= shift;
   for (double& t : last_) t -= shift;
@@ -116,7 +114,8 @@ double Chain::centre(int i) const {
 }
 
 double Chain::gap(int k) const {
-  const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
+  const Gap& a = gap_[k];
+  const double g = a.g + a.rate * (now_ - a.t);
   return g > 0 ? g : 0.0;
 }
 
@@ -156,7 +155,14 @@ void Chain::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(sys_.N));
   out.f64(base_);
   out.f64(now_);
-  for (const auto* v : {&y_, &t_, &v_, &g_, &gt_, &rate_, &last_}) out.f64s(*v);
+  // The gaps as three arrays (value, time, rate), as they were once stored.
+  const auto column = [&](double Gap::*part) {
+    std::vector<double> c;
+    for (const Gap& a : gap_) c.push_back(a.*part);
+    return c;
+  };
+  const std::vector<double> g = column(&Gap::g), gt = column(&Gap::t), rate = column(&Gap::rate);
+  for (const auto* v : {&y_, &t_, &v_, &g, &gt, &rate, &last_}) out.f64s(*v);
   std::vector<double> leaves(sys_.N + 1);
   for (int k = 0; k <= sys_.N; ++k) leaves[k] = tree_.time(k);
   out.f64s(leaves);
@@ -181,7 +187,8 @@ void Chain::load(StateReader& in) {
   base_ = in.f64();
   now_ = in.f64();
   for (auto* v : {&y_, &t_, &v_}) *v = in.f64s(N);
-  for (auto* v : {&g_, &gt_, &rate_}) *v = in.f64s(N + 1);
+  const std::vector<double> g = in.f64s(N + 1), gt = in.f64s(N + 1), rate = in.f64s(N + 1);
+  for (std::size_t k = 0; k <= N; ++k) gap_[k] = Gap{g[k], gt[k], rate[k]};
   std::vector<double> last = in.f64s(StateReader::npos, N);
   const std::vector<double> leaves = in.f64s(N + 1);
   for (int k = 0; k <= sys_.N; ++k) tree_.set(k, leaves[k]);
@@ -208,13 +215,16 @@ void Chain::validate_loaded() const {
   };
   if (!std::isfinite(base_) || !(now_ >= 0 && now_ <= 2 * epoch_))
     throw CorruptState("the stored clock is out of range");
-  if (!finite(y_) || !finite(t_) || !finite(v_) || !finite(g_) || !finite(gt_) || !finite(rate_))
+  const bool gaps_finite = std::all_of(gap_.begin(), gap_.end(), [](const Gap& a) {
+    return std::isfinite(a.g) && std::isfinite(a.t) && std::isfinite(a.rate);
+  });
+  if (!finite(y_) || !finite(t_) || !finite(v_) || !gaps_finite)
     throw CorruptState("a stored rod or gap value is not finite");
   // -inf: a rod that has not collided yet under the TC model.
   if (!std::all_of(last_.begin(), last_.end(), [&](double t) { return t <= now_; }))
     throw CorruptState("a stored TC collision time is not a past time");
   for (int k = 0; k <= sys_.N; ++k)
-    if (g_[k] < 0 || gt_[k] > now_ || std::isnan(tree_.time(k)))
+    if (gap_[k].g < 0 || gap_[k].t > now_ || std::isnan(tree_.time(k)))
       throw CorruptState("stored gap " + std::to_string(k) +
                          " is negative, in the future or unscheduled");
   for (int i = 0; i < sys_.N; ++i)

@@ -124,17 +124,25 @@ class Chain {
   void flush(Observer& obs);
 
  private:
+  // A gap: its value at time t and its rate of change, together because they are used together.
+  struct Gap {
+    double g, t, rate;
+  };
   double collision_time(int k) const {
-    const double r = rate_[k];
-    return r < 0 ? gt_[k] + g_[k] / -r : EventTree::kNever;
+    const Gap& a = gap_[k];
+    return a.rate < 0 ? a.t + a.g / -a.rate : EventTree::kNever;
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
   void refresh_gap(int k, double new_rate) {
-    const double g = g_[k] + rate_[k] * (now_ - gt_[k]);
-    g_[k] = g > 0 ? g : 0.0;
-    gt_[k] = now_;
-    rate_[k] = new_rate;
+    Gap& a = gap_[k];
+    const double g = a.g + a.rate * (now_ - a.t);
+    a = Gap{g > 0 ? g : 0.0, now_, new_rate};
     tree_.set(k, collision_time(k));
+  }
+  // Gap k has just closed (its event): it opens at `rate`, so it has no event.
+  void reset_gap(int k, double rate) {
+    gap_[k] = Gap{0.0, now_, rate};
+    tree_.set(k, EventTree::kNever);
   }
   double rate(int k) const;  // from the velocities of the rods on both sides
   double x_of(int i, double y) const { return y + offset_[i]; }
@@ -159,7 +167,7 @@ class Chain {
   double base_ = 0;                         // total time of the current epoch's origin
   double now_ = 0;                          // time since the epoch's origin
   std::vector<double> y_, t_, v_, offset_;  // per rod: reduced position at t_, velocity
-  std::vector<double> g_, gt_, rate_;       // per gap: value at gt_, rate of change
+  std::vector<Gap> gap_;
   EventTree tree_;
   Counters counters_;
   double tc_ = 0;
@@ -228,10 +236,7 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       v_[0] = v_new;
       counters_.energy_injected += 0.5 * (v_new * v_new - v_old * v_old);
       ++counters_.hot_wall_hits;
-      g_[0] = 0.0;
-      gt_[0] = now_;
-      rate_[0] = v_new;
-      tree_.set(0, EventTree::kNever);
+      reset_gap(0, v_new);
       if (N > 1) {
         refresh_gap(1, v_[1] - v_new);
       } else {
@@ -242,10 +247,7 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       fly(N - 1, lf_, obs);
       v_[N - 1] = -v_[N - 1];
       ++counters_.right_wall_hits;
-      g_[N] = 0.0;
-      gt_[N] = now_;
-      rate_[N] = -v_[N - 1];
-      tree_.set(N, EventTree::kNever);
+      reset_gap(N, -v_[N - 1]);
       refresh_gap(N - 1, N > 1 ? v_[N - 1] - v_[N - 2] : v_[0]);
       tree_.settle(N - 1, N);
     } else {  // rods i = k-1 and j = k touch
@@ -271,10 +273,7 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
         watch_.check(time(), counters_.collisions);
       obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);
-      g_[k] = 0.0;
-      gt_[k] = now_;
-      rate_[k] = out.right - out.left;
-      tree_.set(k, EventTree::kNever);
+      reset_gap(k, out.right - out.left);
       refresh_gap(k - 1, k - 1 == 0 ? out.left : out.left - v_[k - 2]);
       refresh_gap(k + 1, k + 1 == N ? -out.right : v_[k + 1] - out.right);
       tree_.settle(k - 1, k + 1);
