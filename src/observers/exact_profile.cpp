@@ -24,7 +24,7 @@ double ExactProfile::bin_size(int k) const {
 }
 
 void ExactProfile::flush_rod(RodSums& r) {
-  if (r.key < 0) return;
+  if (r.key < 0 || r.time == 0) return;  // no bin yet, or nothing since the last flush
   BinSums& b = current_[clamped(r.key)];
   b.time += r.time;
   b.vel += r.vel;
@@ -44,11 +44,12 @@ void ExactProfile::change_bin(int rod, double x_a, double x_b, double dt, double
   RodSums& r = rods_[rod];
   flush_rod(r);
   r.key = key_of(x_b);
-  if (dt > 0 && bin_of(x_a) == bin_of(x_b)) {
+  if (!(dt > 0)) return;
+  if (bin_of(x_a) == clamped(r.key)) {
     add(r, dt, v);
     return;
   }
-  add_segment(x_a, x_b, dt, v);
+  add_crossing(x_a, x_b, dt, v);
 }
 
 void ExactProfile::add_crossing(double x_a, double x_b, double dt, double v) {
