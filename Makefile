@@ -56,8 +56,9 @@ deps-test:
 $(BUILD)/CMakeCache.txt: CMakeLists.txt | deps-build
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
+# (Under a lock: make test's two lanes may both ask for the release build.)
 build: deps-build $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS)
+	flock $(BUILD)/build.lock cmake --build $(BUILD) -j $(JOBS)
 
 # Only what the pipeline runs: knudsen and the two work-precision benchmarks, not the tests
 # (about half of a fresh build).
@@ -69,7 +70,7 @@ build-pipeline:
 	@for t in $(PIPELINE_TARGETS); do test -x $(BUILD)/$$t || { echo "PREBUILT=1: no $(BUILD)/$$t" >&2; exit 2; }; done
 else
 build-pipeline: deps-build $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS) --target $(PIPELINE_TARGETS)
+	flock $(BUILD)/build.lock cmake --build $(BUILD) -j $(JOBS) --target $(PIPELINE_TARGETS)
 endif
 
 # ctest runs each Catch2 test by its name, and a name it splits (at a ';') or joins (an unbalanced
@@ -188,11 +189,12 @@ test-slurm: deps-slurm build
 	tools/slurm-test.sh $(KNUDSEN)
 
 # What CI runs (.ci/run), as two lanes side by side so that neither core idles while the other
-# lane runs a serial step (docs/testing.md): the release build and everything that runs it, and
-# the sanitized tree. Every line says its lane; each stage is followed by its wall and CPU time;
-# any failure fails the test.
-TEST_LANE_RELEASE  := build unit-tests check-quick release-check test-e2e test-slurm
-TEST_LANE_SANITIZE := sanitize-build sanitize fuzz bad-input-check
+# lane runs a serial step (docs/testing.md): the release build and what runs it, and the sanitized
+# tree, then the SLURM test (on the release build and check-quick's data, long made by then), so
+# that the two lanes take about as long. Every line says its lane; each stage is followed by its
+# wall and CPU time; any failure fails the test.
+TEST_LANE_RELEASE  := build unit-tests check-quick release-check test-e2e
+TEST_LANE_SANITIZE := sanitize-build sanitize fuzz bad-input-check test-slurm
 test: FUZZ_SECONDS = 20
 test: format-check deps-test
 	@echo "make test: two lanes side by side: [release] $(TEST_LANE_RELEASE); [sanitize] $(TEST_LANE_SANITIZE)"
