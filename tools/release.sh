@@ -194,9 +194,7 @@ unpack() {
   mkdir -p "$data"
   for g in "$rel"/data/*.gz; do
     [ -f "$g" ] || continue
-    local f
-    f=$data/$(basename "${g%.gz}")
-    gunzip_to "$f.tmp" "$g" && mv "$f.tmp" "$f"
+    take "$g" "$data/$(basename "${g%.gz}")"
   done
 }
 
