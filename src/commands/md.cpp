@@ -62,20 +62,29 @@ int run_md_command(int argc, char** argv) {
           "first-replica", "in [0, 1e9]", std::to_string(p.integer("first-replica")));
   require(p.integer("threads") >= 1 && p.integer("threads") <= 256, "threads", "in [1, 256]",
           std::to_string(p.integer("threads")));
+  if (p.has("max-duration")) {
+    const double longest = p.real("max-duration");
+    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)",
+            to_text(longest));
+    e.max_duration = longest * t0;
+  }
   if (p.has("target-error")) {
     const double te = p.real("target-error");
     require(std::isfinite(te) && te > 0, "target-error", "> 0", to_text(te));
     require(p.has("max-duration"), "max-duration",
             "given with --target-error (the longest averaging time, in t0)", "unset");
-    const double longest = p.real("max-duration");
-    require(std::isfinite(longest) && longest >= duration, "max-duration", ">= duration (in t0)",
-            to_text(longest));
     // The error aimed at compares blocking with the replicas' scatter, which needs two.
     require(replicas >= 2, "replicas", "at least 2 with --target-error", std::to_string(replicas));
     e.target_error = te;
-    e.max_duration = longest * t0;
-  } else if (p.has("max-duration")) {
-    throw UsageError("parameter max-duration must be given only with --target-error");
+  }
+  if (p.has("max-collisions")) {
+    const double cap = p.real("max-collisions");
+    require(p.has("max-duration"), "max-duration",
+            "given with --max-collisions (the cap ends the rounds that --max-duration asks for)",
+            "unset");
+    require(std::isfinite(cap) && cap >= 1 && cap <= 1e18, "max-collisions", "in [1, 1e18]",
+            to_text(cap));
+    e.max_collisions = cap;
   }
   if (p.has("snapshot-every")) {
     const double every = p.real("snapshot-every");
@@ -85,7 +94,7 @@ int run_md_command(int argc, char** argv) {
   }
   if (p.has("snapshot-at")) {
     // Every time must lie within the run; with a target the run may last up to max-duration.
-    const double last = transient + (e.target_error > 0 ? e.max_duration / t0 : duration);
+    const double last = transient + (e.max_duration > 0 ? e.max_duration / t0 : duration);
     const std::string allowed =
         "comma-separated times in t0, each in [0, transient + duration] = [0, " + to_text(last) +
         "], at most 10000 of them";
@@ -156,7 +165,7 @@ int run_md_command(int argc, char** argv) {
     if (quiet || wall < last + 2.0) return;
     last = wall;
     std::fprintf(stderr, "md: %5.1f%% of %s, %.3g collisions, %.3g collisions/s, ETA %.0f s\n",
-                 100 * f, e.target_error > 0 ? "max-duration" : "the run", collisions,
+                 100 * f, e.max_duration > 0 ? "max-duration" : "the run", collisions,
                  collisions / std::max(wall, 1e-9), f > 0 ? wall * (1 - f) / f : 0.0);
   };
   // With a checkpoint, SIGTERM (a scheduler's time limit, preemption, scancel) and SIGINT save
@@ -190,6 +199,7 @@ int run_md_command(int argc, char** argv) {
   m["simulated_time_t0"] = res.records.front().simulated_time / t0;
   m["averaged_time_per_replica_t0"] = res.averaged_time / t0;
   m["stop"] = {{"reason", res.stop_reason}, {"rounds", res.rounds}};
+  if (e.max_collisions > 0) m["stop"]["max_collisions"] = e.max_collisions;
   if (e.target_error > 0)
     m["stop"]["target"] = {{"observable", e.observable},
                            {"target_error", e.target_error},

@@ -43,8 +43,10 @@ int run_relaxation(const Params& p, int argc, char** argv) {
       "transient_needed = the upper end of relax_time (K = " + to_text(runs::kTransientTaus) +
       ") when |A| >= " + to_text(runs::kSignificant) +
       " sigma_A and the region lies inside the grid; the first window when A is "
-      "not significant; infinite when the region reaches ten run lengths";
+      "not significant; infinite when the region reaches ten run lengths; an observable with "
+      "fewer than five windows with an error is not fitted and asks for none";
   double needed = 0;
+  bool fitted = false;
   std::string slowest;
   for (const auto& name : runs::summary_names()) {
     const runs::Relaxation r = runs::relaxation(m.records, m.sys, bin, name);
@@ -53,7 +55,7 @@ int run_relaxation(const Params& p, int argc, char** argv) {
                         {"scaled", {}}, {"scaled_error", {}}, {"scaled_model", {}}};
     // The fraction of the fitted amplitude left, (mean - y_inf) / A, so that every scene's
     // relaxation starts at 1 and falls as exp(-t/tau); NaN where the amplitude is not significant.
-    const double A = r.fit.relaxed_at_once ? NAN : r.fit.amplitude;
+    const double A = (r.fit.relaxed_at_once || r.fit.unfittable) ? NAN : r.fit.amplitude;
     for (const auto& x : r.windows) {
       const double model = runs::fitted_window_mean(r.fit, x);
       w["model"].push_back(number_or_null(model));
@@ -70,13 +72,13 @@ int run_relaxation(const Params& p, int argc, char** argv) {
     j["observables"][name] = {
         {"windows", w},
         {"fit",
-         {{"tau_t0", number_or_null(f.relaxed_at_once ? NAN : f.tau / t0)},
-          {"tau_lo_t0", number_or_null(f.relaxed_at_once ? NAN : f.tau_lo / t0)},
-          {"tau_hi_t0", number_or_null(f.relaxed_at_once ? NAN : f.tau_hi / t0)},
-          {"beta", number_or_null(f.relaxed_at_once ? NAN : f.beta)},
+         {{"tau_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau / t0)},
+          {"tau_lo_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau_lo / t0)},
+          {"tau_hi_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau_hi / t0)},
+          {"beta", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.beta)},
           {"relax_time_t0",
-           {number_or_null(f.relaxed_at_once ? NAN : f.relax_lo / t0),
-            number_or_null(f.relaxed_at_once ? NAN : f.relax_hi / t0)}},
+           {number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.relax_lo / t0),
+            number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.relax_hi / t0)}},
           {"y_inf", f.y_inf},
           {"amplitude", f.amplitude},
           {"amplitude_err", number_or_null(f.amplitude_err)},
@@ -84,12 +86,15 @@ int run_relaxation(const Params& p, int argc, char** argv) {
           {"dof", f.dof},
           {"state", f.resolved          ? "resolved"
                     : f.relaxed_at_once ? "relaxed at once"
+                    : f.unfittable      ? "too few windows with an error to fit (5 needed)"
                                         : "not relaxed"},
           {"transient_needed_t0", number_or_null(f.transient_needed / t0)}}}};
+    if (f.unfittable) continue;
+    fitted = true;
     if (!(f.transient_needed / t0 <= needed)) needed = f.transient_needed / t0, slowest = name;
   }
-  j["transient_needed_t0"] = number_or_null(needed);
-  j["slowest"] = slowest;
+  j["transient_needed_t0"] = number_or_null(fitted ? needed : NAN);
+  j["slowest"] = fitted ? slowest : "none: no observable could be fitted";
   write_file_atomically(p.text("out"), dump_json(j));
   return 0;
 }

@@ -102,7 +102,15 @@ inline std::vector<ParamSpec> md_specs() {
       {"max-duration",
        K::Real,
        nullptr,
-       "with --target-error: the longest averaging time, in t0",
+       "averaging in rounds, each twice as long as the last, up to this time in t0 (with "
+       "--target-error: the longest averaging time)",
+       {},
+       true},
+      {"max-collisions",
+       K::Real,
+       nullptr,
+       "with --max-duration: end before a round that would take the run's collisions (transient "
+       "included) beyond this; the cost bounded without the bits depending on the machine",
        {},
        true},
       {"snapshot-every",

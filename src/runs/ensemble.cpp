@@ -238,7 +238,7 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
   std::vector<std::atomic<std::uint64_t>> collisions_done(R);
   for (int r = 0; r < R; ++r) time_done[r] = 0, collisions_done[r] = 0;
   const double planned =
-      cfg.md.transient + (cfg.target_error > 0 ? cfg.max_duration : cfg.md.duration);
+      cfg.md.transient + (cfg.max_duration > 0 ? cfg.max_duration : cfg.md.duration);
   Checkpointer checkpoints(cfg.checkpoint, R, cfg.first_replica);
   EnsembleStage stage{0, cfg.md.duration};
   if (!cfg.checkpoint.resume.empty()) stage = checkpoints.restore(replicas);
@@ -268,21 +268,37 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
       parallel_for(
           R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
       ++res.rounds;
-      if (!(cfg.target_error > 0)) {
+      if (!(cfg.max_duration > 0)) {
         res.stop_reason = "duration reached";
         break;
       }
-      res.target = target_estimate(replicas, cfg.observable);
-      if (res.target.converged && res.target.error <= cfg.target_error) {
-        res.stop_reason = "target error reached";
-        break;
+      const bool target = cfg.target_error > 0;
+      if (target) {
+        res.target = target_estimate(replicas, cfg.observable);
+        if (res.target.converged && res.target.error <= cfg.target_error) {
+          res.stop_reason = "target error reached";
+          break;
+        }
       }
+      const std::string unmet = !target                 ? ""
+                                : res.target.converged ? " before the target error"
+                                                       : " before the error estimate converged";
       const double next = std::min(2 * averaging, cfg.max_duration);
       if (!(next > averaging * (1 + 1e-12))) {
-        res.stop_reason = res.target.converged
-                              ? "max-duration reached before the target error"
-                              : "max-duration reached before the error estimate converged";
+        res.stop_reason = "max-duration reached" + unmet;
         break;
+      }
+      if (cfg.max_collisions > 0) {
+        // The next round costs what the averaging so far did per unit time.
+        double total = 0, averaged = 0;
+        for (const auto& r : replicas) {
+          total += static_cast<double>(r.chain.counters().collisions);
+          averaged += static_cast<double>(r.collisions());
+        }
+        if (total + averaged * (next - averaging) / averaging > cfg.max_collisions) {
+          res.stop_reason = "collision cap reached" + unmet;
+          break;
+        }
       }
       averaging = next;
       stage = {res.rounds, averaging};

@@ -86,7 +86,12 @@ struct EnsembleConfig {
   int replicas = 1, first_replica = 0, threads = 1;
   double target_error = 0;  // 0: run for md.duration exactly
   std::string observable = "dilute-n";
-  double max_duration = 0;  // time units, with a target
+  // > 0: the averaging runs in rounds, each twice as long as the last, up to this (time units),
+  // stopping early at the target error when one is set or before a round that would take the
+  // run's collisions, transient included, beyond max_collisions (0: no cap). A cap in collisions
+  // rather than CPU seconds bounds the cost and keeps the bits independent of the machine.
+  double max_duration = 0;
+  double max_collisions = 0;
   CheckpointConfig checkpoint;
 };
 

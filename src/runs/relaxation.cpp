@@ -109,9 +109,11 @@ RelaxationFit fit_relaxation(const std::vector<RelaxationWindow>& all, double ba
     if (std::isfinite(x.mean) && std::isfinite(x.error) && x.error > 1e-9 * scale) w.push_back(x);
   RelaxationFit f;
   f.dof = static_cast<int>(w.size()) - 4;
-  if (f.dof < 1)
-    throw UsageError("relaxation: " + std::to_string(w.size()) +
-                     " windows with an error; the fit of y_inf, A, tau and beta needs at least 5");
+  if (f.dof < 1) {
+    f.unfittable = true;
+    f.transient_needed = std::numeric_limits<double>::quiet_NaN();
+    return f;
+  }
   // The grid: tau log-spaced from a tenth of a batch to ten run lengths, beta from 1/2 to 4
   // (below 1/2 the time to exp(-5) runs to hundreds of tau on no evidence but a flat chi^2).
   constexpr int kTaus = 200, kBetas = 19;

@@ -47,7 +47,10 @@ struct RelaxationFit {
   int dof = 0;
   // resolved: a significant amplitude and an interval inside the grid; else relaxed_at_once
   // (no significant amplitude) or not_relaxed (tau's interval reaches the grid's top).
-  bool resolved = false, relaxed_at_once = false, not_relaxed = false;
+  // unfittable: fewer than five windows with an error (an observable that is exactly constant
+  // in most of them, such as the dilute density of a packed start that has not yet spread):
+  // no fit, and no transient asked (NaN).
+  bool resolved = false, relaxed_at_once = false, not_relaxed = false, unfittable = false;
   // The transient this observable asks for: relax_hi when resolved, the first window's end
   // when relaxed at once, infinity when not relaxed.
   double transient_needed = 0;

@@ -90,6 +90,35 @@ TEST_CASE("A target error stops the run once the estimate is converged and small
   }
 }
 
+TEST_CASE("A collision cap ends the rounds before the one that would pass it", "[runs]") {
+  auto e = small_run(2, 2);
+  e.md.system.e = 0.999;
+  e.max_duration = 64 * e.md.duration;
+  const auto full = runs::run_ensemble(e);
+  CHECK(full.stop_reason == "max-duration reached");
+  CHECK(full.averaged_time == Approx(e.max_duration));
+  double collisions = 0;
+  for (const auto& r : full.records) collisions += static_cast<double>(r.collisions_total);
+  SECTION("a cap below the whole run stops it at a shorter length, saying so") {
+    e.max_collisions = collisions / 3;
+    const auto capped = runs::run_ensemble(e);
+    double used = 0;
+    for (const auto& r : capped.records) used += static_cast<double>(r.collisions_total);
+    INFO(capped.stop_reason << " after " << capped.rounds << " rounds, " << used << " of cap "
+                            << e.max_collisions);
+    CHECK(capped.stop_reason == "collision cap reached");
+    CHECK(capped.averaged_time < full.averaged_time);
+    CHECK(used <= e.max_collisions);
+    CHECK(capped.rounds < full.rounds);
+  }
+  SECTION("a cap above it changes nothing") {
+    e.max_collisions = 2 * collisions;
+    const auto same = runs::run_ensemble(e);
+    CHECK(same.stop_reason == "max-duration reached");
+    CHECK(same.rounds == full.rounds);
+  }
+}
+
 TEST_CASE("The output counts the collisions the TC model made elastic", "[runs]") {
   // N = 187, e = 0.9 collapses without the TC model; with it a share of collisions is elastic.
   runs::EnsembleConfig e;

@@ -32,7 +32,7 @@ runs::EnsembleConfig run_to_stop(const std::string& checkpoint) {
   return e;
 }
 
-nlohmann::json results(const std::vector<runs::ReplicaRecord>& records) {
+nlohmann::json stopped_results(const std::vector<runs::ReplicaRecord>& records) {
   nlohmann::json j;
   runs::write_results(j, records, run_to_stop("").md.system, run_to_stop("").md.bin);
   return {
@@ -65,7 +65,7 @@ TEST_CASE(
   const std::string ckpt = test::scratch("interrupted.ckpt");
   std::remove(ckpt.c_str());
   const auto start = std::chrono::steady_clock::now();
-  const auto expected = results(runs::run_ensemble(run_to_stop("")).records);
+  const auto expected = stopped_results(runs::run_ensemble(run_to_stop("")).records);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -81,7 +81,7 @@ TEST_CASE(
   REQUIRE(test::file_exists(ckpt));
   auto resumed = run_to_stop(ckpt);
   resumed.checkpoint.resume = ckpt;
-  CHECK(results(runs::run_ensemble(resumed).records) == expected);
+  CHECK(stopped_results(runs::run_ensemble(resumed).records) == expected);
   std::remove(ckpt.c_str());
 }
 

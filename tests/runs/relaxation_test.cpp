@@ -81,6 +81,14 @@ TEST_CASE("A relaxation slower than the run is not relaxed and asks for no finit
   CHECK(std::isinf(r.fit.transient_needed));
 }
 
+TEST_CASE("An exactly constant series cannot be fitted and asks for no transient", "[runs]") {
+  // Every replica the same constant: no window has an error (a packed start's empty window).
+  const auto r = runs::relaxation(relaxing(5.0, 0.0, 10.0, 0.0, 10), kSystem, 1.0, "dilute_n");
+  CHECK(r.fit.unfittable);
+  CHECK_FALSE(r.fit.resolved);
+  CHECK(std::isnan(r.fit.transient_needed));
+}
+
 TEST_CASE("Relaxation refuses a single replica", "[runs]") {
   const auto one = test::synthetic_records(1, 64, [](int) { return 1.0; });
   CHECK_THROWS_WITH(runs::relaxation(one, kSystem, 1.0, "spread_S"),

@@ -1,0 +1,60 @@
+# The map of a sweep (knudsen map; report, "Beyond the paper"): every point at (N epsilon, N) on
+# log axes, with the line N epsilon = 1 dashed, coloured by (a) the fraction of time with one rod
+# alone in the gas, (b) its state, (c) the dilute density's excess over the one-commuter value
+# 1/(L/d - N), (d, e) the hydrodynamic model's miss of the MD density and temperature (at the
+# point's own fitted C), (f, g) the localized-exchange model's, (h) the fitted C. Open circles:
+# the two starts disagree. Bars in (a): where the one-commuter fraction falls through one half,
+# bracketed by the neighbouring points. The Makefile passes table, bounds, kind and out.
+rows = 3
+load 'figures/style.gp'
+set datafile separator whitespace
+set datafile missing 'NaN'
+set multiplot layout 4,2
+set logscale xy
+set xrange [5e-5:20]
+set yrange [1.4:900]
+set format x tex('$10^{%T}$', '10^{%T}')
+set format y '%g'
+set ytics (2, 5, 20, 50, 187, 567)
+set ylabel '$N$'
+set arrow 1 from 1, graph 0 to 1, graph 1 nohead dt 2 lw 1 lc rgb 'gray40'
+set colorbox
+set cbtics
+set tmargin 0.5
+set bmargin 2.6
+set palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')
+xl(s) = tex(sprintf('%s $N\varepsilon$', s), sprintf('%s Nε', s))
+finite(v) = (v == v) ? v : 1/0
+disagree = 'using 2:($4 == 0 ? $1 : 1/0) with points pt 6 ps 1.8 lc rgb "black" notitle'
+
+set xlabel xl('(a) one commuter, time fraction;')
+set cbrange [0:1]
+plot table using 2:1:(finite($5)) with points pt 7 ps 1.3 lc palette notitle, \
+     table @disagree, \
+     bounds using 2:1:3:4 with xerrorbars pt 2 ps 1 lc rgb 'black' notitle
+
+set xlabel xl('(b) state: 1 one commuter, 2 several, 3 fluid, 4 undecided, 5 collapse;')
+set cbrange [0.5:5.5]
+set cbtics 1
+set palette maxcolors 5
+set palette defined (1 '#1f77b4', 2 '#ff7f0e', 3 '#2ca02c', 4 'gray60', 5 '#d62728')
+plot table using 2:1:($3 > 0 ? $3 : 1/0) with points pt 5 ps 1.3 lc palette notitle, table @disagree
+set palette maxcolors 0
+set palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')
+set autoscale cb
+set cbtics autofreq
+
+set xlabel xl('(c) $\log_{10}$ of the dilute excess $|\tilde n/\tilde n_K - 1|$;')
+plot table using 2:1:(finite(log10(abs($7)))) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+
+set xlabel xl('(d) hydrodynamics, density miss;')
+plot table using 2:1:(finite($9)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+set xlabel xl('(e) hydrodynamics, temperature miss;')
+plot table using 2:1:(finite($10)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+set xlabel xl('(f) localized exchange, density miss;')
+plot table using 2:1:(finite($11)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+set xlabel xl('(g) localized exchange, temperature miss;')
+plot table using 2:1:(finite($12)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+set xlabel xl('(h) $\log_{10} C$ fitted at the point;')
+plot table using 2:1:(finite(log10($13))) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+unset multiplot

@@ -1,0 +1,110 @@
+# Sweeps (docs/sweeps.md): paper/sweeps/<name>.json names a base scene and axes over N, e (or
+# N epsilon) and L; knudsen sweep expands it into one point scene per combination, and every
+# point runs as ordinary MD from each start the sweep names: a relaxation run from the start,
+# then an averaging run with the transient that relaxation asked for, to the sweep's target
+# error or its cap in collisions, whichever comes first. Then the models at the point, and the
+# map (knudsen map) with its figure and the report's numbers.
+#
+#   make sweep [SWEEP=limits]         the map of paper/sweeps/$(SWEEP).json: data/sweeps/$(SWEEP)/
+#                                     map.json, figures/sweep-$(SWEEP).pdf
+#   make sweep-plan [SWEEP=...]       the runs and the CPU their caps allow, before running any
+#
+# A point's scene and keys are rewritten only when they change, and are its runs' prerequisites,
+# so that editing a sweep re-runs exactly the points it changed. Under SCHEDULER=slurm every run
+# of a point goes to the scheduler, with the CPU its cap allows.
+SWEEP      ?= limits
+SWEEP_FILE := paper/sweeps/$(SWEEP).json
+SWEEP_DIR  := data/sweeps/$(SWEEP)
+SWEEP_RUNS := $(SWEEP_DIR)/runs
+SWEEP_GOALS := sweep sweep-data sweep-plan
+# The engine's speed the plan and the scheduler's time limits assume, in collisions per CPU
+# second (a caps' bound, not a measurement of the run: the runs record their own CPU).
+SWEEP_RATE ?= 1e7
+
+ifneq ($(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),)
+  ifeq ($(wildcard $(SWEEP_FILE)),)
+    $(error SWEEP=$(SWEEP): no sweep file $(SWEEP_FILE) (the sweeps: $(notdir $(basename $(wildcard paper/sweeps/*.json)))))
+  endif
+  -include $(SWEEP_DIR)/points.mk
+endif
+
+$(SWEEP_DIR)/points.mk: $(SWEEP_FILE) $(wildcard $(SCENES)/*.json) | $(KNUDSEN)
+	$(KNUDSEN) sweep --sweep $< --scenes $(SCENES) --dir $(SWEEP_DIR)
+
+# The first start is the one the models are fitted to and compared with.
+SWEEP_MODEL_START = $(firstword $(SWEEP_STARTS))
+sweep_cpu = $(shell awk 'BEGIN { printf "%d", $(1) / $(SWEEP_RATE) + 1 }')
+ifeq ($(SCHEDULER),slurm)
+  sweep_launch = tools/slurm-shard.sh --name knudsen-$(SWEEP)-$(1) --cpu $(call sweep_cpu,$(2)) --checkpoint $(3).ckpt \
+                 --retries $(SHARD_RETRIES) --margin $(SHARD_TIME_MARGIN) --flags '$(SLURM_FLAGS)' --
+endif
+
+# $(1) the point, $(2) the start: a pilot of SWEEP_PILOT t0 (one replica) gives the collision
+# rate from which the relaxation run's length is set, and the relaxation run's rate the
+# averaging run's (tools/sweep-durations.sh).
+SWEEP_PILOT := 20
+define sweep_start_rule
+$(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1).txt | $(KNUDSEN)
+	@mkdir -p $(SWEEP_RUNS)
+	tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
+	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) --quiet --out $$@
+$(SWEEP_RUNS)/$(1)-$(2)-relax.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-pilot.json | $(KNUDSEN)
+	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2)-relax,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-relax) \
+	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-pilot.json -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 \
+	  --seed $(RELAX_SEED_$(2)) $$$$(tools/sweep-durations.sh $(KNUDSEN) relax $(SWEEP_RUNS)/$(1)-$(2)-pilot.json \
+	  $(SWEEP_REPLICAS) $(SWEEP_RELAX_MIN) $(SWEEP_RELAX_MAX) $(SWEEP_RELAX_CAP)) \
+	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-relax.ckpt) --threads $(MD_THREADS) --quiet --out $$@
+$(SWEEP_RUNS)/$(1)-$(2)-relaxation.json: $(SWEEP_RUNS)/$(1)-$(2)-relax.json | $(KNUDSEN)
+	tools/or-failed.sh $$@ --from $$< -- $(KNUDSEN) relaxation --in $$< --out $$@
+$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-relax.json \
+    $(SWEEP_RUNS)/$(1)-$(2)-relaxation.json | $(KNUDSEN)
+	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2),$(SWEEP_AVERAGE_CAP),$(SWEEP_RUNS)/$(1)-$(2)) \
+	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-relax.json -- \
+	  sh -c 'tr=$$$$(tools/sweep-transient.sh $(KNUDSEN) $(SWEEP_RUNS)/$(1)-$(2)) && exec $(KNUDSEN) md --scene $$< --init $(2) \
+	  --transient $$$$tr $$$$(tools/sweep-durations.sh $(KNUDSEN) average $(SWEEP_RUNS)/$(1)-$(2)-relax.json $(SWEEP_REPLICAS) \
+	  $(SWEEP_AVERAGE_MIN) $(SWEEP_AVERAGE_MAX) $(SWEEP_AVERAGE_CAP) $$$$tr) $(SWEEP_TARGET) \
+	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2).ckpt) --threads $(MD_THREADS) --quiet --out $$@'
+endef
+
+# $(1) the point: the models, fitted to (hydro-fit) or compared with the first start's run, and
+# the hydrodynamic model at the pipeline's one C (the release's, at FIDELITY=best).
+define sweep_point_rule
+$(SWEEP_RUNS)/$(1)-hydro-fit.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(SWEEP_MODEL_START).json | $(KNUDSEN)
+	tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(SWEEP_MODEL_START).json -- \
+	  $(KNUDSEN) hydro --scene $$< --fit $(SWEEP_RUNS)/$(1)-$(SWEEP_MODEL_START).json --out $$@
+$(SWEEP_RUNS)/$(1)-hydro-C.json: $(SWEEP_DIR)/points/$(1).json $(C_FILE) | $(KNUDSEN)
+	tools/or-failed.sh $$@ -- $(KNUDSEN) hydro --scene $$< --C $$(fitted_C) --out $$@
+$(SWEEP_RUNS)/$(1)-hybrid.json: $(SWEEP_DIR)/points/$(1).json | $(KNUDSEN)
+	tools/or-failed.sh $$@ -- $(KNUDSEN) hybrid --scene $$< --out $$@
+endef
+
+$(foreach p,$(SWEEP_POINTS),$(foreach s,$(SWEEP_STARTS),$(eval $(call sweep_start_rule,$(p),$(s)))))
+$(foreach p,$(SWEEP_POINTS),$(eval $(call sweep_point_rule,$(p))))
+.PRECIOUS: $(SWEEP_RUNS)/%.json
+
+SWEEP_MD := $(foreach p,$(SWEEP_POINTS),$(foreach s,$(SWEEP_STARTS),$(SWEEP_RUNS)/$(p)-$(s).json))
+SWEEP_MODELS := $(foreach p,$(SWEEP_POINTS),$(foreach m,hydro-fit hydro-C hybrid,$(SWEEP_RUNS)/$(p)-$(m).json))
+SWEEP_MAP := $(SWEEP_DIR)/map.json
+SWEEP_OUT := $(SWEEP_MAP) $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat paper/generated/sweep-$(SWEEP)-numbers.tex
+
+.PHONY: sweep sweep-data sweep-plan
+sweep-data: $(SWEEP_MD)
+sweep: $(SWEEP_OUT) figures/sweep-$(SWEEP).pdf
+
+$(SWEEP_OUT) &: $(SWEEP_MD) $(SWEEP_MODELS) $(SWEEP_FILE) $(KNUDSEN)
+	$(KNUDSEN) map --sweep $(SWEEP_FILE) --scenes $(SCENES) --dir $(SWEEP_DIR) --out $(SWEEP_MAP) \
+	  --table $(SWEEP_DIR)/map.dat --boundaries $(SWEEP_DIR)/boundaries.dat --numbers paper/generated/sweep-$(SWEEP)-numbers.tex
+
+figures/sweep-$(SWEEP).pdf: figures/sweep-map.gp figures/style.gp $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat | deps-figures
+	gnuplot -e "table='$(SWEEP_DIR)/map.dat'; bounds='$(SWEEP_DIR)/boundaries.dat'; kind='pdf'; out='figures/sweep-$(SWEEP).tex'" $<
+	pdflatex -interaction=batchmode -halt-on-error -output-directory figures figures/sweep-$(SWEEP).tex >/dev/null \
+	  || { tail -20 figures/sweep-$(SWEEP).log; exit 1; }
+	rm -f figures/sweep-$(SWEEP).aux figures/sweep-$(SWEEP).log
+
+sweep-plan: $(SWEEP_DIR)/points.mk
+	@n=$(words $(SWEEP_POINTS)); s=$(words $(SWEEP_STARTS)); \
+	awk -v n=$$n -v s=$$s -v r=$(SWEEP_RELAX_CAP) -v a=$(SWEEP_AVERAGE_CAP) -v rate=$(SWEEP_RATE) -v cores=$(CORES) 'BEGIN { \
+	  runs = n * s; cpu = runs * (r + a) / rate; \
+	  printf "sweep-plan: %s: %d points x %d starts = %d relaxation and %d averaging runs\n", "$(SWEEP)", n, s, runs, runs; \
+	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
+	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), points that reach the target or collapse cost less\n" }'

@@ -1,0 +1,450 @@
+#include "pipeline/limits_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/json_file.h"
+#include "pipeline/measures.h"
+#include "pipeline/run_data.h"
+#include "runs/gas_statistics.h"
+#include "runs/md_result.h"
+#include "runs/summaries.h"
+
+namespace knudsen::pipeline {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json estimate_json(double value, double error, bool converged, const std::string& why) {
+  nlohmann::json j = {{"value", num(value)}, {"error", num(error)}, {"converged", converged}};
+  if (!converged && !why.empty()) j["not_converged_because"] = why;
+  return j;
+}
+nlohmann::json estimate_json(const Estimate& e) {
+  return estimate_json(e.value, e.err, e.converged, e.why);
+}
+
+// A run that could not be made leaves {"failed": message} in its place.
+std::string failure_of(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw MissingFile("map: " + path + " does not exist");
+  const nlohmann::json j = read_json_file(path, "sweep run");
+  return j.contains("failed") ? j.at("failed").get<std::string>() : "";
+}
+
+// The time fractions at k = 1, k = 2 and k >= 3, pooled over replicas, each with the replicas'
+// scatter over sqrt(R) and the concentration test.
+nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records) {
+  std::vector<std::vector<runs::ReplicaValue>> per(3);
+  double time = 0;
+  std::vector<double> pooled(3, 0);
+  for (const auto& r : records) {
+    const auto& g = r.gas;
+    if (!(g.time > 0) || g.time_at_k.empty()) continue;
+    double at[3] = {g.time_at_k[0], g.time_at_k.size() > 1 ? g.time_at_k[1] : 0, 0};
+    for (std::size_t k = 2; k < g.time_at_k.size(); ++k) at[2] += g.time_at_k[k];
+    for (int q = 0; q < 3; ++q) {
+      runs::ReplicaValue v;
+      v.value = at[q] / g.time;
+      v.weight = g.time;
+      v.index = static_cast<int>(per[q].size());
+      per[q].push_back(v);
+      pooled[q] += at[q];
+    }
+    time += g.time;
+  }
+  nlohmann::json out;
+  const char* names[3] = {"k1", "k2", "k3plus"};
+  for (int q = 0; q < 3; ++q) {
+    const auto& v = per[q];
+    const double R = static_cast<double>(v.size());
+    double mean = 0, ss = 0;
+    for (const auto& x : v) mean += x.value / R;
+    for (const auto& x : v) ss += (x.value - mean) * (x.value - mean);
+    runs::Summary s;
+    s.value = time > 0 ? pooled[q] / time : kNaN;
+    s.error = R >= 2 ? std::sqrt(ss / (R - 1) / R) : kNaN;
+    s.converged = R >= 2;
+    if (R < 2) s.reasons.push_back("fewer than two replicas");
+    if (R >= 2) runs::require_no_concentration(s, v);
+    out[names[q]] = estimate_json(s.value, s.error, s.converged, s.reason());
+  }
+  return out;
+}
+
+std::string state_of(const MdResult& m, double k1) {
+  double cold = 0;
+  for (std::size_t i = 0; i < m.x.size(); ++i)
+    if (std::isfinite(m.T[i]) && m.T[i] < kColdT) cold += m.n[i] * m.bin;
+  if (cold < 0.5 * static_cast<double>(m.sys.N)) return "fluidized";
+  return k1 >= kOneCommuterShare ? "one commuter" : "several commuters";
+}
+
+nlohmann::json start_json(const std::string& stem, const std::string& start) {
+  nlohmann::json j;
+  const std::string relax = stem + "-relaxation.json", run = stem + ".json";
+  const std::string relax_failed = failure_of(stem + "-relax.json");
+  if (!relax_failed.empty()) return {{"failed", relax_failed}};
+  const nlohmann::json rel = read_json_file(relax, "relaxation");
+  j["relaxation"] = {{"transient_needed_t0", rel.value("transient_needed_t0", nlohmann::json())},
+                     {"slowest", rel.value("slowest", std::string())}};
+  const std::string failed = failure_of(run);
+  if (!failed.empty()) {
+    j["failed"] = failed;
+    return j;
+  }
+  // What a later binary must make again: the first replica's state when its transient ended.
+  {
+    const nlohmann::json raw = read_json_file(run, "sweep run");
+    nlohmann::json params;
+    for (const char* k : {"N", "L", "d", "e", "T0", "init", "transient", "seed", "bin", "tc", "observe"})
+      params[k] = raw.at("meta").at("params").at(k);
+    j["bits"] = {{"replica", raw.at("replicas").at(0).at("index")},
+                 {"fingerprint", raw.at("replicas").at(0).at("fingerprint").at("transient_end")},
+                 {"params", params}};
+  }
+  const MdResult m = load_md(run);
+  const auto records = runs::read_md_result(run, runs::MdContent::Records).records;
+  const auto& meta = m.meta;
+  const double t0 = m.sys.t0();
+  j["start"] = start;
+  j["transient_t0"] = meta.at("params").at("transient");
+  // Resolved: the relaxation's own rule asked for a finite transient within its run's length.
+  const auto& need = j["relaxation"]["transient_needed_t0"];
+  const double relax_len = read_json_file(stem + "-relax.json", "relaxation run")
+                               .at("meta")
+                               .at("averaged_time_per_replica_t0")
+                               .get<double>();
+  j["relaxation"]["run_t0"] = relax_len;
+  j["relaxation"]["resolved"] = need.is_number() && need.get<double>() <= relax_len;
+  j["averaged_time_per_replica_t0"] = meta.at("averaged_time_per_replica_t0");
+  j["collisions"] = meta.at("collisions");
+  j["cpu_seconds"] = meta.at("cpu_seconds");
+  const std::string reason = meta.at("stop").at("reason").get<std::string>();
+  j["stop"] = reason;
+  j["stopped_by"] = reason.rfind("target", 0) == 0            ? "target error"
+                    : reason.rfind("collision cap", 0) == 0   ? "CPU cap (collisions)"
+                    : reason.rfind("max-duration", 0) == 0    ? "max-duration"
+                                                               : reason;
+  const nlohmann::json k = k_fractions(records);
+  j["gas"] = k;
+  const auto gs = runs::gas_statistics(records);
+  const auto dist = runs::gas_episode_distributions(gs);
+  const double episodes = static_cast<double>(gs.episodes.size() + gs.episodes_dropped);
+  j["episodes"] = {
+      {"count", episodes},
+      {"rate_per_t0", estimate_json(gs.time > 0 ? episodes / gs.time : kNaN,
+                                    gs.time > 0 ? std::sqrt(episodes) / gs.time : kNaN,
+                                    episodes >= 10, "fewer than 10 episodes")},
+      {"mean_lifetime_t0",
+       estimate_json(dist.closed > 0 ? dist.mean_duration : kNaN,
+                     dist.closed > 0 ? dist.mean_duration / std::sqrt(dist.closed) : kNaN,
+                     dist.closed >= 10, "fewer than 10 closed episodes")}};
+  const double k1 = k.at("k1").value("value", kNaN);
+  j["state"] = state_of(m, std::isfinite(k1) ? k1 : 0);
+  const double nK = commuter_centre_density(m.sys);
+  const Estimate n = md_summary(m, "dilute_n"), T = md_summary(m, "plateau_T");
+  const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
+  j["dilute_n"] = estimate_json(n);
+  j["dilute_n_k1"] = estimate_json(one.n.value, one.n.error, one.n.converged, one.n.reason());
+  j["dilute_excess"] = estimate_json(n.value / nK - 1, n.err / nK, n.converged, n.why);
+  j["dilute_excess_k1"] =
+      estimate_json(one.n.value / nK - 1, one.n.error / nK, one.n.converged, one.n.reason());
+  j["plateau_T"] = estimate_json(T);
+  j["plateau_T_k1"] = estimate_json(one.T.value, one.T.error, one.T.converged, one.T.reason());
+  const double a = footnote27_temperature(m.sys);
+  j["footnote27"] = {{"a", a}, {"half_one_plus_a2", (1 + a * a) / 2}};
+  j["spread_S"] = estimate_json(md_summary(m, "spread_S"));
+  (void)t0;
+  return j;
+}
+
+// How far a model misses the MD profile: density, the share of the rods misplaced,
+// ∫|ñ_model - ñ_MD| dx̃ / (2N); temperature, the root mean square of T̃_model - T̃_MD over the MD
+// bins with a temperature.
+nlohmann::json miss(const MdResult& m, const ModelData& model) {
+  double dn = 0, dT = 0;
+  int bins = 0;
+  for (std::size_t i = 0; i < m.x.size(); ++i) {
+    dn += std::abs(interpolate(model.x, model.n, m.x[i]) - m.n[i]) * m.bin;
+    if (!std::isfinite(m.T[i])) continue;
+    const double d = interpolate(model.x, model.T, m.x[i]) - m.T[i];
+    dT += d * d;
+    ++bins;
+  }
+  return {{"density", dn / (2 * static_cast<double>(m.sys.N))},
+          {"temperature", bins > 0 ? std::sqrt(dT / bins) : kNaN}};
+}
+
+nlohmann::json models_json(const std::string& runs, const std::string& point,
+                           const std::string& md_path) {
+  nlohmann::json j;
+  const MdResult m = load_md(md_path);
+  const struct {
+    const char* key;
+    const char* file;
+  } models[] = {{"hydro_fit", "hydro-fit"}, {"hydro_release_C", "hydro-C"}, {"hybrid", "hybrid"}};
+  for (const auto& mo : models) {
+    const std::string path = runs + "/" + point + "-" + mo.file + ".json";
+    const std::string failed = failure_of(path);
+    if (!failed.empty()) {
+      j[mo.key] = {{"failed", failed}};
+      continue;
+    }
+    const ModelData d = load_model(path);
+    nlohmann::json o = miss(m, d);
+    if (std::string(mo.key) != "hybrid") o["spread_S"] = num(model_spread(d));
+    if (std::string(mo.key) == "hydro_fit") o["C"] = estimate_json(fitted_C(d));
+    if (std::string(mo.key) == "hydro_release_C") o["C"] = d.meta.at("params").at("C");
+    j[mo.key] = o;
+  }
+  return j;
+}
+
+double value_of(const nlohmann::json& j, const std::string& pointer) {
+  return number_at(j, pointer);
+}
+
+}  // namespace
+
+nlohmann::json map_boundaries(const nlohmann::json& points) {
+  // Along each N, in N epsilon: where the k = 1 fraction falls through one half
+  // (interpolated linearly in log N epsilon between the bracketing points), and where the state
+  // leaves "fluidized" (epsilon_crit, bracketed by the neighbouring points).
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<long long> Ns;
+  for (const auto& p : points)
+    if (std::find(Ns.begin(), Ns.end(), p["N"].get<long long>()) == Ns.end())
+      Ns.push_back(p["N"].get<long long>());
+  for (long long N : Ns) {
+    std::vector<const nlohmann::json*> row;
+    for (const auto& pj : points)
+      if (pj["N"] == N && pj.contains("models_against")) row.push_back(&pj);
+    std::sort(row.begin(), row.end(), [](auto* a, auto* b) {
+      return (*a)["N_epsilon"].template get<double>() < (*b)["N_epsilon"].template get<double>();
+    });
+    nlohmann::json b = {{"N", N}};
+    auto k1 = [](const nlohmann::json* pj) {
+      const auto& st = (*pj)["starts"][(*pj)["models_against"].get<std::string>()];
+      return number_at(st, "/gas/k1/value");
+    };
+    b["half_one_commuter"] = nlohmann::json::array();
+    for (std::size_t i = 0; i + 1 < row.size(); ++i) {
+      const double fa = k1(row[i]), fb = k1(row[i + 1]);
+      if (!(std::isfinite(fa) && std::isfinite(fb))) continue;
+      if ((fa - 0.5) * (fb - 0.5) > 0 || fa == fb) continue;
+      const double xa = std::log((*row[i])["N_epsilon"].get<double>());
+      const double xb = std::log((*row[i + 1])["N_epsilon"].get<double>());
+      const double x = xa + (0.5 - fa) / (fb - fa) * (xb - xa);
+      b["half_one_commuter"].push_back({{"N_epsilon", std::exp(x)},
+                                        {"lo", (*row[i])["N_epsilon"]},
+                                        {"hi", (*row[i + 1])["N_epsilon"]},
+                                        {"falling", fb < fa}});
+    }
+    b["fluidization"] = nullptr;
+    for (std::size_t i = 0; i + 1 < row.size(); ++i)
+      if ((*row[i])["state"] == "fluidized" && (*row[i + 1])["state"] != "fluidized" &&
+          (*row[i + 1])["state"] != "undecided")
+        b["fluidization"] = {{"epsilon_lo", (*row[i])["epsilon"]},
+                             {"epsilon_hi", (*row[i + 1])["epsilon"]},
+                             {"N_epsilon_lo", (*row[i])["N_epsilon"]},
+                             {"N_epsilon_hi", (*row[i + 1])["N_epsilon"]}};
+    out.push_back(b);
+  }
+  return out;
+}
+
+nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann::json& published) {
+  nlohmann::json map;
+  map["sweep"] = s.name;
+  map["base"] = s.base;
+  map["criteria"] = {
+      {"state",
+       "fluidized: fewer than half the rods where T < " + std::to_string(kColdT) +
+           " T0; else one commuter if the time fraction with k = 1 is at least " +
+           std::to_string(kOneCommuterShare) + "; else several commuters"},
+      {"agree",
+       "the starts give the same state and k = 1 fractions within 3 combined errors or " +
+           std::to_string(kStartsDiffer)},
+      {"miss",
+       "density: the share of the rods misplaced, integral of |n_model - n_MD| dx over 2N; "
+       "temperature: rms of T_model - T_MD over the MD bins (T in T0)"}};
+  map["left_out"] = s.left_out;
+  map["points"] = nlohmann::json::array();
+  const std::string runs = dir + "/runs";
+  const auto taken = published_points(s, published);
+  for (const auto& p : s.points) {
+    if (std::count(taken.begin(), taken.end(), p.name)) {
+      for (const auto& q : published.at("points"))
+        if (q.at("name") == p.name) map["points"].push_back(q);
+      map["points"].back()["source"] = "release";
+      continue;
+    }
+    nlohmann::json pj = {{"name", p.name},
+                         {"key", point_key(s, p)},
+                         {"source", "run"},
+                         {"N", p.N},
+                         {"e", p.e},
+                         {"L", p.L},
+                         {"N_epsilon", p.N_epsilon()},
+                         {"epsilon", 1 - p.e * p.e}};
+    std::vector<nlohmann::json> made;
+    for (const auto& st : s.starts) {
+      pj["starts"][st] = start_json(runs + "/" + p.name + "-" + st, st);
+      if (!pj["starts"][st].contains("failed")) made.push_back(pj["starts"][st]);
+    }
+    if (made.empty()) {
+      bool collapse = false;
+      for (const auto& [k, st] : pj["starts"].items())
+        collapse = collapse || st.value("failed", "").find("inelastic collapse") != std::string::npos;
+      pj["status"] = "failed";
+      pj["state"] = collapse ? "collapse" : "failed";
+      map["points"].push_back(pj);
+      continue;
+    }
+    const nlohmann::json& ref = made.front();
+    bool agree = true, resolved = true;
+    for (const auto& o : made) {
+      resolved = resolved && o["relaxation"]["resolved"].get<bool>();
+      if (o["state"] != ref["state"]) agree = false;
+      const double a = value_of(o, "/gas/k1/value"), b = value_of(ref, "/gas/k1/value");
+      const double ea = value_of(o, "/gas/k1/error"), eb = value_of(ref, "/gas/k1/error");
+      const double tol = std::max(kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0,
+                                                           std::isfinite(eb) ? eb : 0));
+      if (!(std::abs(a - b) <= tol)) agree = false;
+    }
+    pj["agree"] = made.size() == s.starts.size() && agree;
+    pj["status"] = made.size() < s.starts.size() ? "a start failed"
+                   : agree                        ? (resolved ? "relaxed" : "agree, relaxation unresolved")
+                   : resolved                     ? "two coexisting states"
+                                                  : "not relaxed";
+    pj["state"] = agree ? ref["state"] : nlohmann::json("undecided");
+    const std::string first =
+        runs + "/" + p.name + "-" + ref["start"].get<std::string>() + ".json";
+    pj["models_against"] = ref["start"];
+    pj["models"] = models_json(runs, p.name, first);
+    map["points"].push_back(pj);
+  }
+
+  map["boundaries"] = map_boundaries(map["points"]);
+  return map;
+}
+
+namespace {
+double code_of_state(const nlohmann::json& s) {
+  if (s == "one commuter") return 1;
+  if (s == "several commuters") return 2;
+  if (s == "fluidized") return 3;
+  if (s == "undecided") return 4;
+  if (s == "collapse") return 5;
+  return 0;
+}
+std::string cell(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
+std::string map_table(const nlohmann::json& map) {
+  std::ostringstream o;
+  o << "# N N_epsilon state(1 one commuter, 2 several, 3 fluidized, 4 undecided, 5 collapse, 0 failed) agree"
+       " k1 k1_err excess excess_err miss_n_hydro miss_T_hydro miss_n_hybrid miss_T_hybrid C"
+       " C_err k2 k3plus\n";
+  for (const auto& p : map["points"]) {
+    const std::string st = p.contains("models_against") ? p["models_against"].get<std::string>()
+                                                        : std::string();
+    const nlohmann::json run = st.empty() ? nlohmann::json::object() : p["starts"][st];
+    const nlohmann::json models = p.value("models", nlohmann::json::object());
+    o << p["N"].get<long long>() << " " << cell(p["N_epsilon"].get<double>()) << " "
+      << code_of_state(p["state"]) << " " << (p.value("agree", false) ? 1 : 0) << " "
+      << cell(number_at(run, "/gas/k1/value")) << " " << cell(number_at(run, "/gas/k1/error"))
+      << " " << cell(number_at(run, "/dilute_excess/value")) << " "
+      << cell(number_at(run, "/dilute_excess/error")) << " "
+      << cell(number_at(models, "/hydro_fit/density")) << " "
+      << cell(number_at(models, "/hydro_fit/temperature")) << " "
+      << cell(number_at(models, "/hybrid/density")) << " "
+      << cell(number_at(models, "/hybrid/temperature")) << " "
+      << cell(number_at(models, "/hydro_fit/C/value")) << " "
+      << cell(number_at(models, "/hydro_fit/C/error")) << " "
+      << cell(number_at(run, "/gas/k2/value")) << " " << cell(number_at(run, "/gas/k3plus/value"))
+      << "\n";
+  }
+  return o.str();
+}
+
+std::string boundary_table(const nlohmann::json& map) {
+  std::ostringstream o;
+  o << "# N N_epsilon_half lo hi (k = 1 fraction through 1/2; one row per crossing)\n";
+  for (const auto& b : map["boundaries"])
+    for (const auto& c : b["half_one_commuter"])
+      o << b["N"].get<long long>() << " " << cell(c["N_epsilon"].get<double>()) << " "
+        << cell(c["lo"].get<double>()) << " " << cell(c["hi"].get<double>()) << "\n";
+  return o.str();
+}
+
+void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumbers& out) {
+  int points = 0, one = 0, several = 0, fluid = 0, undecided = 0, failed = 0, agree = 0;
+  int collapse = 0, released = 0;
+  int by_target = 0, by_cap = 0;
+  double cpu = 0;
+  for (const auto& p : map["points"]) {
+    ++points;
+    const std::string s = p["state"].get<std::string>();
+    one += s == "one commuter";
+    several += s == "several commuters";
+    fluid += s == "fluidized";
+    undecided += s == "undecided";
+    failed += s == "failed";
+    collapse += s == "collapse";
+    released += p.value("source", "") == "release";
+    agree += p.value("agree", false);
+    for (const auto& [k, st] : p["starts"].items()) {
+      if (st.contains("cpu_seconds")) cpu += st["cpu_seconds"].get<double>();
+      by_target += st.value("stopped_by", "") == "target error";
+      by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
+    }
+  }
+  out.exact(stem, "points", points);
+  out.set(stem, "pointswords", number_word(points));
+  out.exact(stem, "onecommuter", one);
+  out.exact(stem, "several", several);
+  out.exact(stem, "fluidized", fluid);
+  out.exact(stem, "undecided", undecided);
+  out.exact(stem, "failed", failed);
+  out.exact(stem, "collapse", collapse);
+  out.exact(stem, "fromrelease", released);
+  out.exact(stem, "agree", agree);
+  out.exact(stem, "bytarget", by_target);
+  out.exact(stem, "bycap", by_cap);
+  out.number(stem, "cpuhours", cpu / 3600, 2);
+  out.exact(stem, "leftout", static_cast<double>(map["left_out"].size()));
+  // Per N: the crossings of one half and the fluidization bracket, as sentences' fragments.
+  std::vector<std::string> halves, fluids;
+  for (const auto& b : map["boundaries"]) {
+    const long long N = b["N"].get<long long>();
+    for (const auto& c : b["half_one_commuter"])
+      halves.push_back("$N = " + std::to_string(N) + "$: $N\\varepsilon \\approx " +
+                       latex_number(c["N_epsilon"].get<double>(), 2) + "$ (between " +
+                       latex_exact(c["lo"].get<double>(), 3) + " and " +
+                       latex_exact(c["hi"].get<double>(), 3) + (c["falling"].get<bool>() ? ", falling" : ", rising") + ")");
+    if (!b["fluidization"].is_null())
+      fluids.push_back("$N = " + std::to_string(N) + "$: $" +
+                       latex_number(b["fluidization"]["epsilon_lo"].get<double>(), 2) +
+                       " < \\varepsilon_{\\mathrm{crit}} < " +
+                       latex_number(b["fluidization"]["epsilon_hi"].get<double>(), 2) + "$");
+  }
+  out.set(stem, "halves", halves.empty() ? "none" : latex_join(halves));
+  out.set(stem, "fluidization", fluids.empty() ? "none" : latex_join(fluids));
+  out.exact(stem, "halvescount", static_cast<double>(halves.size()));
+  out.exact(stem, "fluidcount", static_cast<double>(fluids.size()));
+}
+
+}  // namespace knudsen::pipeline

@@ -1,0 +1,269 @@
+#include "pipeline/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <utility>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/json_file.h"
+#include "common/output.h"
+#include "engine/system.h"
+#include "runs/observables.h"
+
+namespace knudsen::pipeline {
+namespace {
+
+// The shortest decimal that reads back as v (flags and comments stay legible).
+std::string shortest(double v) {
+  char buf[40];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string number_name(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// The key's value checked against its kind; `where` names the file.
+struct Reader {
+  const nlohmann::json& j;
+  std::string where;
+
+  void fail(const std::string& key, const std::string& allowed) const {
+    const std::string got = j.contains(key) ? j.at(key).dump() : "unset";
+    throw UsageError(where + ": key " + key + " must be " + allowed + " (got " + got + ")");
+  }
+  double real(const std::string& key, double lo, double hi, const std::string& allowed) const {
+    if (!j.contains(key) || !j.at(key).is_number()) fail(key, allowed);
+    const double v = j.at(key).get<double>();
+    if (!(std::isfinite(v) && v >= lo && v <= hi)) fail(key, allowed);
+    return v;
+  }
+  std::vector<double> reals(const std::string& key, double lo, double hi,
+                            const std::string& allowed) const {
+    if (!j.contains(key) || !j.at(key).is_array() || j.at(key).empty() || j.at(key).size() > 1000)
+      fail(key, "a list of 1 to 1000 numbers, each " + allowed);
+    std::vector<double> out;
+    for (const auto& v : j.at(key)) {
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo ||
+          v.get<double>() > hi)
+        fail(key, "a list of 1 to 1000 numbers, each " + allowed);
+      out.push_back(v.get<double>());
+    }
+    return out;
+  }
+  void only(const std::set<std::string>& keys) const {
+    if (!j.is_object()) throw UsageError(where + " must be a JSON object");
+    for (const auto& [k, v] : j.items())
+      if (!keys.count(k)) {
+        std::string list;
+        for (const auto& a : keys) list += (list.empty() ? "" : ", ") + a;
+        throw UsageError(where + ": unknown key " + k + " (allowed: " + list + ")");
+      }
+  }
+};
+
+SweepRuns read_runs(const nlohmann::json& j, const std::string& where, bool target) {
+  const Reader r{j, where};
+  if (target)
+    r.only({"duration", "max-duration", "max-collisions", "target-error", "observable"});
+  else
+    r.only({"duration", "max-duration", "max-collisions"});
+  SweepRuns runs;
+  runs.duration = r.real("duration", 1e-9, 1e15, "> 0 (the first round, in t0)");
+  runs.max_duration = r.real("max-duration", runs.duration, 1e15,
+                             ">= duration (the longest averaging, in t0)");
+  runs.max_collisions = r.real("max-collisions", 1, 1e18, "in [1, 1e18] (the run's cap)");
+  if (target) {
+    runs.target_error = r.real("target-error", 1e-12, 1e6, "> 0");
+    const auto& names = runs::observable_names();
+    if (!j.contains("observable") || !j.at("observable").is_string() ||
+        std::find(names.begin(), names.end(), j.at("observable").get<std::string>()) ==
+            names.end()) {
+      std::string list;
+      for (const auto& a : names) list += (list.empty() ? "" : ", ") + a;
+      r.fail("observable", "one of " + list);
+    }
+    runs.observable = j.at("observable").get<std::string>();
+  }
+  return runs;
+}
+
+void write_if_changed(const std::string& path, const std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (in) {
+    std::stringstream old;
+    old << in.rdbuf();
+    if (old.str() == text) return;
+  }
+  write_file_atomically(path, text);
+}
+
+}  // namespace
+
+std::string SweepRuns::flags() const {
+  std::string f = "--duration " + shortest(duration) + " --max-duration " +
+                  shortest(max_duration) + " --max-collisions " + shortest(max_collisions);
+  if (target_error > 0)
+    f += " --target-error " + shortest(target_error) + " --observable " + observable;
+  return f;
+}
+
+Sweep read_sweep(const std::string& path, const std::string& scenes) {
+  const nlohmann::json j = read_json_file(path, "sweep file", true);
+  const Reader r{j, "sweep file " + path};
+  r.only({"_", "base", "N", "e", "N_epsilon", "L", "starts", "replicas", "relaxation",
+          "averaging"});
+  Sweep s;
+  s.path = path;
+  s.name = std::filesystem::path(path).stem().string();
+  if (!j.contains("base") || !j.at("base").is_string() || j.at("base").get<std::string>().empty())
+    r.fail("base", "the name of a scene in " + scenes);
+  s.base = j.at("base").get<std::string>();
+  s.base_scene = read_json_file(scenes + "/" + s.base + ".json", "base scene", true);
+
+  const auto Ns = r.reals("N", 2, 1e6, "an integer >= 2");
+  for (double n : Ns)
+    if (n != std::floor(n)) r.fail("N", "a list of integers >= 2");
+  if (j.contains("e") == j.contains("N_epsilon"))
+    throw UsageError("sweep file " + path +
+                     ": exactly one of the keys e and N_epsilon must be given (the axis of "
+                     "inelasticity)");
+  const bool by_e = j.contains("e");
+  const auto ins = by_e ? r.reals("e", 1e-300, 1, "in (0, 1]")
+                        : r.reals("N_epsilon", 0, 1e6, ">= 0 (N (1 - e^2))");
+  const double base_L = s.base_scene.value("L", 1000.0);
+  const auto Ls = j.contains("L") ? r.reals("L", 1e-300, 1e15, "> 0") : std::vector<double>{};
+  const double d = s.base_scene.value("d", 1.0), T0 = s.base_scene.value("T0", 1.0);
+
+  if (!j.contains("starts") || !j.at("starts").is_array() || j.at("starts").empty())
+    r.fail("starts", "a list of cluster, homogeneous");
+  for (const auto& v : j.at("starts")) {
+    if (!v.is_string() || (v != "cluster" && v != "homogeneous") ||
+        std::count(s.starts.begin(), s.starts.end(), v.get<std::string>()))
+      r.fail("starts", "a list of cluster, homogeneous, each at most once");
+    s.starts.push_back(v.get<std::string>());
+  }
+  const double R = r.real("replicas", 2, 4096, "an integer in [2, 4096]");
+  if (R != std::floor(R)) r.fail("replicas", "an integer in [2, 4096]");
+  s.replicas = static_cast<long long>(R);
+  if (!j.contains("relaxation")) r.fail("relaxation", "an object (the relaxation runs' rounds)");
+  if (!j.contains("averaging")) r.fail("averaging", "an object (the averaging runs' rounds)");
+  s.relaxation = read_runs(j.at("relaxation"), "sweep file " + path + ", relaxation", false);
+  s.averaging = read_runs(j.at("averaging"), "sweep file " + path + ", averaging", true);
+
+  std::set<std::string> names;
+  for (double n : Ns)
+    for (double v : ins)
+      for (std::size_t l = 0; l < std::max<std::size_t>(1, Ls.size()); ++l) {
+        SweepPoint p;
+        p.N = static_cast<long long>(n);
+        p.L = Ls.empty() ? base_L : Ls[l];
+        p.name = "N" + number_name(n) + (by_e ? "-e" : "-Ne") + number_name(v) +
+                 (Ls.empty() ? "" : "-L" + number_name(p.L));
+        if (by_e) {
+          p.e = v;
+        } else {
+          const double eps = v / n;
+          if (!(eps < 1)) {
+            s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) +
+                                 " needs epsilon = " + number_name(eps) + " >= 1");
+            continue;
+          }
+          p.e = std::sqrt(1 - eps);
+        }
+        // The engine's own checks, so that a point is refused with the message a scene gets.
+        try {
+          engine::System::checked(p.N, p.L, d, p.e, T0);
+        } catch (const UsageError& err) {
+          throw UsageError("sweep file " + path + ", point " + p.name + ": " + err.what());
+        }
+        if (!names.insert(p.name).second)
+          throw UsageError("sweep file " + path + ": point " + p.name + " appears twice");
+        s.points.push_back(p);
+      }
+  return s;
+}
+
+nlohmann::json point_scene(const Sweep& s, const SweepPoint& p) {
+  nlohmann::json j = s.base_scene;
+  j["_"] = "Point " + p.name + " of the sweep " + s.path + " (N epsilon = " +
+           shortest(p.N_epsilon()) + "): the scene " + s.base + " with N, e, L and replicas set.";
+  j["N"] = p.N;
+  j["e"] = p.e;
+  j["L"] = p.L;
+  j["replicas"] = s.replicas;
+  j["transient"] = 0;
+  j["duration"] = s.averaging.duration;
+  return j;
+}
+
+std::string point_key_text(const Sweep& s, const SweepPoint& p) {
+  std::string starts;
+  for (const auto& st : s.starts) starts += " " + st;
+  return dump_json(point_scene(s, p)) + "\nstarts" + starts + "\nrelaxation " +
+         s.relaxation.flags() + "\naveraging " + s.averaging.flags() + "\n";
+}
+
+std::string point_key(const Sweep& s, const SweepPoint& p) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : point_key_text(s, p)) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::vector<std::string> published_points(const Sweep& s, const nlohmann::json& published) {
+  std::vector<std::string> taken;
+  if (!published.is_object() || !published.contains("points")) return taken;
+  for (const auto& p : s.points)
+    for (const auto& q : published.at("points"))
+      if (q.value("name", "") == p.name && q.value("key", "") == point_key(s, p))
+        taken.push_back(p.name);
+  return taken;
+}
+
+void write_expansion(const Sweep& s, const std::string& dir, const nlohmann::json& published) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir + "/points");
+  fs::create_directories(dir + "/keys");
+  const auto taken = published_points(s, published);
+  std::string run, take;
+  for (const auto& p : s.points) {
+    write_if_changed(dir + "/points/" + p.name + ".json", dump_json(point_scene(s, p)));
+    write_if_changed(dir + "/keys/" + p.name + ".txt", point_key_text(s, p));
+    (std::count(taken.begin(), taken.end(), p.name) ? take : run) += " " + p.name;
+  }
+  std::string mk = "# Made by knudsen sweep from " + s.path + "; do not edit.\n";
+  mk += "SWEEP_POINTS :=" + run + "\n";
+  mk += "SWEEP_TAKEN :=" + take + "\n";
+  mk += "SWEEP_STARTS :=";
+  for (const auto& st : s.starts) mk += " " + st;
+  mk += "\nSWEEP_REPLICAS := " + std::to_string(s.replicas) + "\n";
+  for (const auto& [name, r] : {std::pair{"RELAX", &s.relaxation}, {"AVERAGE", &s.averaging}}) {
+    mk += std::string("SWEEP_") + name + "_MIN := " + shortest(r->duration) + "\n";
+    mk += std::string("SWEEP_") + name + "_MAX := " + shortest(r->max_duration) + "\n";
+    mk += std::string("SWEEP_") + name + "_CAP := " + shortest(r->max_collisions) + "\n";
+  }
+  mk += "SWEEP_TARGET := --target-error " + shortest(s.averaging.target_error) + " --observable " +
+        s.averaging.observable + "\n";
+  mk += "SWEEP_BASE := " + s.base + "\n";
+  write_file_atomically(dir + "/points.mk", mk);
+  std::string left;
+  for (const auto& l : s.left_out) left += l + "\n";
+  write_if_changed(dir + "/left-out.txt", left);
+}
+
+}  // namespace knudsen::pipeline
