@@ -344,6 +344,7 @@ SOURCE_FILES := $(MD_SCENES:%=$(SOURCES_DIR)/%.txt)
 banner: $(foreach s,$(RUN_SCENES),data/plan/$(s)$(SFX).mk)
 	@tools/pipeline-banner.sh "$(FIDELITY)" "$(RUN_FIDELITY)" "$(TAKEN)" "$(RELEASE)" \
 	  $(foreach s,$(RUN_SCENES),$(s):$(if $(filter $(s),$(RELAX_SCENES)),$(RELAX_REPLICAS)x$(RELAX_DURATION_$(s))x$(if $(filter $(s),$(RELAX_HOMOGENEOUS)),2,1),0x0x0))
+	@$(MAKE) --no-print-directory SWEEP=$(REPORT_SWEEP) sweep-banner
 
 # --- data ---------------------------------------------------------------------------------
 # The rate of multi-commuter states is known from a longer run of a scene, when there is one: the
@@ -563,7 +564,8 @@ figures/%$(SFX).png: figures/%.gp figures/style.gp $$(FIG_DATA_$$*) | deps-figur
 # --- report -------------------------------------------------------------------------------
 # One report per fidelity (paper/report.pdf, paper/report-quick.pdf, ...): the job name picks
 # its numbers file, paper/generated/<job>-numbers.tex, which also names its figures.
-$(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) | deps-report
+$(REPORT): paper/report.tex paper/exact_solution.tex $(NUMBERS) $(FIG_PDF) \
+    paper/generated/sweep-$(REPORT_SWEEP)-numbers.tex figures/sweep-$(REPORT_SWEEP).pdf | deps-report
 	cd paper && latexmk -pdf -jobname=report$(SFX) -interaction=nonstopmode -halt-on-error -silent report.tex \
 	  >/dev/null || { tail -30 report$(SFX).log; exit 1; }
 	@! grep -E "undefined|Undefined" paper/report$(SFX).log

@@ -8,6 +8,13 @@
 #   make sweep [SWEEP=limits]         the map of paper/sweeps/$(SWEEP).json: data/sweeps/$(SWEEP)/
 #                                     map.json, figures/sweep-$(SWEEP).pdf
 #   make sweep-plan [SWEEP=...]       the runs and the CPU their caps allow, before running any
+#   make limits-check                 (part of make test) this binary makes the published map's
+#                                     bits and, from its points, its boundaries and numbers
+#
+# A published sweep (results/<name>/map.json, docs/release.md) is a cache like the release: a
+# point whose key (its scene, starts and run flags) is the published one is taken from it, at
+# every fidelity, and only the others run. The report's section "Beyond the paper" reads the
+# map of REPORT_SWEEP.
 #
 # A point's scene and keys are rewritten only when they change, and are its runs' prerequisites,
 # so that editing a sweep re-runs exactly the points it changed. Under SCHEDULER=slurm every run
@@ -16,20 +23,23 @@ SWEEP      ?= limits
 SWEEP_FILE := paper/sweeps/$(SWEEP).json
 SWEEP_DIR  := data/sweeps/$(SWEEP)
 SWEEP_RUNS := $(SWEEP_DIR)/runs
-SWEEP_GOALS := sweep sweep-data sweep-plan
+SWEEP_GOALS := sweep sweep-data sweep-plan limits-check
+REPORT_SWEEP := limits
+SWEEP_PUBLISHED := $(wildcard results/$(SWEEP)/map.json)
 # The engine's speed the plan and the scheduler's time limits assume, in collisions per CPU
 # second (a caps' bound, not a measurement of the run: the runs record their own CPU).
 SWEEP_RATE ?= 1e7
 
-ifneq ($(filter $(SWEEP_GOALS),$(MAKECMDGOALS)),)
+# Read where a goal needs the sweep: its own, and the report's.
+ifneq ($(filter $(SWEEP_GOALS) all banner sweep-banner pipeline-all report from-release,$(MAKECMDGOALS)),)
   ifeq ($(wildcard $(SWEEP_FILE)),)
     $(error SWEEP=$(SWEEP): no sweep file $(SWEEP_FILE) (the sweeps: $(notdir $(basename $(wildcard paper/sweeps/*.json)))))
   endif
   -include $(SWEEP_DIR)/points.mk
 endif
 
-$(SWEEP_DIR)/points.mk: $(SWEEP_FILE) $(wildcard $(SCENES)/*.json) | $(KNUDSEN)
-	$(KNUDSEN) sweep --sweep $< --scenes $(SCENES) --dir $(SWEEP_DIR)
+$(SWEEP_DIR)/points.mk: $(SWEEP_FILE) $(wildcard $(SCENES)/*.json) $(SWEEP_PUBLISHED) | $(KNUDSEN)
+	$(KNUDSEN) sweep --sweep $< --scenes $(SCENES) --dir $(SWEEP_DIR) $(if $(SWEEP_PUBLISHED),--published $(SWEEP_PUBLISHED))
 
 # The first start is the one the models are fitted to and compared with.
 SWEEP_MODEL_START = $(firstword $(SWEEP_STARTS))
@@ -44,7 +54,7 @@ endif
 # averaging run's (tools/sweep-durations.sh).
 SWEEP_PILOT := 20
 define sweep_start_rule
-$(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1).txt | $(KNUDSEN)
+$(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1)-relax.txt | $(KNUDSEN)
 	@mkdir -p $(SWEEP_RUNS)
 	tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
 	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) --quiet --out $$@
@@ -56,7 +66,7 @@ $(SWEEP_RUNS)/$(1)-$(2)-relax.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/
 	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-relax.ckpt) --threads $(MD_THREADS) --quiet --out $$@
 $(SWEEP_RUNS)/$(1)-$(2)-relaxation.json: $(SWEEP_RUNS)/$(1)-$(2)-relax.json | $(KNUDSEN)
 	tools/or-failed.sh $$@ --from $$< -- $(KNUDSEN) relaxation --in $$< --out $$@
-$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-relax.json \
+$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1).txt $(SWEEP_RUNS)/$(1)-$(2)-relax.json \
     $(SWEEP_RUNS)/$(1)-$(2)-relaxation.json | $(KNUDSEN)
 	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2),$(SWEEP_AVERAGE_CAP),$(SWEEP_RUNS)/$(1)-$(2)) \
 	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-relax.json -- \
@@ -91,8 +101,9 @@ SWEEP_OUT := $(SWEEP_MAP) $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat paper
 sweep-data: $(SWEEP_MD)
 sweep: $(SWEEP_OUT) figures/sweep-$(SWEEP).pdf
 
-$(SWEEP_OUT) &: $(SWEEP_MD) $(SWEEP_MODELS) $(SWEEP_FILE) $(KNUDSEN)
+$(SWEEP_OUT) &: $(SWEEP_MD) $(SWEEP_MODELS) $(SWEEP_FILE) $(SWEEP_DIR)/points.mk $(SWEEP_PUBLISHED) $(KNUDSEN)
 	$(KNUDSEN) map --sweep $(SWEEP_FILE) --scenes $(SCENES) --dir $(SWEEP_DIR) --out $(SWEEP_MAP) \
+	  $(if $(SWEEP_PUBLISHED),--published $(SWEEP_PUBLISHED)) \
 	  --table $(SWEEP_DIR)/map.dat --boundaries $(SWEEP_DIR)/boundaries.dat --numbers paper/generated/sweep-$(SWEEP)-numbers.tex
 
 figures/sweep-$(SWEEP).pdf: figures/sweep-map.gp figures/style.gp $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat | deps-figures
@@ -108,3 +119,15 @@ sweep-plan: $(SWEEP_DIR)/points.mk
 	  printf "sweep-plan: %s: %d points x %d starts = %d relaxation and %d averaging runs\n", "$(SWEEP)", n, s, runs, runs; \
 	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
 	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), points that reach the target or collapse cost less\n" }'
+
+# What the sweep takes and runs, for make all's banner.
+sweep-banner: $(SWEEP_DIR)/points.mk
+	@echo "make all: the sweep $(SWEEP) (report, Beyond the paper): $(words $(SWEEP_TAKEN)) points from $(or $(SWEEP_PUBLISHED),no published map), $(words $(SWEEP_POINTS)) to run$(if $(SWEEP_POINTS), (at most $$(awk 'BEGIN { printf "%.2g", $(words $(SWEEP_POINTS)) * $(words $(SWEEP_STARTS)) * ($(SWEEP_RELAX_CAP) + $(SWEEP_AVERAGE_CAP)) / $(SWEEP_RATE) / 3600 }') CPU h by the caps; make sweep-plan))"
+
+# The published map (results/$(SWEEP)/): this binary re-makes the state of one published run
+# where its transient ended (LIMITS_CHECK_POINT, its first start), and the map remade from the
+# published points (their boundaries and the report's numbers) is the published one.
+LIMITS_CHECK_POINT ?= N20-Ne0.1
+limits-check: build-pipeline
+	tools/limits-check.sh $(KNUDSEN) $(SWEEP_FILE) $(SCENES) results/$(SWEEP) $(LIMITS_CHECK_POINT) $(BUILD)/limits-check
+.PHONY: sweep-banner limits-check

@@ -441,6 +441,26 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
                        " < \\varepsilon_{\\mathrm{crit}} < " +
                        latex_number(b["fluidization"]["epsilon_hi"].get<double>(), 2) + "$");
   }
+  // Per point (key: the point's name in letters and digits, e.g. N187Ne01 for N187-Ne0.1): its
+  // state, the k = 1 and k >= 2 time fractions, the dilute excess and the models' misses.
+  for (const auto& p : map["points"]) {
+    const std::string k = latex_key(p["name"].get<std::string>());
+    out.set(stem, k + "state", latex_text(p["state"].get<std::string>()));
+    out.set(stem, k + "status", latex_text(p.value("status", "")));
+    if (!p.contains("models_against")) continue;
+    const auto& run = p["starts"][p["models_against"].get<std::string>()];
+    const double f1 = number_at(run, "/gas/k1/value"), e1 = number_at(run, "/gas/k1/error");
+    out.pm(stem, k + "kone", f1, e1);
+    out.pm(stem, k + "multipct", 100 * (1 - f1), 100 * e1);
+    out.pm(stem, k + "excess", number_at(run, "/dilute_excess/value"),
+           number_at(run, "/dilute_excess/error"));
+    out.number(stem, k + "missnhydro", number_at(p, "/models/hydro_fit/density"), 2);
+    out.number(stem, k + "missThydro", number_at(p, "/models/hydro_fit/temperature"), 2);
+    out.number(stem, k + "missnhybrid", number_at(p, "/models/hybrid/density"), 2);
+    out.number(stem, k + "missThybrid", number_at(p, "/models/hybrid/temperature"), 2);
+    out.number(stem, k + "C", number_at(p, "/models/hydro_fit/C/value"), 2);
+    out.number(stem, k + "Tone", number_at(run, "/plateau_T_k1/value"), 3);
+  }
   out.set(stem, "halves", halves.empty() ? "none" : latex_join(halves));
   out.set(stem, "fluidization", fluids.empty() ? "none" : latex_join(fluids));
   out.exact(stem, "halvescount", static_cast<double>(halves.size()));

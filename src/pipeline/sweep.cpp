@@ -244,6 +244,10 @@ void write_expansion(const Sweep& s, const std::string& dir, const nlohmann::jso
   for (const auto& p : s.points) {
     write_if_changed(dir + "/points/" + p.name + ".json", dump_json(point_scene(s, p)));
     write_if_changed(dir + "/keys/" + p.name + ".txt", point_key_text(s, p));
+    // The part the pilot and relaxation runs depend on, so that a change of the averaging alone
+    // re-runs the averaging alone.
+    write_if_changed(dir + "/keys/" + p.name + "-relax.txt",
+                     dump_json(point_scene(s, p)) + "\nrelaxation " + s.relaxation.flags() + "\n");
     (std::count(taken.begin(), taken.end(), p.name) ? take : run) += " " + p.name;
   }
   std::string mk = "# Made by knudsen sweep from " + s.path + "; do not edit.\n";

@@ -52,8 +52,9 @@ std::string point_key(const Sweep& s, const SweepPoint& p);
 // The points of `s` whose key is the one a published map (knudsen map's output) holds.
 std::vector<std::string> published_points(const Sweep& s, const nlohmann::json& published);
 
-// Writes <dir>/points/<point>.json and <dir>/keys/<point>.txt (everything a point's runs depend
-// on: its scene, the starts and the flags, the key under which a published point is reused),
+// Writes <dir>/points/<point>.json, <dir>/keys/<point>.txt (point_key_text) and
+// <dir>/keys/<point>-relax.txt (the scene and the relaxation's flags, all its relaxation runs
+// depend on),
 // each only where its contents change, and <dir>/points.mk, the make variables of the sweep:
 // the points taken from `published` (a map, or null) apart from those to run.
 void write_expansion(const Sweep& s, const std::string& dir,
