@@ -194,7 +194,7 @@ test-slurm: deps-slurm build
 # tree, then the SLURM test (on the release build and check-quick's data, long made by then), so
 # that the two lanes take about as long. Every line says its lane; each stage is followed by its
 # wall and CPU time; any failure fails the test.
-TEST_LANE_RELEASE  := build unit-tests check-quick release-check test-e2e
+TEST_LANE_RELEASE  := build unit-tests check-quick release-check limits-check test-e2e
 TEST_LANE_SANITIZE := sanitize-build sanitize fuzz bad-input-check test-slurm
 test: FUZZ_SECONDS = 20
 test: format-check deps-test

@@ -5,7 +5,7 @@
 # point's own fitted C), (f, g) the localized-exchange model's, (h) the fitted C. Open circles:
 # the two starts disagree. Bars in (a): where the one-commuter fraction falls through one half,
 # bracketed by the neighbouring points. The Makefile passes table, bounds, kind and out.
-rows = 3
+rows = 3.5
 load 'figures/style.gp'
 set datafile separator whitespace
 set datafile missing 'NaN'
@@ -20,20 +20,21 @@ set ylabel '$N$'
 set arrow 1 from 1, graph 0 to 1, graph 1 nohead dt 2 lw 1 lc rgb 'gray40'
 set colorbox
 set cbtics
-set tmargin 0.5
-set bmargin 2.6
+set tmargin 1.6
+set bmargin 2.4
 set palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')
-xl(s) = tex(sprintf('%s $N\varepsilon$', s), sprintf('%s Nε', s))
+set xlabel tex('$N\varepsilon$', 'Nε') offset 0, 0.5
+panel(s) = sprintf("set title '%s' offset 0, -0.6", s)
 finite(v) = (v == v) ? v : 1/0
 disagree = 'using 2:($4 == 0 ? $1 : 1/0) with points pt 6 ps 1.8 lc rgb "black" notitle'
 
-set xlabel xl('(a) one commuter, time fraction;')
+eval panel('(a) one commuter, time fraction')
 set cbrange [0:1]
 plot table using 2:1:(finite($5)) with points pt 7 ps 1.3 lc palette notitle, \
      table @disagree, \
      bounds using 2:1:3:4 with xerrorbars pt 2 ps 1 lc rgb 'black' notitle
 
-set xlabel xl('(b) state: 1 one commuter, 2 several, 3 fluid, 4 undecided, 5 collapse;')
+eval panel('(b) state (the colour scale: caption)')
 set cbrange [0.5:5.5]
 set cbtics 1
 set palette maxcolors 5
@@ -44,17 +45,17 @@ set palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')
 set autoscale cb
 set cbtics autofreq
 
-set xlabel xl('(c) $\log_{10}$ of the dilute excess $|\tilde n/\tilde n_K - 1|$;')
+eval panel('(c) $\log_{10}$ of the dilute excess $|\tilde n/\tilde n_K - 1|$')
 plot table using 2:1:(finite(log10(abs($7)))) with points pt 7 ps 1.3 lc palette notitle, table @disagree
 
-set xlabel xl('(d) hydrodynamics, density miss;')
+eval panel('(d) hydrodynamics, density miss')
 plot table using 2:1:(finite($9)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
-set xlabel xl('(e) hydrodynamics, temperature miss;')
+eval panel('(e) hydrodynamics, temperature miss')
 plot table using 2:1:(finite($10)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
-set xlabel xl('(f) localized exchange, density miss;')
+eval panel('(f) localized exchange, density miss')
 plot table using 2:1:(finite($11)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
-set xlabel xl('(g) localized exchange, temperature miss;')
+eval panel('(g) localized exchange, temperature miss')
 plot table using 2:1:(finite($12)) with points pt 7 ps 1.3 lc palette notitle, table @disagree
-set xlabel xl('(h) $\log_{10} C$ fitted at the point;')
+eval panel('(h) $\log_{10} C$ fitted at the point')
 plot table using 2:1:(finite(log10($13))) with points pt 7 ps 1.3 lc palette notitle, table @disagree
 unset multiplot

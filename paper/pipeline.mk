@@ -83,7 +83,7 @@ endif
 # Goals that never need a plan (so that, e.g., make clean FIDELITY=paper calibrates nothing).
 NOPLAN_GOALS := build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm deps-test format \
                 format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input release-check release-checks \
-                release-claims bad-input-check test-slurm test-e2e test-lane-release test-lane-sanitize clean distclean help
+                release-claims bad-input-check test-slurm test-e2e limits-check test-lane-release test-lane-sanitize clean distclean help
 PLANNED := $(and $(if $(FROM_RELEASE),,yes),$(filter-out $(NOPLAN_GOALS),$(MAKECMDGOALS)),$(or $(filter paper,$(FIDELITY)),$(SCHEDULER),$(filter plan,$(MAKECMDGOALS))))
 plan_of  = $(if $(PLANNED),data/plan/$(1)$(SFX).mk)
 # A plan is remade when these settings change.

@@ -32,6 +32,16 @@ rm -f run.ckpt.tmp.* ./*.probe.*
 # An md result that discarded a transient, which the relaxation analysis refuses.
 "$bin" md --N 20 --duration 10 --transient 1 --replicas 2 --quiet --out with-transient.json 2>/dev/null
 
+# Sweep files: a base scene and a valid sweep to spoil one key at a time.
+mkdir -p scenes
+printf '{"N": 20, "e": 0.99, "duration": 10}' > scenes/base.json
+runs='"relaxation": {"duration": 10, "max-duration": 100, "max-collisions": 1e6}, "averaging": {"duration": 10, "max-duration": 100, "max-collisions": 1e6, "target-error": 0.05, "observable": "dilute-n"}'
+printf '{"base": "base", "N": [20], "N_epsilon": [0.1], "starts": ["cluster"], "replicas": 4, "axis": [1], %s}' "$runs" > sweep-unknown.json
+printf '{"base": "base", "N": [20], "N_epsilon": [0.1], "e": [0.9], "starts": ["cluster"], "replicas": 4, %s}' "$runs" > sweep-both.json
+printf '{"base": "base", "N": [20], "e": [0], "starts": ["cluster"], "replicas": 4, %s}' "$runs" > sweep-e.json
+printf '{"base": "base", "N": [20], "N_epsilon": [0.1], "starts": ["hot"], "replicas": 4, %s}' "$runs" > sweep-start.json
+printf '{"base": "none", "N": [20], "N_epsilon": [0.1], "starts": ["cluster"], "replicas": 4, %s}' "$runs" > sweep-base.json
+
 # One case a line: a description, then the arguments after `knudsen` (eval'ed, so quoting works).
 cases=(
   "no command at all|"
@@ -77,6 +87,14 @@ cases=(
   "a rare-state reference that does not exist|md --duration 1 --out o.json --rare-reference missing.json"
   "relaxation: a run that discarded a transient|relaxation --in with-transient.json --out r.json"
   "relaxation: an md result that does not exist|relaxation --in missing.json --out r.json"
+  "sweep: an unknown key|sweep --sweep sweep-unknown.json --scenes scenes --dir s"
+  "sweep: both e and N_epsilon|sweep --sweep sweep-both.json --scenes scenes --dir s"
+  "sweep: e = 0 on its axis|sweep --sweep sweep-e.json --scenes scenes --dir s"
+  "sweep: an unknown start|sweep --sweep sweep-start.json --scenes scenes --dir s"
+  "sweep: a base scene that does not exist|sweep --sweep sweep-base.json --scenes scenes --dir s"
+  "sweep: no sweep file|sweep --sweep missing.json --dir s"
+  "md: max-collisions without max-duration|md --duration 1 --out o.json --max-collisions 1e6"
+  "md: max-collisions 0|md --duration 1 --out o.json --max-duration 2 --max-collisions 0"
   "check: a missing-data rule it does not know|check --missing maybe"
   "collision: rods that do not approach|collision --e 0.9 --v1 -0.4 --v2 1 --out o.json"
   "collision: e outside (0, 1]|collision --e 1.2 --v1 1 --v2 -0.4 --out o.json"

@@ -126,6 +126,18 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   j["averaged_time_per_replica_t0"] = meta.at("averaged_time_per_replica_t0");
   j["collisions"] = meta.at("collisions");
   j["cpu_seconds"] = meta.at("cpu_seconds");
+  // The binaries that made this start's runs (provenance; the pilot's and relaxation's too).
+  std::vector<std::string> versions;
+  for (const auto& f : {stem + "-pilot.json", stem + "-relax.json"}) {
+    const nlohmann::json v = read_json_file(f, "sweep run").at("meta").at("version");
+    if (std::find(versions.begin(), versions.end(), v.get<std::string>()) == versions.end())
+      versions.push_back(v.get<std::string>());
+  }
+  if (std::find(versions.begin(), versions.end(), meta.at("version").get<std::string>()) ==
+      versions.end())
+    versions.push_back(meta.at("version").get<std::string>());
+  j["versions"] = versions;
+  j["argv"] = meta.at("argv");
   const std::string reason = meta.at("stop").at("reason").get<std::string>();
   j["stop"] = reason;
   j["stopped_by"] = reason.rfind("target", 0) == 0            ? "target error"

@@ -1,5 +1,5 @@
 // The engine at the edges of its domain: close packing, e -> 1, one and two rods, point
-// particles, and a run of 1e9 collisions. Each runs with the production observer and ends with
+// particles, and a run of 5e8 collisions. Each runs with the production observer and ends with
 // the invariants: ordering, bounds, the energy budget, and the occupation of the profile (the
 // time integrals of the number of rods over the bins add up to N times the averaged time).
 #include <string>
@@ -115,10 +115,13 @@ TEST_CASE("Point particles (d = 0) in a chain", "[engine][hard]") {
   }
 }
 
-TEST_CASE("1e9 events in the paper's steady state keep every invariant", "[engine][hard][long]") {
+// 5e8 events, some 1.4e6 t0 of the steady state (about 360 collisions per t0), many times its
+// slowest relaxation; the longest test of make test (about 40 s), so cut from 1e9 to keep it
+// within its time.
+TEST_CASE("5e8 events in the paper's steady state keep every invariant", "[engine][hard][long]") {
   const System sys{187, 1000.0, 1.0, 0.9999, 1.0};
-  const Outcome o = run_checked(sys, "cluster", 1000000000, 1e5, 1.0, 100000000);
+  const Outcome o = run_checked(sys, "cluster", 500000000, 1e5, 1.0, 100000000);
   INFO("smallest contact distance " << o.smallest_contact);
-  CHECK(o.collisions > 990000000);  // the other events are wall hits
+  CHECK(o.collisions > 495000000);  // the other events are wall hits
   CHECK(o.smallest_contact > -1e-9);
 }
