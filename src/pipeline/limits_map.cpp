@@ -82,7 +82,7 @@ std::string state_of(const MdResult& m, double k1) {
   double cold = 0;
   for (std::size_t i = 0; i < m.x.size(); ++i)
     if (std::isfinite(m.T[i]) && m.T[i] < kColdT) cold += m.n[i] * m.bin;
-  if (cold < 0.5 * static_cast<double>(m.sys.N)) return "fluidized";
+  if (cold < 0.5 * static_cast<double>(m.sys.N - 1)) return "fluidized";
   return k1 >= kOneCommuterShare ? "one commuter" : "several commuters";
 }
 
@@ -128,8 +128,11 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   j["cpu_seconds"] = meta.at("cpu_seconds");
   // The binaries that made this start's runs (provenance; the pilot's and relaxation's too).
   std::vector<std::string> versions;
+  double cpu = meta.at("cpu_seconds").get<double>();
   for (const auto& f : {stem + "-pilot.json", stem + "-relax.json"}) {
-    const nlohmann::json v = read_json_file(f, "sweep run").at("meta").at("version");
+    const nlohmann::json run_meta = read_json_file(f, "sweep run").at("meta");
+    cpu += run_meta.at("cpu_seconds").get<double>();
+    const nlohmann::json v = run_meta.at("version");
     if (std::find(versions.begin(), versions.end(), v.get<std::string>()) == versions.end())
       versions.push_back(v.get<std::string>());
   }
@@ -137,6 +140,7 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
       versions.end())
     versions.push_back(meta.at("version").get<std::string>());
   j["versions"] = versions;
+  j["cpu_seconds_with_pilot_and_relaxation"] = cpu;
   j["argv"] = meta.at("argv");
   const std::string reason = meta.at("stop").at("reason").get<std::string>();
   j["stop"] = reason;
@@ -160,6 +164,10 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
                      dist.closed >= 10, "fewer than 10 closed episodes")}};
   const double k1 = k.at("k1").value("value", kNaN);
   j["state"] = state_of(m, std::isfinite(k1) ? k1 : 0);
+  // The share of the time the paper's picture holds: one rod in the gas beside a cluster. A
+  // fluidized run has no cluster, and its gas count (gaps above a tenth of the free length) says
+  // nothing: its share is 0.
+  j["one_commuter_share"] = j["state"] == "fluidized" ? 0.0 : k1;
   const double nK = commuter_centre_density(m.sys);
   const Estimate n = md_summary(m, "dilute_n"), T = md_summary(m, "plateau_T");
   const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
@@ -212,7 +220,12 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
     const ModelData d = load_model(path);
     nlohmann::json o = miss(m, d);
     if (std::string(mo.key) != "hybrid") o["spread_S"] = num(model_spread(d));
-    if (std::string(mo.key) == "hydro_fit") o["C"] = estimate_json(fitted_C(d));
+    if (std::string(mo.key) == "hydro_fit") {
+      o["C"] = estimate_json(fitted_C(d));
+      // A fit that ran to its bracket's bound found no C: no value to map.
+      const std::string bound = fit_at_bound(d);
+      if (!bound.empty()) o["C"] = {{"value", nullptr}, {"at_bound", bound}, {"converged", false}};
+    }
     if (std::string(mo.key) == "hydro_release_C") o["C"] = d.meta.at("params").at("C");
     j[mo.key] = o;
   }
@@ -226,47 +239,74 @@ double value_of(const nlohmann::json& j, const std::string& pointer) {
 }  // namespace
 
 nlohmann::json map_boundaries(const nlohmann::json& points) {
-  // Along each N, in N epsilon: where the k = 1 fraction falls through one half
-  // (interpolated linearly in log N epsilon between the bracketing points), and where the state
-  // leaves "fluidized" (epsilon_crit, bracketed by the neighbouring points).
   nlohmann::json out = nlohmann::json::array();
   std::vector<long long> Ns;
   for (const auto& p : points)
     if (std::find(Ns.begin(), Ns.end(), p["N"].get<long long>()) == Ns.end())
       Ns.push_back(p["N"].get<long long>());
+  auto ne = [](const nlohmann::json* p) { return (*p)["N_epsilon"].get<double>(); };
   for (long long N : Ns) {
     std::vector<const nlohmann::json*> row;
     for (const auto& pj : points)
-      if (pj["N"] == N && pj.contains("models_against")) row.push_back(&pj);
-    std::sort(row.begin(), row.end(), [](auto* a, auto* b) {
-      return (*a)["N_epsilon"].template get<double>() < (*b)["N_epsilon"].template get<double>();
-    });
-    nlohmann::json b = {{"N", N}};
-    auto k1 = [](const nlohmann::json* pj) {
-      const auto& st = (*pj)["starts"][(*pj)["models_against"].get<std::string>()];
-      return number_at(st, "/gas/k1/value");
+      if (pj["N"] == N) row.push_back(&pj);
+    std::sort(row.begin(), row.end(), [&](auto* a, auto* b) { return ne(a) < ne(b); });
+    nlohmann::json b = {{"N", N}, {"half_one_commuter", nlohmann::json::array()}};
+    // The share of each start's run, NaN where that start has none.
+    auto share = [](const nlohmann::json* p, const std::string& start) {
+      if (!p->contains("starts") || !(*p)["starts"].contains(start)) return kNaN;
+      return number_at((*p)["starts"][start], "/one_commuter_share");
     };
-    b["half_one_commuter"] = nlohmann::json::array();
-    for (std::size_t i = 0; i + 1 < row.size(); ++i) {
-      const double fa = k1(row[i]), fb = k1(row[i + 1]);
-      if (!(std::isfinite(fa) && std::isfinite(fb))) continue;
-      if ((fa - 0.5) * (fb - 0.5) > 0 || fa == fb) continue;
-      const double xa = std::log((*row[i])["N_epsilon"].get<double>());
-      const double xb = std::log((*row[i + 1])["N_epsilon"].get<double>());
-      const double x = xa + (0.5 - fa) / (fb - fa) * (xb - xa);
-      b["half_one_commuter"].push_back({{"N_epsilon", std::exp(x)},
-                                        {"lo", (*row[i])["N_epsilon"]},
-                                        {"hi", (*row[i + 1])["N_epsilon"]},
-                                        {"falling", fb < fa}});
+    std::vector<std::string> starts;
+    for (const auto* p : row)
+      if (p->contains("starts"))
+        for (const auto& [k, v] : (*p)["starts"].items())
+          if (std::find(starts.begin(), starts.end(), k) == starts.end()) starts.push_back(k);
+    for (const auto& st : starts) {
+      std::vector<const nlohmann::json*> ok;
+      for (const auto* p : row)
+        if (std::isfinite(share(p, st))) ok.push_back(p);
+      for (std::size_t i = 0; i + 1 < ok.size(); ++i) {
+        const double fa = share(ok[i], st), fb = share(ok[i + 1], st);
+        if ((fa - 0.5) * (fb - 0.5) > 0 || fa == fb) continue;
+        const double xa = std::log(ne(ok[i])), xb = std::log(ne(ok[i + 1]));
+        b["half_one_commuter"].push_back({{"start", st},
+                                          {"N_epsilon", std::exp(xa + (0.5 - fa) / (fb - fa) * (xb - xa))},
+                                          {"lo", ne(ok[i])},
+                                          {"hi", ne(ok[i + 1])},
+                                          {"falling", fb < fa}});
+      }
     }
+    // Fluidization from both starts: the largest N epsilon at which a start ends fluidized, and
+    // the next point at which every start ran and none did; epsilon_crit lies between.
+    auto fluid = [](const nlohmann::json* p) {
+      if (!p->contains("starts")) return false;
+      for (const auto& [k, v] : (*p)["starts"].items())
+        if (v.value("state", "") == "fluidized") return true;
+      return false;
+    };
+    auto clustered = [](const nlohmann::json* p) {
+      if (!p->contains("starts") || (*p)["starts"].empty()) return false;
+      for (const auto& [k, v] : (*p)["starts"].items())
+        if (!v.contains("state") || v["state"] == "fluidized") return false;
+      return true;
+    };
     b["fluidization"] = nullptr;
-    for (std::size_t i = 0; i + 1 < row.size(); ++i)
-      if ((*row[i])["state"] == "fluidized" && (*row[i + 1])["state"] != "fluidized" &&
-          (*row[i + 1])["state"] != "undecided")
-        b["fluidization"] = {{"epsilon_lo", (*row[i])["epsilon"]},
-                             {"epsilon_hi", (*row[i + 1])["epsilon"]},
-                             {"N_epsilon_lo", (*row[i])["N_epsilon"]},
-                             {"N_epsilon_hi", (*row[i + 1])["N_epsilon"]}};
+    std::size_t last = row.size();
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (fluid(row[i])) last = i;
+    if (last < row.size()) {
+      nlohmann::json f = {{"N_epsilon_fluid", ne(row[last])}, {"epsilon_fluid", ne(row[last]) / N}};
+      for (std::size_t i = last + 1; i < row.size(); ++i)
+        if (clustered(row[i])) {
+          f["N_epsilon_clustered"] = ne(row[i]);
+          f["epsilon_clustered"] = ne(row[i]) / N;
+          break;
+        }
+      b["fluidization"] = f;
+    }
+    b["starts_disagree"] = nlohmann::json::array();
+    for (const auto* p : row)
+      if (p->contains("agree") && !(*p)["agree"].get<bool>()) b["starts_disagree"].push_back(ne(p));
     out.push_back(b);
   }
   return out;
@@ -375,9 +415,14 @@ std::string map_table(const nlohmann::json& map) {
                                                         : std::string();
     const nlohmann::json run = st.empty() ? nlohmann::json::object() : p["starts"][st];
     const nlohmann::json models = p.value("models", nlohmann::json::object());
+    // The one-commuter share of the other start (the second the sweep names), where it ran.
+    double other = kNaN;
+    if (p.contains("starts"))
+      for (const auto& [k, v] : p["starts"].items())
+        if (k != st && v.contains("one_commuter_share")) other = v["one_commuter_share"].get<double>();
     o << p["N"].get<long long>() << " " << cell(p["N_epsilon"].get<double>()) << " "
       << code_of_state(p["state"]) << " " << (p.value("agree", false) ? 1 : 0) << " "
-      << cell(number_at(run, "/gas/k1/value")) << " " << cell(number_at(run, "/gas/k1/error"))
+      << cell(number_at(run, "/one_commuter_share")) << " " << cell(number_at(run, "/gas/k1/error"))
       << " " << cell(number_at(run, "/dilute_excess/value")) << " "
       << cell(number_at(run, "/dilute_excess/error")) << " "
       << cell(number_at(models, "/hydro_fit/density")) << " "
@@ -387,18 +432,20 @@ std::string map_table(const nlohmann::json& map) {
       << cell(number_at(models, "/hydro_fit/C/value")) << " "
       << cell(number_at(models, "/hydro_fit/C/error")) << " "
       << cell(number_at(run, "/gas/k2/value")) << " " << cell(number_at(run, "/gas/k3plus/value"))
-      << "\n";
+      << " " << cell(other) << "\n";
   }
   return o.str();
 }
 
 std::string boundary_table(const nlohmann::json& map) {
   std::ostringstream o;
-  o << "# N N_epsilon_half lo hi (k = 1 fraction through 1/2; one row per crossing)\n";
+  o << "# N N_epsilon_half lo hi start(1 cluster, 2 homogeneous): the one-commuter share through "
+       "1/2, one row per crossing\n";
   for (const auto& b : map["boundaries"])
     for (const auto& c : b["half_one_commuter"])
       o << b["N"].get<long long>() << " " << cell(c["N_epsilon"].get<double>()) << " "
-        << cell(c["lo"].get<double>()) << " " << cell(c["hi"].get<double>()) << "\n";
+        << cell(c["lo"].get<double>()) << " " << cell(c["hi"].get<double>()) << " "
+        << (c["start"] == "cluster" ? 1 : 2) << "\n";
   return o.str();
 }
 
@@ -419,7 +466,8 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
     released += p.value("source", "") == "release";
     agree += p.value("agree", false);
     for (const auto& [k, st] : p["starts"].items()) {
-      if (st.contains("cpu_seconds")) cpu += st["cpu_seconds"].get<double>();
+      if (st.contains("cpu_seconds_with_pilot_and_relaxation"))
+        cpu += st["cpu_seconds_with_pilot_and_relaxation"].get<double>();
       by_target += st.value("stopped_by", "") == "target error";
       by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
     }
@@ -439,22 +487,37 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
   out.number(stem, "cpuhours", cpu / 3600, 2);
   out.exact(stem, "leftout", static_cast<double>(map["left_out"].size()));
   // Per N: the crossings of one half and the fluidization bracket, as sentences' fragments.
-  std::vector<std::string> halves, fluids;
+  std::vector<std::string> halves, fluids, disagree;
   for (const auto& b : map["boundaries"]) {
-    const long long N = b["N"].get<long long>();
+    const std::string N = "$N = " + std::to_string(b["N"].get<long long>()) + "$";
     for (const auto& c : b["half_one_commuter"])
-      halves.push_back("$N = " + std::to_string(N) + "$: $N\\varepsilon \\approx " +
-                       latex_number(c["N_epsilon"].get<double>(), 2) + "$ (between " +
+      halves.push_back(N + " from the " + (c["start"] == "cluster" ? "packed" : "homogeneous") +
+                       " start, $N\\varepsilon \\approx " +
+                       latex_number(c["N_epsilon"].get<double>(), 2) + "$ (" +
+                       (c["falling"].get<bool>() ? "falling" : "rising") + " between " +
                        latex_exact(c["lo"].get<double>(), 3) + " and " +
-                       latex_exact(c["hi"].get<double>(), 3) + (c["falling"].get<bool>() ? ", falling" : ", rising") + ")");
-    if (!b["fluidization"].is_null())
-      fluids.push_back("$N = " + std::to_string(N) + "$: $" +
-                       latex_number(b["fluidization"]["epsilon_lo"].get<double>(), 2) +
-                       " < \\varepsilon_{\\mathrm{crit}} < " +
-                       latex_number(b["fluidization"]["epsilon_hi"].get<double>(), 2) + "$");
+                       latex_exact(c["hi"].get<double>(), 3) + ")");
+    if (!b["fluidization"].is_null()) {
+      const auto& f = b["fluidization"];
+      std::string t = N + ": a start ends fluidized up to $N\\varepsilon = " +
+                      latex_exact(f["N_epsilon_fluid"].get<double>(), 3) + "$";
+      if (f.contains("N_epsilon_clustered"))
+        t += ", both clustered from $" + latex_exact(f["N_epsilon_clustered"].get<double>(), 3) +
+             "$ on, so $" + latex_number(f["epsilon_fluid"].get<double>(), 2) +
+             " < \\varepsilon_{\\mathrm{crit}} \\le " +
+             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$";
+      else
+        t += ", and no point above has both starts clustered";
+      fluids.push_back(t);
+    }
+    std::vector<std::string> at;
+    for (const auto& v : b["starts_disagree"]) at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
+    if (!at.empty()) disagree.push_back(N + " at $N\\varepsilon =$ " + latex_join(at));
   }
   // Per point (key: the point's name in letters and digits, e.g. N187Ne01 for N187-Ne0.1): its
-  // state, the k = 1 and k >= 2 time fractions, the dilute excess and the models' misses.
+  // state and status, and from the start the models use: the one-commuter share and the
+  // percentage of time with more rods in the gas, the dilute excess, T in the one-commuter
+  // state, the models' misses and the fitted C.
   for (const auto& p : map["points"]) {
     const std::string k = latex_key(p["name"].get<std::string>());
     out.set(stem, k + "state", latex_text(p["state"].get<std::string>()));
@@ -462,17 +525,18 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
     if (!p.contains("models_against")) continue;
     const auto& run = p["starts"][p["models_against"].get<std::string>()];
     const double f1 = number_at(run, "/gas/k1/value"), e1 = number_at(run, "/gas/k1/error");
-    out.pm(stem, k + "kone", f1, e1);
+    out.pm(stem, k + "share", number_at(run, "/one_commuter_share"), e1);
     out.pm(stem, k + "multipct", 100 * (1 - f1), 100 * e1);
     out.pm(stem, k + "excess", number_at(run, "/dilute_excess/value"),
            number_at(run, "/dilute_excess/error"));
+    out.number(stem, k + "Tone", number_at(run, "/plateau_T_k1/value"), 3);
     out.number(stem, k + "missnhydro", number_at(p, "/models/hydro_fit/density"), 2);
     out.number(stem, k + "missThydro", number_at(p, "/models/hydro_fit/temperature"), 2);
     out.number(stem, k + "missnhybrid", number_at(p, "/models/hybrid/density"), 2);
     out.number(stem, k + "missThybrid", number_at(p, "/models/hybrid/temperature"), 2);
     out.number(stem, k + "C", number_at(p, "/models/hydro_fit/C/value"), 2);
-    out.number(stem, k + "Tone", number_at(run, "/plateau_T_k1/value"), 3);
   }
+  out.set(stem, "disagreeat", disagree.empty() ? "none" : latex_join(disagree));
   out.set(stem, "halves", halves.empty() ? "none" : latex_join(halves));
   out.set(stem, "fluidization", fluids.empty() ? "none" : latex_join(fluids));
   out.exact(stem, "halvescount", static_cast<double>(halves.size()));

@@ -13,7 +13,8 @@
 namespace knudsen::pipeline {
 
 // The one criterion of a point's state, from the run of one start:
-//   fluidized        fewer than half the rods lie where T < T0/2 (no cold cluster holds them);
+//   fluidized        fewer than half of the N - 1 rods the picture puts in the cluster lie where
+//                    T < T0/2 (no cold cluster holds them);
 //   one commuter     otherwise, if at least half the time one rod alone is in the gas (k = 1);
 //   several          otherwise;
 // "collapse" where every start was stopped by inelastic collapse, "undecided" where the starts

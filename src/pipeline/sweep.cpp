@@ -183,6 +183,7 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
             continue;
           }
           p.e = std::sqrt(1 - eps);
+          p.axis_N_epsilon = v;
         }
         // The engine's own checks, so that a point is refused with the message a scene gets.
         try {

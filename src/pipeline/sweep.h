@@ -14,7 +14,12 @@ struct SweepPoint {
   std::string name;  // N187-Ne0.037, N20-e0.99, ...-L2000: the axes' values
   long long N = 0;
   double e = 0, L = 0;
-  double N_epsilon() const { return static_cast<double>(N) * (1 - e * e); }
+  double axis_N_epsilon = 0;  // the axis value where the sweep gives N epsilon (0: it gives e)
+  // N (1 - e^2): the axis value itself where there is one, so that names and maps carry it
+  // without the round-off of the square root.
+  double N_epsilon() const {
+    return axis_N_epsilon > 0 ? axis_N_epsilon : static_cast<double>(N) * (1 - e * e);
+  }
 };
 
 // A kind of run's length: at least `duration` and at most `max_duration` t0, and about

@@ -72,7 +72,9 @@ TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
     const double ne[] = {0.01, 1, 0.01, 1, 3};
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       CAPTURE(s.points[i].name);
-      CHECK(s.points[i].N_epsilon() == approx(ne[i], 1e-12));
+      const double N = static_cast<double>(s.points[i].N), e = s.points[i].e;
+      CHECK(s.points[i].N_epsilon() == ne[i]);
+      CHECK(N * (1 - e * e) == approx(ne[i], 1e-12));
       CHECK(s.points[i].e > 0);
       CHECK(s.points[i].e < 1);
     }
