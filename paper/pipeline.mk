@@ -106,6 +106,9 @@ C_SCENE := fig5-N187
 C_FILE  := data/$(C_SCENE)-hydro$(SFX).json
 fitted_C = $$($(KNUDSEN) extract --in $(C_FILE) --key /meta/C)
 
+# The sweep whose map the report's section "Beyond the paper" reads (paper/sweep.mk).
+REPORT_SWEEP := limits
+
 MD_SCENES    := fig1 fig1ab fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 HYDRO_SCENES := fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 FIGURES      := fig1ab fig1 fig2 fig3 fig4 fig5 fig6 fig7 exact-vs-shooting ideal-gas transition-width rare-events work-precision \

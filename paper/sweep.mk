@@ -24,7 +24,6 @@ SWEEP_FILE := paper/sweeps/$(SWEEP).json
 SWEEP_DIR  := data/sweeps/$(SWEEP)
 SWEEP_RUNS := $(SWEEP_DIR)/runs
 SWEEP_GOALS := sweep sweep-data sweep-plan limits-check
-REPORT_SWEEP := limits
 SWEEP_PUBLISHED := $(wildcard results/$(SWEEP)/map.json)
 # The engine's speed the plan and the scheduler's time limits assume, in collisions per CPU
 # second (a caps' bound, not a measurement of the run: the runs record their own CPU).

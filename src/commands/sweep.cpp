@@ -1,6 +1,8 @@
 // knudsen sweep: a sweep file expanded into its points (pipeline/sweep.h), for paper/sweep.mk;
 // knudsen map: the map of a sweep's runs (pipeline/limits_map.h), its tables and the report's
 // numbers.
+#include "pipeline/sweep.h"
+
 #include <cstdio>
 #include <filesystem>
 
@@ -11,7 +13,6 @@
 #include "common/params.h"
 #include "pipeline/latex_numbers.h"
 #include "pipeline/limits_map.h"
-#include "pipeline/sweep.h"
 
 namespace knudsen {
 namespace {
@@ -76,10 +77,10 @@ std::vector<ParamSpec> map_specs() {
   return s;
 }
 
-const CommandRegistration sweep_reg{"sweep", "a sweep file expanded into point scenes and make variables",
-                                    common, &run_sweep};
-const CommandRegistration map_reg{"map", "the map of a sweep's runs: states, boundaries, model misses",
-                                  map_specs(), &run_map};
+const CommandRegistration sweep_reg{
+    "sweep", "a sweep file expanded into point scenes and make variables", common, &run_sweep};
+const CommandRegistration map_reg{
+    "map", "the map of a sweep's runs: states, boundaries, model misses", map_specs(), &run_map};
 
 }  // namespace
 }  // namespace knudsen

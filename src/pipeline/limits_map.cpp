@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 nlohmann::json estimate_json(double value, double error, bool converged, const std::string& why) {
   nlohmann::json j = {{"value", num(value)}, {"error", num(error)}, {"converged", converged}};
@@ -103,7 +105,8 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   {
     const nlohmann::json raw = read_json_file(run, "sweep run");
     nlohmann::json params;
-    for (const char* k : {"N", "L", "d", "e", "T0", "init", "transient", "seed", "bin", "tc", "observe"})
+    for (const char* k :
+         {"N", "L", "d", "e", "T0", "init", "transient", "seed", "bin", "tc", "observe"})
       params[k] = raw.at("meta").at("params").at(k);
     j["bits"] = {{"replica", raw.at("replicas").at(0).at("index")},
                  {"fingerprint", raw.at("replicas").at(0).at("fingerprint").at("transient_end")},
@@ -144,10 +147,10 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   j["argv"] = meta.at("argv");
   const std::string reason = meta.at("stop").at("reason").get<std::string>();
   j["stop"] = reason;
-  j["stopped_by"] = reason.rfind("target", 0) == 0            ? "target error"
-                    : reason.rfind("collision cap", 0) == 0   ? "CPU cap (collisions)"
-                    : reason.rfind("max-duration", 0) == 0    ? "max-duration"
-                                                               : reason;
+  j["stopped_by"] = reason.rfind("target", 0) == 0          ? "target error"
+                    : reason.rfind("collision cap", 0) == 0 ? "CPU cap (collisions)"
+                    : reason.rfind("max-duration", 0) == 0  ? "max-duration"
+                                                            : reason;
   const nlohmann::json k = k_fractions(records);
   j["gas"] = k;
   const auto gs = runs::gas_statistics(records);
@@ -269,11 +272,12 @@ nlohmann::json map_boundaries(const nlohmann::json& points) {
         const double fa = share(ok[i], st), fb = share(ok[i + 1], st);
         if ((fa - 0.5) * (fb - 0.5) > 0 || fa == fb) continue;
         const double xa = std::log(ne(ok[i])), xb = std::log(ne(ok[i + 1]));
-        b["half_one_commuter"].push_back({{"start", st},
-                                          {"N_epsilon", std::exp(xa + (0.5 - fa) / (fb - fa) * (xb - xa))},
-                                          {"lo", ne(ok[i])},
-                                          {"hi", ne(ok[i + 1])},
-                                          {"falling", fb < fa}});
+        b["half_one_commuter"].push_back(
+            {{"start", st},
+             {"N_epsilon", std::exp(xa + (0.5 - fa) / (fb - fa) * (xb - xa))},
+             {"lo", ne(ok[i])},
+             {"hi", ne(ok[i + 1])},
+             {"falling", fb < fa}});
       }
     }
     // Fluidization from both starts: the largest N epsilon at which a start ends fluidized, and
@@ -317,13 +321,11 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
   map["sweep"] = s.name;
   map["base"] = s.base;
   map["criteria"] = {
-      {"state",
-       "fluidized: fewer than half the rods where T < " + std::to_string(kColdT) +
-           " T0; else one commuter if the time fraction with k = 1 is at least " +
-           std::to_string(kOneCommuterShare) + "; else several commuters"},
-      {"agree",
-       "the starts give the same state and k = 1 fractions within 3 combined errors or " +
-           std::to_string(kStartsDiffer)},
+      {"state", "fluidized: fewer than half the rods where T < " + std::to_string(kColdT) +
+                    " T0; else one commuter if the time fraction with k = 1 is at least " +
+                    std::to_string(kOneCommuterShare) + "; else several commuters"},
+      {"agree", "the starts give the same state and k = 1 fractions within 3 combined errors or " +
+                    std::to_string(kStartsDiffer)},
       {"miss",
        "density: the share of the rods misplaced, integral of |n_model - n_MD| dx over 2N; "
        "temperature: rms of T_model - T_MD over the MD bins (T in T0)"}};
@@ -354,7 +356,8 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
     if (made.empty()) {
       bool collapse = false;
       for (const auto& [k, st] : pj["starts"].items())
-        collapse = collapse || st.value("failed", "").find("inelastic collapse") != std::string::npos;
+        collapse =
+            collapse || st.value("failed", "").find("inelastic collapse") != std::string::npos;
       pj["status"] = "failed";
       pj["state"] = collapse ? "collapse" : "failed";
       map["points"].push_back(pj);
@@ -367,18 +370,17 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
       if (o["state"] != ref["state"]) agree = false;
       const double a = value_of(o, "/gas/k1/value"), b = value_of(ref, "/gas/k1/value");
       const double ea = value_of(o, "/gas/k1/error"), eb = value_of(ref, "/gas/k1/error");
-      const double tol = std::max(kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0,
-                                                           std::isfinite(eb) ? eb : 0));
+      const double tol = std::max(
+          kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0, std::isfinite(eb) ? eb : 0));
       if (!(std::abs(a - b) <= tol)) agree = false;
     }
     pj["agree"] = made.size() == s.starts.size() && agree;
     pj["status"] = made.size() < s.starts.size() ? "a start failed"
-                   : agree                        ? (resolved ? "relaxed" : "agree, relaxation unresolved")
-                   : resolved                     ? "two coexisting states"
-                                                  : "not relaxed";
+                   : agree    ? (resolved ? "relaxed" : "agree, relaxation unresolved")
+                   : resolved ? "two coexisting states"
+                              : "not relaxed";
     pj["state"] = agree ? ref["state"] : nlohmann::json("undecided");
-    const std::string first =
-        runs + "/" + p.name + "-" + ref["start"].get<std::string>() + ".json";
+    const std::string first = runs + "/" + p.name + "-" + ref["start"].get<std::string>() + ".json";
     pj["models_against"] = ref["start"];
     pj["models"] = models_json(runs, p.name, first);
     map["points"].push_back(pj);
@@ -407,19 +409,21 @@ std::string cell(double v) {
 
 std::string map_table(const nlohmann::json& map) {
   std::ostringstream o;
-  o << "# N N_epsilon state(1 one commuter, 2 several, 3 fluidized, 4 undecided, 5 collapse, 0 failed) agree"
+  o << "# N N_epsilon state(1 one commuter, 2 several, 3 fluidized, 4 undecided, 5 collapse, 0 "
+       "failed) agree"
        " k1 k1_err excess excess_err miss_n_hydro miss_T_hydro miss_n_hybrid miss_T_hybrid C"
        " C_err k2 k3plus\n";
   for (const auto& p : map["points"]) {
-    const std::string st = p.contains("models_against") ? p["models_against"].get<std::string>()
-                                                        : std::string();
+    const std::string st =
+        p.contains("models_against") ? p["models_against"].get<std::string>() : std::string();
     const nlohmann::json run = st.empty() ? nlohmann::json::object() : p["starts"][st];
     const nlohmann::json models = p.value("models", nlohmann::json::object());
     // The one-commuter share of the other start (the second the sweep names), where it ran.
     double other = kNaN;
     if (p.contains("starts"))
       for (const auto& [k, v] : p["starts"].items())
-        if (k != st && v.contains("one_commuter_share")) other = v["one_commuter_share"].get<double>();
+        if (k != st && v.contains("one_commuter_share"))
+          other = v["one_commuter_share"].get<double>();
     o << p["N"].get<long long>() << " " << cell(p["N_epsilon"].get<double>()) << " "
       << code_of_state(p["state"]) << " " << (p.value("agree", false) ? 1 : 0) << " "
       << cell(number_at(run, "/one_commuter_share")) << " " << cell(number_at(run, "/gas/k1/error"))
@@ -511,7 +515,8 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
       fluids.push_back(t);
     }
     std::vector<std::string> at;
-    for (const auto& v : b["starts_disagree"]) at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
+    for (const auto& v : b["starts_disagree"])
+      at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
     if (!at.empty()) disagree.push_back(N + " at $N\\varepsilon =$ " + latex_join(at));
   }
   // Per point (key: the point's name in letters and digits, e.g. N187Ne01 for N187-Ne0.1): its

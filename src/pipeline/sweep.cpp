@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "common/error.h"
 #include "common/json_file.h"
@@ -83,8 +83,8 @@ SweepRuns read_runs(const nlohmann::json& j, const std::string& where, bool targ
     r.only({"duration", "max-duration", "max-collisions"});
   SweepRuns runs;
   runs.duration = r.real("duration", 1e-9, 1e15, "> 0 (the first round, in t0)");
-  runs.max_duration = r.real("max-duration", runs.duration, 1e15,
-                             ">= duration (the longest averaging, in t0)");
+  runs.max_duration =
+      r.real("max-duration", runs.duration, 1e15, ">= duration (the longest averaging, in t0)");
   runs.max_collisions = r.real("max-collisions", 1, 1e18, "in [1, 1e18] (the run's cap)");
   if (target) {
     runs.target_error = r.real("target-error", 1e-12, 1e6, "> 0");
@@ -114,8 +114,8 @@ void write_if_changed(const std::string& path, const std::string& text) {
 }  // namespace
 
 std::string SweepRuns::flags() const {
-  std::string f = "--duration " + shortest(duration) + " --max-duration " +
-                  shortest(max_duration) + " --max-collisions " + shortest(max_collisions);
+  std::string f = "--duration " + shortest(duration) + " --max-duration " + shortest(max_duration) +
+                  " --max-collisions " + shortest(max_collisions);
   if (target_error > 0)
     f += " --target-error " + shortest(target_error) + " --observable " + observable;
   return f;
@@ -124,8 +124,8 @@ std::string SweepRuns::flags() const {
 Sweep read_sweep(const std::string& path, const std::string& scenes) {
   const nlohmann::json j = read_json_file(path, "sweep file", true);
   const Reader r{j, "sweep file " + path};
-  r.only({"_", "base", "N", "e", "N_epsilon", "L", "starts", "replicas", "relaxation",
-          "averaging"});
+  r.only(
+      {"_", "base", "N", "e", "N_epsilon", "L", "starts", "replicas", "relaxation", "averaging"});
   Sweep s;
   s.path = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -200,8 +200,9 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
 
 nlohmann::json point_scene(const Sweep& s, const SweepPoint& p) {
   nlohmann::json j = s.base_scene;
-  j["_"] = "Point " + p.name + " of the sweep " + s.path + " (N epsilon = " +
-           shortest(p.N_epsilon()) + "): the scene " + s.base + " with N, e, L and replicas set.";
+  j["_"] = "Point " + p.name + " of the sweep " + s.path +
+           " (N epsilon = " + shortest(p.N_epsilon()) + "): the scene " + s.base +
+           " with N, e, L and replicas set.";
   j["N"] = p.N;
   j["e"] = p.e;
   j["L"] = p.L;

@@ -33,9 +33,9 @@ struct SweepRuns {
 };
 
 struct Sweep {
-  std::string name, path, base;    // base: a scene of the scenes directory, by name
-  nlohmann::json base_scene;       // its keys, which every point inherits
-  std::vector<SweepPoint> points;  // in the order of the axes, N outermost
+  std::string name, path, base;       // base: a scene of the scenes directory, by name
+  nlohmann::json base_scene;          // its keys, which every point inherits
+  std::vector<SweepPoint> points;     // in the order of the axes, N outermost
   std::vector<std::string> left_out;  // combinations without a valid e (epsilon >= 1), why
   std::vector<std::string> starts;
   long long replicas = 0;

@@ -280,7 +280,7 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
           break;
         }
       }
-      const std::string unmet = !target                 ? ""
+      const std::string unmet = !target                ? ""
                                 : res.target.converged ? " before the target error"
                                                        : " before the error estimate converged";
       const double next = std::min(2 * averaging, cfg.max_duration);

@@ -15,8 +15,8 @@ nlohmann::json start(double share, const std::string& state) {
 }
 // A point whose packed start gives (share, state) and whose homogeneous start gives (share_h,
 // state_h).
-nlohmann::json point(long long N, double ne, double share, const std::string& state,
-                     double share_h, const std::string& state_h) {
+nlohmann::json point(long long N, double ne, double share, const std::string& state, double share_h,
+                     const std::string& state_h) {
   return {{"N", N},
           {"N_epsilon", ne},
           {"agree", state == state_h},
@@ -47,12 +47,11 @@ TEST_CASE("The one-commuter share's half is interpolated in log N epsilon, start
 TEST_CASE("Fluidization is bracketed from both starts", "[pipeline][limits]") {
   // The homogeneous start stays fluid up to 1e-2, where the packed one is not: epsilon_crit lies
   // above 1e-2 / N, and at or below the next point, where both are clustered.
-  const nlohmann::json points = {
-      point(187, 1e-4, 0.0, "fluidized", 0.0, "fluidized"),
-      point(187, 1e-3, 1.0, "one commuter", 0.0, "fluidized"),
-      point(187, 1e-2, 1.0, "one commuter", 0.0, "fluidized"),
-      point(187, 1e-1, 0.95, "one commuter", 0.96, "one commuter"),
-      point(567, 1e-2, 0.8, "one commuter", 0.8, "one commuter")};
+  const nlohmann::json points = {point(187, 1e-4, 0.0, "fluidized", 0.0, "fluidized"),
+                                 point(187, 1e-3, 1.0, "one commuter", 0.0, "fluidized"),
+                                 point(187, 1e-2, 1.0, "one commuter", 0.0, "fluidized"),
+                                 point(187, 1e-1, 0.95, "one commuter", 0.96, "one commuter"),
+                                 point(567, 1e-2, 0.8, "one commuter", 0.8, "one commuter")};
   const auto b = map_boundaries(points);
   REQUIRE(b.size() == 2);
   REQUIRE(b[0]["N"] == 187);

@@ -2,11 +2,12 @@
 // that editing a sweep re-runs exactly the points it changed.
 #include "pipeline/sweep.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "../approx.h"
 #include "common/error.h"
@@ -42,8 +43,8 @@ const std::string kRuns =
                      "target-error": 0.05, "observable": "dilute-n"})";
 
 std::string sweep_text(const std::string& axes) {
-  return R"({"base": "base", "starts": ["cluster", "homogeneous"], "replicas": 4, )" + axes +
-         ", " + kRuns + "}";
+  return R"({"base": "base", "starts": ["cluster", "homogeneous"], "replicas": 4, )" + axes + ", " +
+         kRuns + "}";
 }
 
 // The message of the UsageError `f` throws ("" if none).
@@ -61,8 +62,8 @@ std::string refusal(F f) {
 TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
           "[pipeline][sweep]") {
   const Dir d;
-  const Sweep s = read_sweep(d.sweep(sweep_text(R"("N": [2, 20], "N_epsilon": [0.01, 1, 3])")),
-                             d.scenes());
+  const Sweep s =
+      read_sweep(d.sweep(sweep_text(R"("N": [2, 20], "N_epsilon": [0.01, 1, 3])")), d.scenes());
   SECTION("epsilon = N epsilon / N >= 1 is left out, saying why") {
     REQUIRE(s.points.size() == 5);
     REQUIRE(s.left_out.size() == 1);
@@ -106,25 +107,27 @@ TEST_CASE("A bad sweep file is refused with a message naming the key", "[pipelin
   CHECK(msg(sweep_text(R"("N": [20], "N_epsilon": [0.1, 0.1])")).find("appears twice") !=
         std::string::npos);
   CHECK(msg(R"({"base": "nothere", "N": [20], "N_epsilon": [0.1], "starts": ["cluster"],
-                "replicas": 4, )" + kRuns + "}")
+                "replicas": 4, )" +
+            kRuns + "}")
             .find("nothere") != std::string::npos);
   const std::string bad_start = R"({"base": "base", "N": [20], "N_epsilon": [0.1],
-      "starts": ["cluster", "cluster"], "replicas": 4, )" + kRuns + "}";
+      "starts": ["cluster", "cluster"], "replicas": 4, )" +
+                                kRuns + "}";
   CHECK(msg(bad_start).find("key starts must be") != std::string::npos);
 }
 
 TEST_CASE("Editing a sweep rewrites only the points it changes", "[pipeline][sweep]") {
   const Dir d;
   const std::string out = (d.path / "out").string();
-  const Sweep a = read_sweep(d.sweep(sweep_text(R"("N": [5, 20], "N_epsilon": [0.1])")),
-                             d.scenes());
+  const Sweep a =
+      read_sweep(d.sweep(sweep_text(R"("N": [5, 20], "N_epsilon": [0.1])")), d.scenes());
   write_expansion(a, out);
   const auto kept = out + "/points/N5-Ne0.1.json", key20 = out + "/keys/N20-Ne0.1.txt";
   const auto t_kept = fs::last_write_time(kept);
   const auto key_before = point_key(a, a.points[1]);
   // A new N leaves both old points alone; a new target error changes every key.
-  const Sweep b = read_sweep(d.sweep(sweep_text(R"("N": [5, 20, 50], "N_epsilon": [0.1])")),
-                             d.scenes());
+  const Sweep b =
+      read_sweep(d.sweep(sweep_text(R"("N": [5, 20, 50], "N_epsilon": [0.1])")), d.scenes());
   write_expansion(b, out);
   CHECK(fs::last_write_time(kept) == t_kept);
   CHECK(fs::exists(out + "/points/N50-Ne0.1.json"));
@@ -134,10 +137,9 @@ TEST_CASE("Editing a sweep rewrites only the points it changes", "[pipeline][swe
   CHECK(point_key(c, c.points[1]) != key_before);
 
   SECTION("and a published map's points of the same key are taken, the others run") {
-    nlohmann::json published = {
-        {"points",
-         {{{"name", "N5-Ne0.1"}, {"key", point_key(a, a.points[0])}},
-          {{"name", "N20-Ne0.1"}, {"key", "0000000000000000"}}}}};
+    nlohmann::json published = {{"points",
+                                 {{{"name", "N5-Ne0.1"}, {"key", point_key(a, a.points[0])}},
+                                  {{"name", "N20-Ne0.1"}, {"key", "0000000000000000"}}}}};
     const auto taken = published_points(b, published);
     REQUIRE(taken.size() == 1);
     CHECK(taken[0] == "N5-Ne0.1");
