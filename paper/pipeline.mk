@@ -485,9 +485,14 @@ data/%-convergence$(SFX).dat: data/%-convergence$(SFX).json | $(KNUDSEN)
 
 # The relaxation runs and their analysis ($(1) the start).
 define relax_rule
-data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json $(DECISIONS)/% | $(KNUDSEN)
-	$(MD_GUARD)$$(call md_lock,$$@) $(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
-	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) --threads $(MD_THREADS) --quiet --out $$@
+# Under a scheduler a relaxation run is a job too, with the time limit of its scene's first shard
+# (a relaxation run costs about as much; one that runs out resumes from its checkpoint).
+data/%-relax-$(1)$(SFX).json: $(SCENES)/%.json $(DECISIONS)/% $(call plan_of,%) | $(KNUDSEN)
+	$(MD_GUARD)$$(call md_lock,$$@) $$(call md_launch,$$*-relax-$(1),$$*_0,data/$$*-relax-$(1)$(SFX)) \
+	  $(KNUDSEN) md --scene $$< --transient 0 --init $(1) --seed $(RELAX_SEED_$(1)) \
+	  --replicas $(RELAX_REPLICAS) --duration $$(RELAX_DURATION_$$*) $(RELAX_SCALE) \
+	  $$(call md_checkpoint,data/$$*-relax-$(1)$(SFX)) --threads $(MD_THREADS) --quiet --out $$@
+	rm -f data/$$*-relax-$(1)$(SFX).ckpt
 data/%-relaxation-$(1)$(SFX).json: data/%-relax-$(1)$(SFX).json | $(KNUDSEN)
 	$(KNUDSEN) relaxation --in $$< --out $$@
 # Per window: its bounds, then for S and x_CM the fraction of the fitted amplitude left, its

@@ -34,10 +34,14 @@ ifneq ($(filter $(SWEEP_GOALS) all banner sweep-banner pipeline-all report from-
   ifeq ($(wildcard $(SWEEP_FILE)),)
     $(error SWEEP=$(SWEEP): no sweep file $(SWEEP_FILE) (the sweeps: $(notdir $(basename $(wildcard paper/sweeps/*.json)))))
   endif
+  # Which published map the points are taken from (SWEEP_PUBLISHED= takes none), rewritten only
+  # when it changes, so that the expansion follows it.
+  $(shell mkdir -p $(SWEEP_DIR) && { echo '$(SWEEP_PUBLISHED)' | cmp -s - $(SWEEP_DIR)/published.txt \
+    || echo '$(SWEEP_PUBLISHED)' > $(SWEEP_DIR)/published.txt; })
   -include $(SWEEP_DIR)/points.mk
 endif
 
-$(SWEEP_DIR)/points.mk: $(SWEEP_FILE) $(wildcard $(SCENES)/*.json) $(SWEEP_PUBLISHED) | $(KNUDSEN)
+$(SWEEP_DIR)/points.mk: $(SWEEP_FILE) $(wildcard $(SCENES)/*.json) $(SWEEP_PUBLISHED) $(SWEEP_DIR)/published.txt | $(KNUDSEN)
 	$(KNUDSEN) sweep --sweep $< --scenes $(SCENES) --dir $(SWEEP_DIR) $(if $(SWEEP_PUBLISHED),--published $(SWEEP_PUBLISHED))
 
 # The first start is the one the models are fitted to and compared with.
@@ -55,8 +59,9 @@ SWEEP_PILOT := 20
 define sweep_start_rule
 $(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1)-relax.txt | $(KNUDSEN)
 	@mkdir -p $(SWEEP_RUNS)
-	tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
-	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) --quiet --out $$@
+	$$(call sweep_launch,$(1)-$(2)-pilot,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-pilot) tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
+	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) \
+	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-pilot.ckpt) --quiet --out $$@
 $(SWEEP_RUNS)/$(1)-$(2)-relax.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-pilot.json | $(KNUDSEN)
 	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2)-relax,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-relax) \
 	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-pilot.json -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 \
@@ -100,7 +105,8 @@ SWEEP_OUT := $(SWEEP_MAP) $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat paper
 sweep-data: $(SWEEP_MD)
 sweep: $(SWEEP_OUT) figures/sweep-$(SWEEP).pdf
 
-$(SWEEP_OUT) &: $(SWEEP_MD) $(SWEEP_MODELS) $(SWEEP_FILE) $(SWEEP_DIR)/points.mk $(SWEEP_PUBLISHED) $(KNUDSEN)
+$(SWEEP_OUT) &: $(SWEEP_MD) $(SWEEP_MODELS) $(SWEEP_FILE) $(SWEEP_DIR)/points.mk $(SWEEP_PUBLISHED) \
+    $(SWEEP_DIR)/published.txt $(KNUDSEN)
 	$(KNUDSEN) map --sweep $(SWEEP_FILE) --scenes $(SCENES) --dir $(SWEEP_DIR) --out $(SWEEP_MAP) \
 	  $(if $(SWEEP_PUBLISHED),--published $(SWEEP_PUBLISHED)) \
 	  --table $(SWEEP_DIR)/map.dat --boundaries $(SWEEP_DIR)/boundaries.dat --numbers paper/generated/sweep-$(SWEEP)-numbers.tex

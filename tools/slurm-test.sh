@@ -151,8 +151,8 @@ same() {
   done
 }
 
-# 1. Three quick MD scenes through SLURM against the local run.
-scenes=(data/fig1-quick.json data/fig3a-quick.json data/fig5-N567-quick.json)
+# 1. Three quick MD scenes and a relaxation run through SLURM against the local run.
+scenes=(data/fig1-quick.json data/fig3a-quick.json data/fig5-N567-quick.json data/fig1-relax-cluster-quick.json)
 make --no-print-directory -C "$here" FIDELITY=quick "${scenes[@]}" >"$work/local-quick.log" 2>&1 \
   || fail "the local quick MD data failed (log: $work/local-quick.log)"
 tree slurm
@@ -169,6 +169,7 @@ for f in "$work"/slurm/data/*-quick.json; do
 done
 shards=$(ls "$work"/slurm/data/*-shard*-quick.json 2>/dev/null | wc -l)
 jobs=$(grep -c "^slurm: knudsen-" "$work/quick.log")
+grep -q "^slurm: knudsen-fig1-relax-cluster" "$work/quick.log" || fail "the relaxation run did not go to SLURM (log: $work/quick.log)"
 ((runs == ${#scenes[@]} && shards > 0)) || fail "expected merged shards among the quick runs (runs $runs, shards $shards)"
 echo "test-slurm: $runs quick MD runs through SLURM ($jobs jobs, $shards of them shards merged) in $(($(date +%s) - t0)) s: every profile and trace identical to the local run"
 
