@@ -188,7 +188,7 @@ void Chain::run_until(double t_end, Observer& obs) {
 template <bool kTc, class Observer>
 std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) {
   const int N = sys_.N;
-  const double e = sys_.e;
+  const Restitution inelastic(sys_.e), elastic(1.0);
   std::uint64_t done = 0;
   DeferredSum dissipated(counters_.energy_dissipated);  // flushed before the observer's stops
   // An event before the horizon (the observer's next stop, t_end and the next epoch, in the
@@ -256,20 +256,20 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       fly(i, yc, obs);
       fly(j, yc, obs);
       const double vi = v_[i], vj = v_[j];
-      double ek = e;
+      const Restitution* rule = &inelastic;
       if constexpr (kTc) {
         if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {
-          ek = 1.0;
+          rule = &elastic;
           ++counters_.elastic_by_tc;
         }
         last_[i] = now_;
         last_[j] = now_;
       }
-      const PairVelocities out = collide(vi, vj, ek);
+      const PairVelocities out = rule->collide(vi, vj);
       v_[i] = out.left;
       v_[j] = out.right;
       const double gain = 0.5 * (out.right * out.right - vj * vj);
-      dissipated.add(collision_energy_loss(vi, vj, ek));
+      dissipated.add(rule->energy_loss(vi, vj));
       if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
         watch_.check(time(), counters_.collisions);
       obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);

@@ -7,14 +7,25 @@ struct PairVelocities {
   double left, right;
 };
 
+// The rule's coefficients for one e, made once (the event loop's e is fixed); the same
+// operations as making them per collision, so the same bits.
+struct Restitution {
+  explicit Restitution(double e)
+      : a(0.5 * (1.0 - e)), b(0.5 * (1.0 + e)), loss(0.25 * (1.0 - e * e)) {}
+  PairVelocities collide(double v1, double v2) const { return {a * v1 + b * v2, b * v1 + a * v2}; }
+  double energy_loss(double v1, double v2) const {
+    const double u = v1 - v2;
+    return loss * u * u;
+  }
+  double a, b, loss;
+};
+
 inline PairVelocities collide(double v1, double v2, double e) {
-  const double a = 0.5 * (1.0 - e), b = 0.5 * (1.0 + e);
-  return {a * v1 + b * v2, b * v1 + a * v2};
+  return Restitution(e).collide(v1, v2);
 }
 
 inline double collision_energy_loss(double v1, double v2, double e) {
-  const double u = v1 - v2;
-  return 0.25 * (1.0 - e * e) * u * u;
+  return Restitution(e).energy_loss(v1, v2);
 }
 
 }  // namespace knudsen::engine

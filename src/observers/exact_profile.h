@@ -79,7 +79,12 @@ class ExactProfile {
     }
     add_crossing(x_a, x_b, dt, v);
   }
-  void add_exchange(double x, double dE) { current_[bin_of(x)].exchange += dE; }
+  // A contact point lies inside the tube, so its key is not negative (truncation takes any
+  // x > -w to 0) and only the last bin needs clamping.
+  void add_exchange(double x, double dE) {
+    const int key = key_of(x), last = nbins_ - 1;
+    current_[key < last ? key : last].exchange += dE;
+  }
   // A rod seen at x with velocity v, standing for `weight` time units (snapshot sampling).
   void add_point(double x, double v, double weight) { add(current_[bin_of(x)], weight, v); }
 

@@ -56,14 +56,20 @@ class Recorder {
   }
   // The total time at which batch b (counted from 1) of the current batch length ends.
   double batch_end(long long b) const { return start_ + b * profile.batch_length(); }
+  // Whether free flights go into the profile (no snapshots): the event loop observing the
+  // profile is compiled only for a recorder that says so.
+  bool flights() const { return flights_; }
   void segment(int i, double x_a, double x_b, double dt, double v) {
-    segment_into<true>(i, x_a, x_b, dt, v);
+    if (flights_) {
+      segment_into<true>(i, x_a, x_b, dt, v);
+    } else {
+      segment_into<false>(i, x_a, x_b, dt, v);
+    }
   }
-  // A free flight into the profile (with kProfile) and into the expansions (always).
+  // A free flight into the profile (with kProfileOn) and into the expansions (always).
   template <bool kProfileOn>
   void segment_into(int i, double x_a, double x_b, double dt, double v) {
-    if constexpr (kProfileOn)
-      if (flights_) profile.add_flight(i, x_a, x_b, dt, v);
+    if constexpr (kProfileOn) profile.add_flight(i, x_a, x_b, dt, v);
     if (i < 2) expansions.segment(i, x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
@@ -99,7 +105,7 @@ class Recorder {
 
   // The recorder as the engine sees it with only the parts in kMask observed: the event loop is
   // compiled for each combination, so a part that is off costs nothing. (The trace is a
-  // schedule of stops and is switched off by its interval.)
+  // schedule of stops and is switched off by its interval.) kProfile only with flights().
   template <unsigned kMask>
   struct Observing {
     Recorder& rec;

@@ -99,7 +99,9 @@ void Replica::advance_to(double averaging, const Progress& progress) {
     const double next = recorder.batch_end(recorder.profile.batch_count() + 1);
     last = !(next < to);
     const double t = last ? to : next;
-    switch (observe_ & (kProfile | kExchange)) {
+    // A profile from snapshots takes no flights.
+    const unsigned flights = recorder.flights() ? kProfile : 0u;
+    switch (observe_ & (flights | kExchange)) {
       case kProfile | kExchange:
         run_to(t, both);
         break;
