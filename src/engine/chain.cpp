@@ -16,51 +16,48 @@ Chain::Chain(const System& sys, std::uint64_t seed)
       rng_(seed),
       lf_(sys.free_length()),
       epoch_(epoch_length(sys)),
-      y_(sys.N),
-      t_(sys.N, 0.0),
-      v_(sys.N, 0.0),
-      offset_(sys.N),
-      gap_(sys.N + 1, Gap{0.0, 0.0, 0.0}),
+      cell_(sys.N + 1, Cell{Gap{0.0, 0.0, 0.0}, Rod{0.0, 0.0, 0.0, 0.0}}),
       tree_(sys.N + 1),
       watch_(sys) {
   sys_.validate();
-  for (int i = 0; i < sys.N; ++i) offset_[i] = 0.5 * sys.d + i * sys.d;
+  for (int i = 0; i < sys.N; ++i) rod(i).offset = 0.5 * sys.d + i * sys.d;
   // A valid state that draws no random numbers: all rods at rest, rod 0 at the hot wall and the
   // others packed against the right wall. The init_* functions replace it.
-  y_[0] = 0.0;
-  for (int i = 1; i < sys.N; ++i) y_[i] = lf_;
+  rod(0).y = 0.0;
+  for (int i = 1; i < sys.N; ++i) rod(i).y = lf_;
   reschedule_all();
 }
 
 double Chain::rate(int k) const {
   const int N = sys_.N;
-  if (k == 0) return v_[0];
-  if (k == N) return -v_[N - 1];
-  return v_[k] - v_[k - 1];
+  if (k == 0) return rod(0).v;
+  if (k == N) return -rod(N - 1).v;
+  return rod(k).v - rod(k - 1).v;
 }
 
 void Chain::reschedule_all() {
   const int N = sys_.N;
-  gap_[0].g = y_[0];
-  for (int k = 1; k < N; ++k) gap_[k].g = std::max(0.0, y_[k] - y_[k - 1]);
-  gap_[N].g = std::max(0.0, lf_ - y_[N - 1]);
+  gap_at(0).g = rod(0).y;
+  for (int k = 1; k < N; ++k) gap_at(k).g = std::max(0.0, rod(k).y - rod(k - 1).y);
+  gap_at(N).g = std::max(0.0, lf_ - rod(N - 1).y);
   for (int k = 0; k <= N; ++k) {
-    gap_[k].t = now_;
-    gap_[k].rate = rate(k);
+    gap_at(k).t = now_;
+    gap_at(k).rate = rate(k);
     tree_.set(k, collision_time(k));
   }
-  std::fill(t_.begin(), t_.end(), now_);
+  for (int i = 0; i < N; ++i) rod(i).t = now_;
   tree_.rebuild();
 }
 
 void Chain::new_epoch() {
   const double shift = epoch_ * std::floor(now_ / epoch_);
-  for (Gap& a : gap_) {
+  for (Cell& c : cell_) {
+    Gap& a = c.gap;
     const double g = a.g + a.rate * (now_ - a.t);
     a.g = g > 0 ? g : 0.0;
     a.t = now_ - shift;
   }
-  for (int i = 0; i < sys_.N; ++i) t_[i] -= shift;
+  for (int i = 0; i < sys_.N; ++i) rod(i).t -= shift;
   for (double& t : last_) t -= shift;
   now_ -= shift;
   base_ += shift;
@@ -78,9 +75,12 @@ void Chain::set_tc(double tc) {
 void Chain::init_homogeneous() {
   // Sorted uniform points in [0, L - N d] are exactly the uniform measure on non-overlapping rod
   // configurations (the rods' excluded length removed).
-  for (auto& y : y_) y = lf_ * rng_.uniform();
-  std::sort(y_.begin(), y_.end());
-  for (auto& v : v_) {
+  std::vector<double> y(sys_.N);
+  for (double& yi : y) yi = lf_ * rng_.uniform();
+  std::sort(y.begin(), y.end());
+  for (int i = 0; i < sys_.N; ++i) rod(i).y = y[i];
+  for (int i = 0; i < sys_.N; ++i) {
+    double& v = rod(i).v;
     const double speed = sample_hot_wall_speed(rng_, sys_.T0);
     v = rng_.uniform() < 0.5 ? -speed : speed;
   }
@@ -88,11 +88,11 @@ void Chain::init_homogeneous() {
 }
 
 void Chain::init_cluster() {
-  y_[0] = 0.0;
-  v_[0] = sample_hot_wall_speed(rng_, sys_.T0);
+  rod(0).y = 0.0;
+  rod(0).v = sample_hot_wall_speed(rng_, sys_.T0);
   for (int i = 1; i < sys_.N; ++i) {
-    y_[i] = lf_;
-    v_[i] = 0.0;
+    rod(i).y = lf_;
+    rod(i).v = 0.0;
   }
   reschedule_all();
 }
@@ -101,10 +101,10 @@ void Chain::init_state(const std::vector<double>& centres, const std::vector<dou
   if (static_cast<int>(centres.size()) != sys_.N || static_cast<int>(velocities.size()) != sys_.N)
     throw std::invalid_argument("init_state needs N centres and N velocities");
   for (int i = 0; i < sys_.N; ++i) {
-    y_[i] = std::clamp(centres[i] - offset_[i], 0.0, lf_);
-    if (i > 0 && y_[i] < y_[i - 1])
+    rod(i).y = std::clamp(centres[i] - rod(i).offset, 0.0, lf_);
+    if (i > 0 && rod(i).y < rod(i - 1).y)
       throw std::invalid_argument("init_state: rods overlap or are out of order");
-    v_[i] = velocities[i];
+    rod(i).v = velocities[i];
   }
   reschedule_all();
 }
@@ -114,14 +114,14 @@ double Chain::centre(int i) const {
 }
 
 double Chain::gap(int k) const {
-  const Gap& a = gap_[k];
+  const Gap& a = gap_at(k);
   const double g = a.g + a.rate * (now_ - a.t);
   return g > 0 ? g : 0.0;
 }
 
 double Chain::kinetic_energy() const {
   long double ke = 0;
-  for (double v : v_) ke += 0.5L * v * v;
+  for (int i = 0; i < sys_.N; ++i) ke += 0.5L * rod(i).v * rod(i).v;
   return static_cast<double>(ke);
 }
 
@@ -155,14 +155,15 @@ void Chain::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(sys_.N));
   out.f64(base_);
   out.f64(now_);
-  // The gaps as three arrays (value, time, rate), as they were once stored.
-  const auto column = [&](double Gap::*part) {
-    std::vector<double> c;
-    for (const Gap& a : gap_) c.push_back(a.*part);
-    return c;
-  };
-  const std::vector<double> g = column(&Gap::g), gt = column(&Gap::t), rate = column(&Gap::rate);
-  for (const auto* v : {&y_, &t_, &v_, &g, &gt, &rate, &last_}) out.f64s(*v);
+  // The rods and the gaps as six arrays, as they were once stored.
+  const int N = sys_.N;
+  out.f64s(column(N, [](const Cell& c) { return c.rod.y; }));
+  out.f64s(column(N, [](const Cell& c) { return c.rod.t; }));
+  out.f64s(column(N, [](const Cell& c) { return c.rod.v; }));
+  out.f64s(column(N + 1, [](const Cell& c) { return c.gap.g; }));
+  out.f64s(column(N + 1, [](const Cell& c) { return c.gap.t; }));
+  out.f64s(column(N + 1, [](const Cell& c) { return c.gap.rate; }));
+  out.f64s(last_);
   std::vector<double> leaves(sys_.N + 1);
   for (int k = 0; k <= sys_.N; ++k) leaves[k] = tree_.time(k);
   out.f64s(leaves);
@@ -186,9 +187,10 @@ void Chain::load(StateReader& in) {
   if (in.u64() != N) throw CorruptState("the stored chain has another number of rods");
   base_ = in.f64();
   now_ = in.f64();
-  for (auto* v : {&y_, &t_, &v_}) *v = in.f64s(N);
+  const std::vector<double> y = in.f64s(N), t = in.f64s(N), v = in.f64s(N);
+  for (std::size_t i = 0; i < N; ++i) cell_[i].rod = Rod{y[i], t[i], v[i], cell_[i].rod.offset};
   const std::vector<double> g = in.f64s(N + 1), gt = in.f64s(N + 1), rate = in.f64s(N + 1);
-  for (std::size_t k = 0; k <= N; ++k) gap_[k] = Gap{g[k], gt[k], rate[k]};
+  for (std::size_t k = 0; k <= N; ++k) cell_[k].gap = Gap{g[k], gt[k], rate[k]};
   std::vector<double> last = in.f64s(StateReader::npos, N);
   const std::vector<double> leaves = in.f64s(N + 1);
   for (int k = 0; k <= sys_.N; ++k) tree_.set(k, leaves[k]);
@@ -210,25 +212,24 @@ void Chain::load(StateReader& in) {
 // A checksum guards against damage on disk, not against a writer bug; a state that could not
 // have been saved is refused here rather than run into wrong numbers.
 void Chain::validate_loaded() const {
-  auto finite = [](const std::vector<double>& v) {
-    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-  };
   if (!std::isfinite(base_) || !(now_ >= 0 && now_ <= 2 * epoch_))
     throw CorruptState("the stored clock is out of range");
-  const bool gaps_finite = std::all_of(gap_.begin(), gap_.end(), [](const Gap& a) {
-    return std::isfinite(a.g) && std::isfinite(a.t) && std::isfinite(a.rate);
-  });
-  if (!finite(y_) || !finite(t_) || !finite(v_) || !gaps_finite)
-    throw CorruptState("a stored rod or gap value is not finite");
+  for (int k = 0; k <= sys_.N; ++k) {
+    const Gap& a = gap_at(k);
+    const bool rod_finite =
+        k == sys_.N || (std::isfinite(rod(k).y) && std::isfinite(rod(k).t) && std::isfinite(rod(k).v));
+    if (!rod_finite || !std::isfinite(a.g) || !std::isfinite(a.t) || !std::isfinite(a.rate))
+      throw CorruptState("a stored rod or gap value is not finite");
+  }
   // -inf: a rod that has not collided yet under the TC model.
   if (!std::all_of(last_.begin(), last_.end(), [&](double t) { return t <= now_; }))
     throw CorruptState("a stored TC collision time is not a past time");
   for (int k = 0; k <= sys_.N; ++k)
-    if (gap_[k].g < 0 || gap_[k].t > now_ || std::isnan(tree_.time(k)))
+    if (gap_at(k).g < 0 || gap_at(k).t > now_ || std::isnan(tree_.time(k)))
       throw CorruptState("stored gap " + std::to_string(k) +
                          " is negative, in the future or unscheduled");
   for (int i = 0; i < sys_.N; ++i)
-    if (t_[i] > now_) throw CorruptState("stored rod " + std::to_string(i) + " is in the future");
+    if (rod(i).t > now_) throw CorruptState("stored rod " + std::to_string(i) + " is in the future");
 }
 
 }  // namespace knudsen::engine

@@ -104,7 +104,7 @@ class Chain {
 
   // The state at the current time.
   double centre(int i) const;
-  double velocity(int i) const { return v_[i]; }
+  double velocity(int i) const { return rod(i).v; }
   double gap(int k) const;  // k = 0..N, in the reduced (point gas) frame
   double kinetic_energy() const;
   double sum_centres(int first) const;  // sum of x_i over i >= first
@@ -128,32 +128,56 @@ class Chain {
   struct Gap {
     double g, t, rate;
   };
+  // A rod: its reduced position at time t, its velocity, and x - y for its centre x.
+  struct Rod {
+    double y, t, v, offset;
+  };
+  // Gap k and rod k (on the gap's right) in one record of one cache line: an event's gaps and
+  // rods then lie at fixed offsets from one address. Record N holds the right wall's gap only.
+  struct alignas(64) Cell {
+    Gap gap;
+    Rod rod;
+  };
+  Gap& gap_at(int k) { return cell_[k].gap; }
+  const Gap& gap_at(int k) const { return cell_[k].gap; }
+  Rod& rod(int i) { return cell_[i].rod; }
+  const Rod& rod(int i) const { return cell_[i].rod; }
+  // One part of every rod or every gap, as a column (checkpoints).
+  template <class Part>
+  std::vector<double> column(int n, Part part) const {
+    std::vector<double> c;
+    for (int k = 0; k < n; ++k) c.push_back(part(cell_[k]));
+    return c;
+  }
   double collision_time(int k) const {
-    const Gap& a = gap_[k];
+    const Gap& a = gap_at(k);
     return a.rate < 0 ? a.t + a.g / -a.rate : EventTree::kNever;
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
   void refresh_gap(int k, double new_rate) {
-    Gap& a = gap_[k];
+    Gap& a = gap_at(k);
     const double g = a.g + a.rate * (now_ - a.t);
     a = Gap{g > 0 ? g : 0.0, now_, new_rate};
     tree_.set(k, collision_time(k));
   }
   // Gap k has just closed (its event): it opens at `rate`, so it has no event.
   void reset_gap(int k, double rate) {
-    gap_[k] = Gap{0.0, now_, rate};
+    gap_at(k) = Gap{0.0, now_, rate};
     tree_.set(k, EventTree::kNever);
   }
   double rate(int k) const;  // from the velocities of the rods on both sides
-  double x_of(int i, double y) const { return y + offset_[i]; }
+  double x_of(int i, double y) const { return y + rod(i).offset; }
   template <class Observer>
   void fly(int i, double y_end, Observer& obs) {
-    const double dt = now_ - t_[i];
-    obs.segment(i, x_of(i, y_[i]), x_of(i, y_end), dt, v_[i]);
-    y_[i] = y_end;
-    t_[i] = now_;
+    Rod& r = rod(i);
+    obs.segment(i, r.y + r.offset, y_end + r.offset, now_ - r.t, r.v);
+    r.y = y_end;
+    r.t = now_;
   }
-  double y_now(int i) const { return y_[i] + v_[i] * (now_ - t_[i]); }
+  double y_now(int i) const {
+    const Rod& r = rod(i);
+    return r.y + r.v * (now_ - r.t);
+  }
   void reschedule_all();
   void validate_loaded() const;  // throws CorruptState
   void new_epoch();
@@ -166,8 +190,7 @@ class Chain {
   double epoch_;                            // epoch_length()
   double base_ = 0;                         // total time of the current epoch's origin
   double now_ = 0;                          // time since the epoch's origin
-  std::vector<double> y_, t_, v_, offset_;  // per rod: reduced position at t_, velocity
-  std::vector<Gap> gap_;
+  std::vector<Cell> cell_;  // N + 1
   EventTree tree_;
   Counters counters_;
   double tc_ = 0;
@@ -231,31 +254,31 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
     ++done;
     if (k == 0) {  // rod 0 at the hot wall: it leaves with a fresh speed
       fly(0, 0.0, obs);
-      const double v_old = v_[0];
+      const double v_old = rod(0).v;
       const double v_new = sample_hot_wall_speed(rng_, sys_.T0);
-      v_[0] = v_new;
+      rod(0).v = v_new;
       counters_.energy_injected += 0.5 * (v_new * v_new - v_old * v_old);
       ++counters_.hot_wall_hits;
       reset_gap(0, v_new);
       if (N > 1) {
-        refresh_gap(1, v_[1] - v_new);
+        refresh_gap(1, rod(1).v - v_new);
       } else {
         refresh_gap(1, -v_new);
       }
       tree_.settle(0, 1);
     } else if (k == N) {  // rod N-1 at the elastic right wall
       fly(N - 1, lf_, obs);
-      v_[N - 1] = -v_[N - 1];
+      rod(N - 1).v = -rod(N - 1).v;
       ++counters_.right_wall_hits;
-      reset_gap(N, -v_[N - 1]);
-      refresh_gap(N - 1, N > 1 ? v_[N - 1] - v_[N - 2] : v_[0]);
+      reset_gap(N, -rod(N - 1).v);
+      refresh_gap(N - 1, N > 1 ? rod(N - 1).v - rod(N - 2).v : rod(0).v);
       tree_.settle(N - 1, N);
     } else {  // rods i = k-1 and j = k touch
       const int i = k - 1, j = k;
       const double yc = y_now(i);
       fly(i, yc, obs);
       fly(j, yc, obs);
-      const double vi = v_[i], vj = v_[j];
+      const double vi = rod(i).v, vj = rod(j).v;
       const Restitution* rule = &inelastic;
       if constexpr (kTc) {
         if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {
@@ -266,16 +289,16 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
         last_[j] = now_;
       }
       const PairVelocities out = rule->collide(vi, vj);
-      v_[i] = out.left;
-      v_[j] = out.right;
+      rod(i).v = out.left;
+      rod(j).v = out.right;
       const double gain = 0.5 * (out.right * out.right - vj * vj);
       dissipated.add(rule->energy_loss(vi, vj));
       if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
         watch_.check(time(), counters_.collisions);
       obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);
       reset_gap(k, out.right - out.left);
-      refresh_gap(k - 1, k - 1 == 0 ? out.left : out.left - v_[k - 2]);
-      refresh_gap(k + 1, k + 1 == N ? -out.right : v_[k + 1] - out.right);
+      refresh_gap(k - 1, k - 1 == 0 ? out.left : out.left - rod(k - 2).v);
+      refresh_gap(k + 1, k + 1 == N ? -out.right : rod(k + 1).v - out.right);
       tree_.settle(k - 1, k + 1);
     }
   }
