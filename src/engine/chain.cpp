@@ -16,11 +16,13 @@ Chain::Chain(const System& sys, std::uint64_t seed)
       rng_(seed),
       lf_(sys.free_length()),
       epoch_(epoch_length(sys)),
-      cell_(sys.N + 1, Cell{Gap{0.0, 0.0, 0.0}, Rod{0.0, 0.0, 0.0, 0.0}}),
+      half_d_(0.5 * sys.d),
+      cell_(sys.N + 2, Cell{Gap{0.0, 0.0, 0.0}, Rod{0.0, 0.0, 0.0, 0.0}}),
       tree_(sys.N + 1),
       watch_(sys) {
   sys_.validate();
   for (int i = 0; i < sys.N; ++i) rod(i).offset = 0.5 * sys.d + i * sys.d;
+  rod(sys.N).v = -0.0;  // the right wall's sentinel (rod -1's is +0)
   // A valid state that draws no random numbers: all rods at rest, rod 0 at the hot wall and the
   // others packed against the right wall. The init_* functions replace it.
   rod(0).y = 0.0;
@@ -51,8 +53,8 @@ void Chain::reschedule_all() {
 
 void Chain::new_epoch() {
   const double shift = epoch_ * std::floor(now_ / epoch_);
-  for (Cell& c : cell_) {
-    Gap& a = c.gap;
+  for (int k = 0; k <= sys_.N; ++k) {
+    Gap& a = gap_at(k);
     const double g = a.g + a.rate * (now_ - a.t);
     a.g = g > 0 ? g : 0.0;
     a.t = now_ - shift;
@@ -188,9 +190,12 @@ void Chain::load(StateReader& in) {
   base_ = in.f64();
   now_ = in.f64();
   const std::vector<double> y = in.f64s(N), t = in.f64s(N), v = in.f64s(N);
-  for (std::size_t i = 0; i < N; ++i) cell_[i].rod = Rod{y[i], t[i], v[i], cell_[i].rod.offset};
+  for (std::size_t i = 0; i < N; ++i) {
+    Rod& r = rod(static_cast<int>(i));
+    r = Rod{y[i], t[i], v[i], r.offset};
+  }
   const std::vector<double> g = in.f64s(N + 1), gt = in.f64s(N + 1), rate = in.f64s(N + 1);
-  for (std::size_t k = 0; k <= N; ++k) cell_[k].gap = Gap{g[k], gt[k], rate[k]};
+  for (std::size_t k = 0; k <= N; ++k) gap_at(static_cast<int>(k)) = Gap{g[k], gt[k], rate[k]};
   std::vector<double> last = in.f64s(StateReader::npos, N);
   const std::vector<double> leaves = in.f64s(N + 1);
   for (int k = 0; k <= sys_.N; ++k) tree_.set(k, leaves[k]);

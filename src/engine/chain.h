@@ -132,21 +132,24 @@ class Chain {
   struct Rod {
     double y, t, v, offset;
   };
-  // Gap k and rod k (on the gap's right) in one record of one cache line: an event's gaps and
-  // rods then lie at fixed offsets from one address. Record N holds the right wall's gap only.
+  // Gap k and rod k (on the gap's right) in one record of one cache line, cell_[k + 1]: an
+  // event's gaps and rods then lie at fixed offsets from one address. Rods -1 and N are
+  // sentinels at rest beyond the walls, with velocities +0 and -0, so that a collision next to a
+  // wall makes the rates of its outer gaps with the same operations as any other, to the bit:
+  // x - (+0) = x and (-0) - x = -x, signed zeros included. Gap -1 is not used.
   struct alignas(64) Cell {
     Gap gap;
     Rod rod;
   };
-  Gap& gap_at(int k) { return cell_[k].gap; }
-  const Gap& gap_at(int k) const { return cell_[k].gap; }
-  Rod& rod(int i) { return cell_[i].rod; }
-  const Rod& rod(int i) const { return cell_[i].rod; }
-  // One part of every rod or every gap, as a column (checkpoints).
+  Gap& gap_at(int k) { return cell_[k + 1].gap; }
+  const Gap& gap_at(int k) const { return cell_[k + 1].gap; }
+  Rod& rod(int i) { return cell_[i + 1].rod; }
+  const Rod& rod(int i) const { return cell_[i + 1].rod; }
+  // One part of the first n rods or gaps, as a column (checkpoints).
   template <class Part>
   std::vector<double> column(int n, Part part) const {
     std::vector<double> c;
-    for (int k = 0; k < n; ++k) c.push_back(part(cell_[k]));
+    for (int k = 0; k < n; ++k) c.push_back(part(cell_[k + 1]));
     return c;
   }
   double collision_time(int k) const {
@@ -188,9 +191,10 @@ class Chain {
   Rng rng_;
   double lf_;                               // free length L - N d
   double epoch_;                            // epoch_length()
+  double half_d_;                           // d / 2
   double base_ = 0;                         // total time of the current epoch's origin
   double now_ = 0;                          // time since the epoch's origin
-  std::vector<Cell> cell_;  // N + 1
+  std::vector<Cell> cell_;  // N + 2
   EventTree tree_;
   Counters counters_;
   double tc_ = 0;
@@ -295,10 +299,10 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       dissipated.add(rule->energy_loss(vi, vj));
       if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
         watch_.check(time(), counters_.collisions);
-      obs.exchange(x_of(i, yc) + 0.5 * sys_.d, gain);
+      obs.exchange(x_of(i, yc) + half_d_, gain);
       reset_gap(k, out.right - out.left);
-      refresh_gap(k - 1, k - 1 == 0 ? out.left : out.left - rod(k - 2).v);
-      refresh_gap(k + 1, k + 1 == N ? -out.right : rod(k + 1).v - out.right);
+      refresh_gap(k - 1, out.left - rod(k - 2).v);  // (the sentinels at the walls, see Cell)
+      refresh_gap(k + 1, rod(k + 1).v - out.right);
       tree_.settle(k - 1, k + 1);
     }
   }
