@@ -221,8 +221,8 @@ void Chain::validate_loaded() const {
     throw CorruptState("the stored clock is out of range");
   for (int k = 0; k <= sys_.N; ++k) {
     const Gap& a = gap_at(k);
-    const bool rod_finite =
-        k == sys_.N || (std::isfinite(rod(k).y) && std::isfinite(rod(k).t) && std::isfinite(rod(k).v));
+    const bool rod_finite = k == sys_.N || (std::isfinite(rod(k).y) && std::isfinite(rod(k).t) &&
+                                            std::isfinite(rod(k).v));
     if (!rod_finite || !std::isfinite(a.g) || !std::isfinite(a.t) || !std::isfinite(a.rate))
       throw CorruptState("a stored rod or gap value is not finite");
   }
@@ -234,7 +234,8 @@ void Chain::validate_loaded() const {
       throw CorruptState("stored gap " + std::to_string(k) +
                          " is negative, in the future or unscheduled");
   for (int i = 0; i < sys_.N; ++i)
-    if (rod(i).t > now_) throw CorruptState("stored rod " + std::to_string(i) + " is in the future");
+    if (rod(i).t > now_)
+      throw CorruptState("stored rod " + std::to_string(i) + " is in the future");
 }
 
 }  // namespace knudsen::engine

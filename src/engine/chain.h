@@ -189,11 +189,11 @@ class Chain {
 
   System sys_;
   Rng rng_;
-  double lf_;                               // free length L - N d
-  double epoch_;                            // epoch_length()
-  double half_d_;                           // d / 2
-  double base_ = 0;                         // total time of the current epoch's origin
-  double now_ = 0;                          // time since the epoch's origin
+  double lf_;               // free length L - N d
+  double epoch_;            // epoch_length()
+  double half_d_;           // d / 2
+  double base_ = 0;         // total time of the current epoch's origin
+  double now_ = 0;          // time since the epoch's origin
   std::vector<Cell> cell_;  // N + 2
   EventTree tree_;
   Counters counters_;
