@@ -68,10 +68,7 @@ class EventTree {
   //
   // Writes into node p the minimum of its four children.
   [[gnu::always_inline]] void summarize(std::size_t p) {
-    std::size_t c = 4 * p;
-    // Hides that c is 4p, so that the compiler addresses the group by c (one LEA) rather than
-    // making base + 32p apart for the loads (three instructions a level).
-    asm("" : "+r"(c));
+    const std::size_t c = 4 * p;
     const double* t = key_.data() + c;
 #if defined(__SSE2__)
     const __m128d lo = _mm_load_pd(t), hi = _mm_load_pd(t + 2);
