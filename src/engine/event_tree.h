@@ -87,12 +87,9 @@ class EventTree {
     for (int i = 0; i < 4; ++i) equal |= static_cast<unsigned>(t[i] == m) << i;
     key_[p] = m;
 #endif
-    slot_[p] = slot_[c + kFirst[equal]];
+    // (A NaN, only in a damaged checkpoint, which is then refused, matches nothing.)
+    slot_[p] = slot_[c + __builtin_ctz(equal | 8u)];
   }
-  // The first child holding the minimum, from the mask of the children equal to it (a table: one
-  // load, where a bit scan needs a guard and a sign extension). None matches only a NaN, which
-  // only a damaged checkpoint can hold (it is then refused).
-  static constexpr std::uint8_t kFirst[16] = {3, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
   void settle_range(int lo, int hi);
   int slots_;
   std::size_t leaves_;
