@@ -2,17 +2,16 @@
 
 namespace knudsen::engine {
 
-EventTree::EventTree(int slots) : slots_(slots), leaves_(4) {
-  while (leaves_ < static_cast<std::size_t>(slots)) leaves_ *= 4;
-  key_.assign(2 * leaves_, kNever);
+EventTree::EventTree(int slots) : slots_(slots), leaves_(1) {
+  while (leaves_ < slots) leaves_ *= 2;
+  key_.assign(2 * leaves_, key_of(kNever));
   slot_.assign(2 * leaves_, 0);
-  for (std::size_t k = 0; k < leaves_; ++k) slot_[leaves_ + k] = static_cast<std::int32_t>(k);
+  for (int k = 0; k < leaves_; ++k) slot_[leaves_ + k] = k;
   rebuild();
 }
 
-void EventTree::settle_range(int lo, int hi) {
-  for (std::size_t a = (leaves_ + lo) >> 2, b = (leaves_ + hi) >> 2; a != 0; a >>= 2, b >>= 2)
-    for (std::size_t p = a; p <= b; ++p) summarize(p);
+void EventTree::rebuild() {
+  for (int n = leaves_ - 1; n >= 1; --n) store(n, earlier(order_of(2 * n), order_of(2 * n + 1)));
 }
 
 }  // namespace knudsen::engine

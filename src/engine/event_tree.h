@@ -4,20 +4,17 @@
 // event per gap (N + 1 slots: hot wall, N - 1 neighbour pairs, right wall), and an event changes
 // at most three adjacent slots, so updates are a set of leaves followed by a walk to the root.
 //
-// Why four children: the minimum of four times is two 128-bit loads and two SIMD minima, and the
-// child that holds it is found by comparing the four with it, so a level costs about as much as
-// a level of a binary tree and there are half as many. (A four-ary tree compared pairwise in
-// scalar code cost twice a binary level and gained nothing.) The three leaves of a collision
-// lie in one or two neighbouring groups of four and share one walk above the point where their
-// paths meet.
-#include <cstddef>
+// Why the walk is written as it is: the next event cannot start before the root is known, so the
+// walk's latency, not its work, is the cost. A walk that re-reads both children of each node from
+// memory waits at every level for the store it made one level below. Here the node being
+// updated is carried up in registers and only its sibling is read; the siblings are not written
+// by the walk, so their loads can all be issued at once, and each level costs one 128-bit
+// compare and two conditional moves. The three leaves of a collision share one walk above the
+// point where their paths meet.
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <vector>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace knudsen::engine {
 
@@ -28,74 +25,74 @@ class EventTree {
   explicit EventTree(int slots = 1);
 
   int slots() const { return slots_; }
-  double time(int slot) const { return key_[leaves_ + slot]; }
-  double min_time() const { return key_[1]; }
-  int min_slot() const { return slot_[1]; }
+  double time(int slot) const { return time_of(key_[leaves_ + slot]); }
+  double min_time() const { return time_of(key_[1]); }
+  int min_slot() const { return static_cast<int>(slot_[1]); }
 
   // Sets a leaf without restoring the tree; call settle() for the range afterwards.
-  void set(int slot, double t) { key_[leaves_ + slot] = t; }
-  // Restores the tree above the leaves lo..hi (inclusive). When they are at most four apart
-  // (as in the chain), they lie in at most two neighbouring groups: the walks from both ends go
-  // up side by side until they meet, and one walk goes on from there.
+  void set(int slot, double t) { key_[leaves_ + slot] = key_of(t); }
+  // Restores the tree above the leaves lo..hi (inclusive).
   [[gnu::always_inline]] void settle(int lo, int hi) {
-    if (hi - lo > 4) {
-      settle_range(lo, hi);
+    if (hi > lo && hi - lo <= 2) {
+      settle_near(lo, hi);
       return;
     }
-    std::size_t a = (leaves_ + lo) >> 2, b = (leaves_ + hi) >> 2;
-    for (; a != b; a >>= 2, b >>= 2) {
-      summarize(a);
-      summarize(b);
-    }
-    for (; a != 0; a >>= 2) summarize(a);
+    walk(leaves_ + lo);
+    for (int j = (lo + 2) & ~1; j <= hi; j += 2) walk(leaves_ + j);
   }
   void update(int slot, double t) {
     set(slot, t);
     settle(slot, slot);
   }
-  void rebuild() { settle_range(0, static_cast<int>(leaves_) - 1); }
+  void rebuild();
 
  private:
-  // A node is the earliest event below it: its time and the slot that holds it, in two arrays
-  // so that a node's index addresses both. The root is node 1 and the children of node p are
-  // 4p..4p+3, one aligned group, so level l holds nodes 4^l..2 4^l - 1 and the leaves (level D)
-  // start at leaves_ = 4^D (the rest of the arrays is unused). Nodes are ordered by (time,
-  // slot): a group's minimum goes to its first child with that time, and children are in slot
-  // order, so the root is the earliest event with the lowest slot among equal times, whatever
-  // the order of updates, and a rebuilt tree agrees with an updated one (checkpoints rely on it).
-  // Times are never NaN or -0 (the clock's origin is moved forward, see Chain), so comparing
-  // them as numbers orders them as the bit patterns did.
-  //
-  // Writes into node p the minimum of its four children.
-  [[gnu::always_inline]] void summarize(std::size_t p) {
-    const std::size_t c = 4 * p;
-    const double* t = key_.data() + c;
-#if defined(__SSE2__)
-    const __m128d lo = _mm_load_pd(t), hi = _mm_load_pd(t + 2);
-    __m128d m = _mm_min_pd(lo, hi);
-    const __m128i swapped = _mm_shuffle_epi32(_mm_castpd_si128(m), 0x4e);
-    m = _mm_min_pd(m, _mm_castsi128_pd(swapped));  // the minimum in both halves
-    // The four compares packed into four 32-bit lanes, one sign bit each.
-    const __m128i equal4 = _mm_packs_epi32(_mm_castpd_si128(_mm_cmpeq_pd(lo, m)),
-                                           _mm_castpd_si128(_mm_cmpeq_pd(hi, m)));
-    const unsigned equal = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(equal4)));
-    key_[p] = _mm_cvtsd_f64(m);
-#else
-    double m = t[0];
-    for (int i = 1; i < 4; ++i) m = t[i] < m ? t[i] : m;
-    unsigned equal = 0;
-    for (int i = 0; i < 4; ++i) equal |= static_cast<unsigned>(t[i] == m) << i;
-    key_[p] = m;
-#endif
-    // (A NaN, only in a damaged checkpoint, which is then refused, matches nothing.)
-    slot_[p] = slot_[c + __builtin_ctz(equal | 8u)];
+  // A node is the earliest event below it: its time (as the bit pattern key_) and its slot, kept
+  // in two arrays so that a node's index addresses both directly. Nodes are ordered by (time,
+  // slot), so the root is the earliest event with the lowest slot among equal times, whatever the
+  // order of updates, and a rebuilt tree agrees with an updated one (checkpoints rely on it).
+  // The order does not depend on which child is left, so a walk need not know it. Event times
+  // are never negative (the clock's origin is moved forward, see Chain), and for non-negative
+  // doubles, +inf included, the order of the bit patterns as unsigned integers is the order of
+  // the numbers.
+  using Order = unsigned __int128;  // (key, slot): one compare orders two nodes
+  Order order_of(unsigned n) const { return (Order{key_[n]} << 64) | slot_[n]; }
+  void store(unsigned n, Order o) {
+    key_[n] = static_cast<std::uint64_t>(o >> 64);
+    slot_[n] = static_cast<std::uint64_t>(o);
   }
-  void settle_range(int lo, int hi);
-  int slots_;
-  std::size_t leaves_;
-  // 16-byte aligned (as operator new gives), so each group is two aligned loads.
-  std::vector<double> key_;
-  std::vector<std::int32_t> slot_;
+  static Order earlier(Order a, Order b) { return b < a ? b : a; }
+  // Restores the nodes above node n, whose value is x, from the siblings along its path.
+  void walk(unsigned n, Order x) {
+    for (; n > 1; n >>= 1) {
+      x = earlier(x, order_of(n ^ 1));
+      store(n >> 1, x);
+    }
+  }
+  void walk(unsigned n) { walk(n, order_of(n)); }
+  // The leaves of a collision (two or three adjacent ones): the walks from both ends go up side
+  // by side until they meet, and one walk goes on from there. No sibling read lies on the other
+  // walk (below the meeting point the walks are never siblings, and the middle leaf is a leaf),
+  // so neither walk waits for the other's stores.
+  [[gnu::always_inline]] void settle_near(int lo, int hi) {
+    unsigned a = leaves_ + lo, b = leaves_ + hi;
+    Order xa = order_of(a), xb = order_of(b);
+    while ((a >> 1) != (b >> 1)) {
+      xa = earlier(xa, order_of(a ^ 1));
+      xb = earlier(xb, order_of(b ^ 1));
+      a >>= 1;
+      b >>= 1;
+      store(a, xa);
+      store(b, xb);
+    }
+    const Order x = earlier(xa, xb);
+    store(a >> 1, x);
+    walk(a >> 1, x);
+  }
+  static std::uint64_t key_of(double t) { return std::bit_cast<std::uint64_t>(t); }
+  static double time_of(std::uint64_t k) { return std::bit_cast<double>(k); }
+  int slots_, leaves_;
+  std::vector<std::uint64_t> key_, slot_;
 };
 
 }  // namespace knudsen::engine
