@@ -125,7 +125,8 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
   const nlohmann::json j = read_json_file(path, "sweep file", true);
   const Reader r{j, "sweep file " + path};
   r.only(
-      {"_", "base", "N", "e", "N_epsilon", "L", "starts", "replicas", "relaxation", "averaging"});
+      {"_", "base", "N", "e", "N_epsilon", "L", "points", "starts", "replicas", "relaxation",
+       "averaging"});
   Sweep s;
   s.path = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -165,36 +166,58 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
   s.averaging = read_runs(j.at("averaging"), "sweep file " + path + ", averaging", true);
 
   std::set<std::string> names;
+  // One point: N, an e or an N epsilon (by_e), and L where the sweep names one (named).
+  auto add = [&](double n, double v, bool e_given, double L, bool named_L) {
+    SweepPoint p;
+    p.N = static_cast<long long>(n);
+    p.L = L;
+    p.name = "N" + number_name(n) + (e_given ? "-e" : "-Ne") + number_name(v) +
+             (named_L ? "-L" + number_name(L) : "");
+    if (e_given) {
+      p.e = v;
+    } else {
+      const double eps = v / n;
+      if (!(eps < 1)) {
+        s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) + " needs epsilon = " +
+                             number_name(eps) + " >= 1");
+        return;
+      }
+      p.e = std::sqrt(1 - eps);
+      p.axis_N_epsilon = v;
+    }
+    // The engine's own checks, so that a point is refused with the message a scene gets.
+    try {
+      engine::System::checked(p.N, p.L, d, p.e, T0);
+    } catch (const UsageError& err) {
+      throw UsageError("sweep file " + path + ", point " + p.name + ": " + err.what());
+    }
+    if (!names.insert(p.name).second)
+      throw UsageError("sweep file " + path + ": point " + p.name + " appears twice");
+    s.points.push_back(p);
+  };
   for (double n : Ns)
     for (double v : ins)
-      for (std::size_t l = 0; l < std::max<std::size_t>(1, Ls.size()); ++l) {
-        SweepPoint p;
-        p.N = static_cast<long long>(n);
-        p.L = Ls.empty() ? base_L : Ls[l];
-        p.name = "N" + number_name(n) + (by_e ? "-e" : "-Ne") + number_name(v) +
-                 (Ls.empty() ? "" : "-L" + number_name(p.L));
-        if (by_e) {
-          p.e = v;
-        } else {
-          const double eps = v / n;
-          if (!(eps < 1)) {
-            s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) +
-                                 " needs epsilon = " + number_name(eps) + " >= 1");
-            continue;
-          }
-          p.e = std::sqrt(1 - eps);
-          p.axis_N_epsilon = v;
-        }
-        // The engine's own checks, so that a point is refused with the message a scene gets.
-        try {
-          engine::System::checked(p.N, p.L, d, p.e, T0);
-        } catch (const UsageError& err) {
-          throw UsageError("sweep file " + path + ", point " + p.name + ": " + err.what());
-        }
-        if (!names.insert(p.name).second)
-          throw UsageError("sweep file " + path + ": point " + p.name + " appears twice");
-        s.points.push_back(p);
-      }
+      for (std::size_t l = 0; l < std::max<std::size_t>(1, Ls.size()); ++l)
+        add(n, v, by_e, Ls.empty() ? base_L : Ls[l], !Ls.empty());
+  // Points beside the grid (the release's own, refinements near a boundary): each an object of
+  // N and one of e, N_epsilon, and optionally L.
+  if (j.contains("points")) {
+    const std::string allowed =
+        "a list of objects, each with N and exactly one of e, N_epsilon (and optionally L)";
+    if (!j.at("points").is_array()) r.fail("points", allowed);
+    for (const auto& q : j.at("points")) {
+      const Reader pr{q, "sweep file " + path + ", points"};
+      pr.only({"N", "e", "N_epsilon", "L"});
+      const double n = pr.real("N", 2, 1e6, "an integer >= 2");
+      if (n != std::floor(n)) pr.fail("N", "an integer >= 2");
+      if (q.contains("e") == q.contains("N_epsilon")) r.fail("points", allowed);
+      const bool qe = q.contains("e");
+      const double v = qe ? pr.real("e", 1e-300, 1, "in (0, 1]")
+                          : pr.real("N_epsilon", 0, 1e6, ">= 0 (N (1 - e^2))");
+      const bool named_L = q.contains("L");
+      add(n, v, qe, named_L ? pr.real("L", 1e-300, 1e15, "> 0") : base_L, named_L);
+    }
+  }
   return s;
 }
 

@@ -92,6 +92,30 @@ TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
   }
 }
 
+TEST_CASE("Points beside the grid are added after it, by e or by N epsilon", "[pipeline][sweep]") {
+  const Dir d;
+  const Sweep s = read_sweep(
+      d.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
+                            "points": [{"N": 187, "e": 0.999}, {"N": 5, "N_epsilon": 2}])")),
+      d.scenes());
+  REQUIRE(s.points.size() == 3);
+  CHECK(s.points[1].name == "N187-e0.999");
+  CHECK(s.points[1].e == 0.999);
+  CHECK(s.points[1].N_epsilon() == approx(187 * (1 - 0.999 * 0.999), 1e-12));
+  CHECK(s.points[2].name == "N5-Ne2");
+  const Dir d2;
+  CHECK(refusal([&] {
+          read_sweep(d2.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
+                                           "points": [{"N": 20, "N_epsilon": 0.1}])")),
+                     d2.scenes());
+        }).find("appears twice") != std::string::npos);
+  CHECK(refusal([&] {
+          read_sweep(d2.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
+                                           "points": [{"N": 20}])")),
+                     d2.scenes());
+        }).find("key points must be") != std::string::npos);
+}
+
 TEST_CASE("A bad sweep file is refused with a message naming the key", "[pipeline][sweep]") {
   const Dir d;
   auto msg = [&](const std::string& body) {
