@@ -121,7 +121,7 @@ sweep-plan: $(SWEEP_DIR)/points.mk
 	@n=$(words $(SWEEP_POINTS)); s=$(words $(SWEEP_STARTS)); \
 	awk -v n=$$n -v s=$$s -v r=$(SWEEP_RELAX_CAP) -v a=$(SWEEP_AVERAGE_CAP) -v rate=$(SWEEP_RATE) -v cores=$(CORES) 'BEGIN { \
 	  runs = n * s; cpu = runs * (r + a) / rate; \
-	  printf "sweep-plan: %s: %d points x %d starts = %d relaxation and %d averaging runs\n", "$(SWEEP)", n, s, runs, runs; \
+	  printf "sweep-plan: %s: %d points taken from %s; to run: %d points x %d starts = %d relaxation and %d averaging runs\n", "$(SWEEP)", $(words $(SWEEP_TAKEN)), "$(or $(SWEEP_PUBLISHED),no published map)", n, s, runs, runs; \
 	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
 	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), points that reach the target or collapse cost less\n" }'
 

@@ -42,7 +42,11 @@ std::string failure_of(const std::string& path) {
 
 // The time fractions at k = 1, k = 2 and k >= 3, pooled over replicas, each with the replicas'
 // scatter over sqrt(R) and the concentration test.
-nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records) {
+// The time at k >= 2 is made of episodes, rare and long (runs/gas_statistics.h): fewer than
+// kMinEpisodes of them and the replicas' scatter does not know the fractions' error.
+constexpr double kMinEpisodes = 10;
+
+nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records, double episodes) {
   std::vector<std::vector<runs::ReplicaValue>> per(3);
   double time = 0;
   std::vector<double> pooled(3, 0);
@@ -51,15 +55,19 @@ nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records) {
     if (!(g.time > 0) || g.time_at_k.empty()) continue;
     double at[3] = {g.time_at_k[0], g.time_at_k.size() > 1 ? g.time_at_k[1] : 0, 0};
     for (std::size_t k = 2; k < g.time_at_k.size(); ++k) at[2] += g.time_at_k[k];
+    // Fractions of the sampled time: each sample stands for the interval before it, so the
+    // samples' total can pass the averaged time by an interval (a share of 1.0007 otherwise).
+    const double sampled = at[0] + at[1] + at[2];
+    if (!(sampled > 0)) continue;
     for (int q = 0; q < 3; ++q) {
       runs::ReplicaValue v;
-      v.value = at[q] / g.time;
-      v.weight = g.time;
+      v.value = at[q] / sampled;
+      v.weight = sampled;
       v.index = static_cast<int>(per[q].size());
       per[q].push_back(v);
       pooled[q] += at[q];
     }
-    time += g.time;
+    time += sampled;
   }
   nlohmann::json out;
   const char* names[3] = {"k1", "k2", "k3plus"};
@@ -75,6 +83,10 @@ nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records) {
     s.converged = R >= 2;
     if (R < 2) s.reasons.push_back("fewer than two replicas");
     if (R >= 2) runs::require_no_concentration(s, v);
+    if (episodes < kMinEpisodes)
+      s.refuse(std::to_string(static_cast<long long>(episodes)) +
+               " multi-commuter episodes, fewer than " +
+               std::to_string(static_cast<int>(kMinEpisodes)));
     out[names[q]] = estimate_json(s.value, s.error, s.converged, s.reason());
   }
   return out;
@@ -151,20 +163,20 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
                     : reason.rfind("collision cap", 0) == 0 ? "CPU cap (collisions)"
                     : reason.rfind("max-duration", 0) == 0  ? "max-duration"
                                                             : reason;
-  const nlohmann::json k = k_fractions(records);
-  j["gas"] = k;
   const auto gs = runs::gas_statistics(records);
   const auto dist = runs::gas_episode_distributions(gs);
   const double episodes = static_cast<double>(gs.episodes.size() + gs.episodes_dropped);
+  const nlohmann::json k = k_fractions(records, episodes);
+  j["gas"] = k;
   j["episodes"] = {
       {"count", episodes},
       {"rate_per_t0", estimate_json(gs.time > 0 ? episodes / gs.time : kNaN,
                                     gs.time > 0 ? std::sqrt(episodes) / gs.time : kNaN,
-                                    episodes >= 10, "fewer than 10 episodes")},
+                                    episodes >= kMinEpisodes, "fewer than 10 episodes")},
       {"mean_lifetime_t0",
        estimate_json(dist.closed > 0 ? dist.mean_duration : kNaN,
                      dist.closed > 0 ? dist.mean_duration / std::sqrt(dist.closed) : kNaN,
-                     dist.closed >= 10, "fewer than 10 closed episodes")}};
+                     dist.closed >= kMinEpisodes, "fewer than 10 closed episodes")}};
   const double k1 = k.at("k1").value("value", kNaN);
   j["state"] = state_of(m, std::isfinite(k1) ? k1 : 0);
   // The share of the time the paper's picture holds: one rod in the gas beside a cluster. A

@@ -124,9 +124,8 @@ std::string SweepRuns::flags() const {
 Sweep read_sweep(const std::string& path, const std::string& scenes) {
   const nlohmann::json j = read_json_file(path, "sweep file", true);
   const Reader r{j, "sweep file " + path};
-  r.only(
-      {"_", "base", "N", "e", "N_epsilon", "L", "points", "starts", "replicas", "relaxation",
-       "averaging"});
+  r.only({"_", "base", "N", "e", "N_epsilon", "L", "points", "starts", "replicas", "relaxation",
+          "averaging"});
   Sweep s;
   s.path = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -178,8 +177,8 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
     } else {
       const double eps = v / n;
       if (!(eps < 1)) {
-        s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) + " needs epsilon = " +
-                             number_name(eps) + " >= 1");
+        s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) +
+                             " needs epsilon = " + number_name(eps) + " >= 1");
         return;
       }
       p.e = std::sqrt(1 - eps);

@@ -94,10 +94,9 @@ TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
 
 TEST_CASE("Points beside the grid are added after it, by e or by N epsilon", "[pipeline][sweep]") {
   const Dir d;
-  const Sweep s = read_sweep(
-      d.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
+  const Sweep s = read_sweep(d.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
                             "points": [{"N": 187, "e": 0.999}, {"N": 5, "N_epsilon": 2}])")),
-      d.scenes());
+                             d.scenes());
   REQUIRE(s.points.size() == 3);
   CHECK(s.points[1].name == "N187-e0.999");
   CHECK(s.points[1].e == 0.999);
