@@ -89,7 +89,7 @@ grep -q "waiting for it" "$work/second.log" && grep -q "was made by the other ma
 # The other make finishes the run while this one waits, and this one is then killed. make deletes a
 # target whose file changed under a killed recipe unless it is precious: the MD outputs are.
 touch paper/scenes/fig3a.json
-other_make 30
+other_make 10
 setsid make --no-print-directory BUILD="$build" PREBUILT=1 FIDELITY=quick "$target" > "$work/killed.log" 2>&1 &
 waiter=$!
 for _ in $(seq 600); do grep -q "waiting for it" "$work/killed.log" && break; sleep 0.1; done

@@ -6,11 +6,12 @@
 # In a temporary directory it writes a munge key and a slurm.conf (this machine as the one node
 # with its CPUs, proctrack/linuxproc, task/none, select/cons_tres, free ports), starts munged,
 # slurmctld and slurmd, and then, in copies of the pipeline's make files there:
-#   1. runs three quick MD scenes with SCHEDULER=slurm (fig1, 4 replicas; fig3a, one trace;
-#      fig5-N567, 8 replicas), the replicas split into one-replica shards, and compares every
-#      profile and trace, bit for bit, with the local quick data in data/ (made first if missing).
-#      Three scenes cover every kind of run the pipeline sends to a scheduler; all of the quick
-#      data would be some 90 jobs and minutes more of make test for nothing new;
+#   1. runs three quick MD scenes and a relaxation run with SCHEDULER=slurm (fig1, 4 replicas;
+#      fig3a, one trace; fig5-N187, cut to 4 replicas; fig1's relaxation from the packed start),
+#      the replicas split into one-replica shards, and compares every profile and trace, bit for
+#      bit, with the local quick data in data/ (made first if missing). They cover every kind of
+#      run the pipeline sends to a scheduler; all of the quick data would be some 90 jobs and
+#      minutes more of make test for nothing new;
 #   2. runs fig1 at ten times the quick length the same way, stops one of its four shards with
 #      scancel --signal=TERM while it runs, and compares the merged result, resumed, with a local
 #      run of the same length.
@@ -152,7 +153,7 @@ same() {
 }
 
 # 1. Three quick MD scenes and a relaxation run through SLURM against the local run.
-scenes=(data/fig1-quick.json data/fig3a-quick.json data/fig5-N567-quick.json data/fig1-relax-cluster-quick.json)
+scenes=(data/fig1-quick.json data/fig3a-quick.json data/fig5-N187-quick.json data/fig1-relax-cluster-quick.json)
 make --no-print-directory -C "$here" FIDELITY=quick "${scenes[@]}" >"$work/local-quick.log" 2>&1 \
   || fail "the local quick MD data failed (log: $work/local-quick.log)"
 tree slurm
