@@ -127,33 +127,28 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   const MdResult m = load_md(run);
   const auto records = runs::read_md_result(run, runs::MdContent::Records).records;
   const auto& meta = m.meta;
-  const double t0 = m.sys.t0();
   j["start"] = start;
   j["transient_t0"] = meta.at("params").at("transient");
   // Resolved: the relaxation's own rule asked for a finite transient within its run's length.
   const auto& need = j["relaxation"]["transient_needed_t0"];
-  const double relax_len = read_json_file(stem + "-relax.json", "relaxation run")
-                               .at("meta")
-                               .at("averaged_time_per_replica_t0")
-                               .get<double>();
+  const nlohmann::json relax_meta =
+      read_json_file(stem + "-relax.json", "relaxation run").at("meta");
+  const nlohmann::json pilot_meta = read_json_file(stem + "-pilot.json", "sweep run").at("meta");
+  const double relax_len = relax_meta.at("averaged_time_per_replica_t0").get<double>();
   j["relaxation"]["run_t0"] = relax_len;
   j["relaxation"]["resolved"] = need.is_number() && need.get<double>() <= relax_len;
   j["averaged_time_per_replica_t0"] = meta.at("averaged_time_per_replica_t0");
   j["collisions"] = meta.at("collisions");
   j["cpu_seconds"] = meta.at("cpu_seconds");
-  // The binaries that made this start's runs (provenance; the pilot's and relaxation's too).
+  // The binaries that made this start's runs and their CPU (provenance; the pilot's and the
+  // relaxation's too).
   std::vector<std::string> versions;
   double cpu = meta.at("cpu_seconds").get<double>();
-  for (const auto& f : {stem + "-pilot.json", stem + "-relax.json"}) {
-    const nlohmann::json run_meta = read_json_file(f, "sweep run").at("meta");
-    cpu += run_meta.at("cpu_seconds").get<double>();
-    const nlohmann::json v = run_meta.at("version");
-    if (std::find(versions.begin(), versions.end(), v.get<std::string>()) == versions.end())
-      versions.push_back(v.get<std::string>());
+  for (const nlohmann::json* run_meta : {&pilot_meta, &relax_meta, &meta}) {
+    if (run_meta != &meta) cpu += run_meta->at("cpu_seconds").get<double>();
+    const std::string v = run_meta->at("version").get<std::string>();
+    if (std::find(versions.begin(), versions.end(), v) == versions.end()) versions.push_back(v);
   }
-  if (std::find(versions.begin(), versions.end(), meta.at("version").get<std::string>()) ==
-      versions.end())
-    versions.push_back(meta.at("version").get<std::string>());
   j["versions"] = versions;
   j["cpu_seconds_with_pilot_and_relaxation"] = cpu;
   j["argv"] = meta.at("argv");
@@ -196,7 +191,6 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   const double a = footnote27_temperature(m.sys);
   j["footnote27"] = {{"a", a}, {"half_one_plus_a2", (1 + a * a) / 2}};
   j["spread_S"] = estimate_json(md_summary(m, "spread_S"));
-  (void)t0;
   return j;
 }
 
@@ -245,10 +239,6 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
     j[mo.key] = o;
   }
   return j;
-}
-
-double value_of(const nlohmann::json& j, const std::string& pointer) {
-  return number_at(j, pointer);
 }
 
 }  // namespace
@@ -380,8 +370,8 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
     for (const auto& o : made) {
       resolved = resolved && o["relaxation"]["resolved"].get<bool>();
       if (o["state"] != ref["state"]) agree = false;
-      const double a = value_of(o, "/gas/k1/value"), b = value_of(ref, "/gas/k1/value");
-      const double ea = value_of(o, "/gas/k1/error"), eb = value_of(ref, "/gas/k1/error");
+      const double a = number_at(o, "/gas/k1/value"), b = number_at(ref, "/gas/k1/value");
+      const double ea = number_at(o, "/gas/k1/error"), eb = number_at(ref, "/gas/k1/error");
       const double tol = std::max(
           kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0, std::isfinite(eb) ? eb : 0));
       if (!(std::abs(a - b) <= tol)) agree = false;
