@@ -157,15 +157,14 @@ class Chain {
     return a.rate < 0 ? a.t + a.g / -a.rate : EventTree::kNever;
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
-  // (Inlined by force: the event loop has grown past the compiler's inlining budget.)
-  [[gnu::always_inline]] void refresh_gap(int k, double new_rate) {
+  void refresh_gap(int k, double new_rate) {
     Gap& a = gap_at(k);
     const double g = a.g + a.rate * (now_ - a.t);
     a = Gap{g > 0 ? g : 0.0, now_, new_rate};
     tree_.set(k, collision_time(k));
   }
   // Gap k has just closed (its event): it opens at `rate`, so it has no event.
-  [[gnu::always_inline]] void reset_gap(int k, double rate) {
+  void reset_gap(int k, double rate) {
     gap_at(k) = Gap{0.0, now_, rate};
     tree_.set(k, EventTree::kNever);
   }
