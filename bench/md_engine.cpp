@@ -17,6 +17,7 @@
 #include <string>
 
 #include "block_queue.h"
+#include "quad_tree.h"
 #include "engine/chain.h"
 #include "engine/event_tree.h"
 #include "event_floor.h"
@@ -89,7 +90,7 @@ double engine_ns(const Case& c, Part part, double seconds, double* per_t0 = null
 // ns per event of the floor with each queue, the best of `rounds` alternated rounds of `events`
 // events after a transient of 2000 t0.
 struct Floor {
-  double plain, tree, blocks, waiting, perfect;
+  double plain, tree, quad, blocks, waiting, perfect;
 };
 Floor floor_ns(const Case& c, std::uint64_t events, int rounds) {
   const engine::System sys = system_of(c);
@@ -115,10 +116,11 @@ Floor floor_ns(const Case& c, std::uint64_t events, int rounds) {
       std::exit(1);
     }
   };
-  Floor best{1e300, 1e300, 1e300, 1e300, 1e300};
+  Floor best{1e300, 1e300, 1e300, 1e300, 1e300, 1e300};
   for (int r = 0; r < rounds; ++r) {
     time_with(bench::PlainTree(c.N + 1), best.plain);
     time_with(engine::EventTree(c.N + 1), best.tree);
+    time_with(bench::QuadTree(c.N + 1), best.quad);
     time_with(bench::BlockQueue(c.N + 1), best.blocks);
     time_with(bench::WaitingReplayQueue(c.N + 1, order), best.waiting);
     time_with(bench::ReplayQueue(c.N + 1, order), best.perfect);
@@ -244,18 +246,19 @@ int main(int argc, char** argv) {
   std::printf(
       "engine speed, one core, CPU time; every observable on, cluster start (%.1f s each)\n"
       "floor (ns per event: three gap updates and finding the next one, no observer), with the\n"
-      "tournament tree as it was (bench/plain_tree.h), with the engine's tree, with blocks of 16\n"
+      "tournament tree as it was (bench/plain_tree.h), with the engine's tree, with a four-ary\n"
+      "tree carrying its node (bench/quad_tree.h), with blocks of 16\n"
       "(bench/block_queue.h), with the next slot known once the new times are made (waiting),\n"
       "and known at once (perfect)\n",
       seconds);
-  std::printf("%5s %-7s %9s %8s | %6s %6s %7s %8s %8s %7s\n", "N", "e", "Mcoll/s", "ns/coll",
-              "plain", "tree", "blocks", "waiting", "perfect", "per t0");
+  std::printf("%5s %-7s %9s %8s | %6s %6s %6s %7s %8s %8s %7s\n", "N", "e", "Mcoll/s", "ns/coll",
+              "plain", "tree", "quad", "blocks", "waiting", "perfect", "per t0");
   for (const Case& c : {Case{20, 0.99}, Case{187, 0.9999}, Case{567, 0.9999}}) {
     double per_t0 = 0;
     const double ns = engine_ns(c, Part::All, seconds, &per_t0);
     const Floor f = floor_ns(c, static_cast<std::uint64_t>(seconds * 1e7), 3);
-    std::printf("%5d %-7g %9.2f %8.1f | %6.1f %6.1f %7.1f %8.1f %8.1f %7.0f\n", c.N, c.e, 1e3 / ns,
-                ns, f.plain, f.tree, f.blocks, f.waiting, f.perfect, per_t0);
+    std::printf("%5d %-7g %9.2f %8.1f | %6.1f %6.1f %6.1f %7.1f %8.1f %8.1f %7.0f\n", c.N, c.e,
+                1e3 / ns, ns, f.plain, f.tree, f.quad, f.blocks, f.waiting, f.perfect, per_t0);
     if (!parts) continue;
     const struct {
       Part part;
