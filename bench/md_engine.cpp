@@ -17,12 +17,12 @@
 #include <string>
 
 #include "block_queue.h"
-#include "quad_tree.h"
 #include "engine/chain.h"
 #include "engine/event_tree.h"
 #include "event_floor.h"
 #include "observers/recorder.h"
 #include "plain_tree.h"
+#include "quad_tree.h"
 
 namespace {
 

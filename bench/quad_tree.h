@@ -83,7 +83,8 @@ class QuadTree {
   // The earliest of the four nodes of n's group.
   Order group(unsigned n) const {
     const unsigned g = n & ~3u;
-    return earlier(earlier(order_of(g), order_of(g + 1)), earlier(order_of(g + 2), order_of(g + 3)));
+    return earlier(earlier(order_of(g), order_of(g + 1)),
+                   earlier(order_of(g + 2), order_of(g + 3)));
   }
   // The earliest of n's three siblings.
   Order siblings(unsigned n) const {
