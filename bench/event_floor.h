@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/collision_rule.h"
+#include "engine/contact_time.h"
 #include "engine/hot_wall.h"
 
 namespace knudsen::bench {
@@ -138,7 +139,7 @@ class FloorChain {
   }
   double when(int k) const {
     const Gap& a = gap_[k];
-    return a.rate < 0 ? a.t + a.g / -a.rate : kNever;
+    return engine::contact_time(a.g, a.t, a.rate);
   }
   void reset(int k, double rate) {  // gap k closed now: it opens at `rate`
     gap_[k] = {0.0, now_, rate};

@@ -28,6 +28,7 @@
 #include "common/state_io.h"
 #include "engine/collapse_watch.h"
 #include "engine/collision_rule.h"
+#include "engine/contact_time.h"
 #include "engine/deferred_sum.h"
 #include "engine/event_tree.h"
 #include "engine/hot_wall.h"
@@ -154,7 +155,7 @@ class Chain {
   }
   double collision_time(int k) const {
     const Gap& a = gap_at(k);
-    return a.rate < 0 ? a.t + a.g / -a.rate : EventTree::kNever;
+    return contact_time(a.g, a.t, a.rate);
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
   void refresh_gap(int k, double new_rate) {
