@@ -4,8 +4,8 @@
 // the updated node in registers and takes its three siblings' minimum apart from it. The siblings
 // are not written by the walk, so their minimum does not wait for it: a level costs one compare
 // and select on the critical path, for half as many levels as a binary tree. It was slower all
-// the same (floor at N = 187: 39-51 against 36-44 ns for the engine's tree, three alternated
-// rounds; docs/performance.md). Kept so that the comparison can be rerun.
+// the same (floor at N = 187: 30.4-31.1 against 26.3-27.0 ns for the engine's tree, three
+// alternated rounds; docs/performance.md). Kept so that the comparison can be rerun.
 //
 // Nodes are ordered by (time, slot) as in engine/event_tree.h, so the root is the earliest event
 // with the lowest slot among equal times whatever the order of updates. Node p's children are
