@@ -11,7 +11,9 @@
 using knudsen::engine::contact_time;
 
 namespace {
-std::uint64_t bits_of(double x) { return std::bit_cast<std::uint64_t>(x); }
+std::uint64_t bits_of(double x) {
+  return std::bit_cast<std::uint64_t>(x);
+}
 }  // namespace
 
 TEST_CASE("A gap's contact time is t + g / -rate to the bit when it closes, and never else",
