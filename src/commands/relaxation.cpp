@@ -55,7 +55,10 @@ int run_relaxation(const Params& p, int argc, char** argv) {
                         {"scaled", {}}, {"scaled_error", {}}, {"scaled_model", {}}};
     // The fraction of the fitted amplitude left, (mean - y_inf) / A, so that every scene's
     // relaxation starts at 1 and falls as exp(-t/tau); NaN where the amplitude is not significant.
-    const double A = (r.fit.relaxed_at_once || r.fit.unfittable) ? NAN : r.fit.amplitude;
+    const bool no_fit = r.fit.relaxed_at_once || r.fit.unfittable;
+    // A number of the fit where there is one (not relaxed at once, not unfittable), else null.
+    const auto if_fitted = [no_fit](double x) { return number_or_null(no_fit ? NAN : x); };
+    const double A = no_fit ? NAN : r.fit.amplitude;
     for (const auto& x : r.windows) {
       const double model = runs::fitted_window_mean(r.fit, x);
       w["model"].push_back(number_or_null(model));
@@ -72,13 +75,11 @@ int run_relaxation(const Params& p, int argc, char** argv) {
     j["observables"][name] = {
         {"windows", w},
         {"fit",
-         {{"tau_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau / t0)},
-          {"tau_lo_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau_lo / t0)},
-          {"tau_hi_t0", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.tau_hi / t0)},
-          {"beta", number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.beta)},
-          {"relax_time_t0",
-           {number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.relax_lo / t0),
-            number_or_null((f.relaxed_at_once || f.unfittable) ? NAN : f.relax_hi / t0)}},
+         {{"tau_t0", if_fitted(f.tau / t0)},
+          {"tau_lo_t0", if_fitted(f.tau_lo / t0)},
+          {"tau_hi_t0", if_fitted(f.tau_hi / t0)},
+          {"beta", if_fitted(f.beta)},
+          {"relax_time_t0", {if_fitted(f.relax_lo / t0), if_fitted(f.relax_hi / t0)}},
           {"y_inf", f.y_inf},
           {"amplitude", f.amplitude},
           {"amplitude_err", number_or_null(f.amplitude_err)},

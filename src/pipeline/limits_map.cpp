@@ -113,19 +113,18 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
     j["failed"] = failed;
     return j;
   }
+  // One parse of the run (some MB) for its bits, its profiles and its records.
+  const nlohmann::json raw = read_json_file(run, "sweep run");
   // What a later binary must make again: the first replica's state when its transient ended.
-  {
-    const nlohmann::json raw = read_json_file(run, "sweep run");
-    nlohmann::json params;
-    for (const char* k :
-         {"N", "L", "d", "e", "T0", "init", "transient", "seed", "bin", "tc", "observe"})
-      params[k] = raw.at("meta").at("params").at(k);
-    j["bits"] = {{"replica", raw.at("replicas").at(0).at("index")},
-                 {"fingerprint", raw.at("replicas").at(0).at("fingerprint").at("transient_end")},
-                 {"params", params}};
-  }
-  const MdResult m = load_md(run);
-  const auto records = runs::read_md_result(run, runs::MdContent::Records).records;
+  nlohmann::json params;
+  for (const char* k :
+       {"N", "L", "d", "e", "T0", "init", "transient", "seed", "bin", "tc", "observe"})
+    params[k] = raw.at("meta").at("params").at(k);
+  j["bits"] = {{"replica", raw.at("replicas").at(0).at("index")},
+               {"fingerprint", raw.at("replicas").at(0).at("fingerprint").at("transient_end")},
+               {"params", params}};
+  const MdResult m = runs::md_result_from_json(raw, run, runs::MdContent::Profiles);
+  const auto records = runs::md_result_from_json(raw, run, runs::MdContent::Records).records;
   const auto& meta = m.meta;
   j["start"] = start;
   j["transient_t0"] = meta.at("params").at("transient");

@@ -73,7 +73,10 @@ void read_records(MdResult& m, const nlohmann::json& j) {
 }  // namespace
 
 MdResult read_md_result(const std::string& path, MdContent content) {
-  const nlohmann::json j = read_json_file(path, "md result");
+  return md_result_from_json(read_json_file(path, "md result"), path, content);
+}
+
+MdResult md_result_from_json(const nlohmann::json& j, const std::string& path, MdContent content) {
   MdResult m;
   m.path = path;
   if (!j.is_object()) throw UsageError(path + ": is not a knudsen md result (not an object)");

@@ -33,5 +33,7 @@ struct MdResult {
 enum class MdContent { Profiles, Records };
 
 MdResult read_md_result(const std::string& path, MdContent content = MdContent::Profiles);
+// The same from a result already parsed (a reader that needs both contents parses it once).
+MdResult md_result_from_json(const nlohmann::json& j, const std::string& path, MdContent content);
 
 }  // namespace knudsen::runs
