@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -223,16 +224,37 @@ std::uint64_t count_run(const std::string& what, const Case& c, double amount) {
   return collisions * static_cast<std::uint64_t>(amount);
 }
 
+[[noreturn]] void usage_error(const std::string& what) {
+  std::fprintf(stderr,
+               "knudsen-bench-md_engine: %s (usage: [SECONDS > 0] [--parts], or --count "
+               "engine|tree N e AMOUNT)\n",
+               what.c_str());
+  std::exit(2);
+}
+
+// A positive finite number, or a usage error that names the argument.
+double positive_number(const char* name, const char* text) {
+  char* end = nullptr;
+  const double x = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(x > 0) || !std::isfinite(x))
+    usage_error(std::string(name) + " must be a positive number, not '" + text + "'");
+  return x;
+}
+
 }  // namespace
 
 // Usage: knudsen-bench-md_engine [SECONDS per measurement, default 1] [--parts]
 //   --parts: also the engine with each observer off (ns of each part of an event).
 //        knudsen-bench-md_engine --count engine|tree N e AMOUNT (see count_run)
 int main(int argc, char** argv) {
-  if (argc == 6 && std::string(argv[1]) == "--count") {
-    const Case c{std::atoi(argv[3]), std::atof(argv[4])};
-    std::printf("%llu\n",
-                static_cast<unsigned long long>(count_run(argv[2], c, std::atof(argv[5]))));
+  if (argc >= 2 && std::string(argv[1]) == "--count") {
+    if (argc != 6) usage_error("--count takes four arguments: engine|tree N e AMOUNT");
+    const Case c{static_cast<int>(positive_number("N", argv[3])), positive_number("e", argv[4])};
+    if (c.N != positive_number("N", argv[3]) || c.N < 2)
+      usage_error("N must be a whole number of at least 2");
+    if (c.e > 1) usage_error("e must be in (0, 1]");
+    std::printf("%llu\n", static_cast<unsigned long long>(
+                              count_run(argv[2], c, positive_number("AMOUNT", argv[5]))));
     return 0;
   }
   double seconds = 1.0;
@@ -241,7 +263,7 @@ int main(int argc, char** argv) {
     if (std::string(argv[a]) == "--parts")
       parts = true;
     else
-      seconds = std::atof(argv[a]);
+      seconds = positive_number("SECONDS", argv[a]);
   }
   std::printf(
       "engine speed, one core, CPU time; every observable on, cluster start (%.1f s each)\n"

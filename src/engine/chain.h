@@ -46,6 +46,11 @@ struct NullObserver {
   void segment(int, double, double, double, double) {}
   // A collision at contact point x gave the right rod the kinetic energy dE (signed).
   void exchange(double, double) {}
+  // Optional, the inline path: whether rod i's flight that ends at centre x can go to
+  // inline_segment(i, dt, v) instead of segment(), and exchange() too, without any call (see
+  // Chain::run_inline). An observer without them has every event run by the full loop.
+  bool inline_flight(int, double) const { return true; }
+  void inline_segment(int, double, double) {}
 };
 
 struct Counters {
@@ -158,14 +163,14 @@ class Chain {
     return contact_time(a.g, a.t, a.rate);
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
-  void refresh_gap(int k, double new_rate) {
+  [[gnu::always_inline]] void refresh_gap(int k, double new_rate) {
     Gap& a = gap_at(k);
     const double g = a.g + a.rate * (now_ - a.t);
     a = Gap{g > 0 ? g : 0.0, now_, new_rate};
     tree_.set(k, collision_time(k));
   }
   // Gap k has just closed (its event): it opens at `rate`, so it has no event.
-  void reset_gap(int k, double rate) {
+  [[gnu::always_inline]] void reset_gap(int k, double rate) {
     gap_at(k) = Gap{0.0, now_, rate};
     tree_.set(k, EventTree::kNever);
   }
@@ -187,6 +192,15 @@ class Chain {
   void new_epoch();
   template <bool kTc, class Observer>
   std::uint64_t advance(std::uint64_t events, double t_end, Observer& obs);
+  template <bool kTc, class Observer>
+  std::uint64_t run_inline(std::uint64_t events, double horizon, Restitution inelastic,
+                           DeferredSum& dissipated, Observer& obs);
+  // The collision of rods k - 1 and k at now_, where the left one is at y: `fly` takes both rods'
+  // flights there. kWatch: the collapse watch checks at every kEvery-th collision (run_inline
+  // leaves those to the full loop and compiles it out).
+  template <bool kTc, bool kWatch, class Observer, class Fly>
+  [[gnu::always_inline]] inline void collide(int k, double y, const Restitution& inelastic,
+                                             DeferredSum& dissipated, Observer& obs, Fly fly);
 
   System sys_;
   Rng rng_;
@@ -216,7 +230,7 @@ void Chain::run_until(double t_end, Observer& obs) {
 template <bool kTc, class Observer>
 std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) {
   const int N = sys_.N;
-  const Restitution inelastic(sys_.e), elastic(1.0);
+  const Restitution inelastic(sys_.e);
   std::uint64_t done = 0;
   DeferredSum dissipated(counters_.energy_dissipated);  // flushed before the observer's stops
   // An event before the horizon (the observer's next stop, t_end and the next epoch, in the
@@ -226,6 +240,10 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
   };
   double horizon = horizon_now();
   while (done < events) {
+    if constexpr (requires { obs.inline_flight(0, 0.0); }) {
+      done += run_inline<kTc>(events - done, horizon, inelastic, dissipated, obs);
+      if (done == events) break;
+    }
     const double next = tree_.min_time();
     if (!(next < horizon)) {
       const double stop = obs.next_stop() - base_;
@@ -278,34 +296,77 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
       reset_gap(N, -rod(N - 1).v);
       refresh_gap(N - 1, N > 1 ? rod(N - 1).v - rod(N - 2).v : rod(0).v);
       tree_.settle(N - 1, N);
-    } else {  // rods i = k-1 and j = k touch
-      const int i = k - 1, j = k;
-      const double yc = y_now(i);
-      fly(i, yc, obs);
-      fly(j, yc, obs);
-      const double vi = rod(i).v, vj = rod(j).v;
-      const Restitution* rule = &inelastic;
-      if constexpr (kTc) {
-        if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {
-          rule = &elastic;
-          ++counters_.elastic_by_tc;
-        }
-        last_[i] = now_;
-        last_[j] = now_;
-      }
-      const PairVelocities out = rule->collide(vi, vj);
-      rod(i).v = out.left;
-      rod(j).v = out.right;
-      const double gain = 0.5 * (out.right * out.right - vj * vj);
-      dissipated.add(rule->energy_loss(vi, vj));
-      if ((++counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
-        watch_.check(time(), counters_.collisions);
-      obs.exchange(x_of(i, yc) + half_d_, gain);
-      reset_gap(k, out.right - out.left);
-      refresh_gap(k - 1, out.left - rod(k - 2).v);  // (the sentinels at the walls, see Cell)
-      refresh_gap(k + 1, rod(k + 1).v - out.right);
-      tree_.settle(k - 1, k + 1);
+    } else {  // rods k-1 and k touch
+      collide<kTc, true>(k, y_now(k - 1), inelastic, dissipated, obs,
+                         [&](int i, double y) { fly(i, y, obs); });
     }
+  }
+  return done;
+}
+
+template <bool kTc, bool kWatch, class Observer, class Fly>
+void Chain::collide(int k, double y, const Restitution& inelastic, DeferredSum& dissipated,
+                    Observer& obs, Fly fly) {
+  const int i = k - 1, j = k;
+  fly(i, y);
+  fly(j, y);
+  const double vi = rod(i).v, vj = rod(j).v;
+  const Restitution elastic(1.0);
+  const Restitution* rule = &inelastic;
+  if constexpr (kTc) {
+    if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {
+      rule = &elastic;
+      ++counters_.elastic_by_tc;
+    }
+    last_[i] = now_;
+    last_[j] = now_;
+  }
+  const PairVelocities out = rule->collide(vi, vj);
+  rod(i).v = out.left;
+  rod(j).v = out.right;
+  const double gain = 0.5 * (out.right * out.right - vj * vj);
+  dissipated.add(rule->energy_loss(vi, vj));
+  ++counters_.collisions;
+  if constexpr (kWatch) {
+    if ((counters_.collisions & (CollapseWatch::kEvery - 1)) == 0)
+      watch_.check(time(), counters_.collisions);
+  }
+  obs.exchange(x_of(i, y) + half_d_, gain);
+  reset_gap(k, out.right - out.left);
+  refresh_gap(k - 1, out.left - rod(k - 2).v);  // (the sentinels at the walls, see Cell)
+  refresh_gap(k + 1, rod(k + 1).v - out.right);
+  tree_.settle(k - 1, k + 1);
+}
+
+// Why a second loop: x86-64 has no callee-saved floating-point registers, so every double that
+// is live across a call is kept on the stack, and the full loop calls the observer's slow paths
+// (a rod changing bin, the expansions), the hot wall's random numbers and the collapse watch,
+// rarely but from inside the event. This loop runs the collisions that need none of them, the
+// observer's inline path only, and calls nothing: the event's values and the loop's constants
+// stay in registers. It returns, with the event not begun, at the first event that needs the
+// full loop, which makes the same operations in the same order, so the bits are the same.
+template <bool kTc, class Observer>
+[[gnu::noinline]] std::uint64_t Chain::run_inline(std::uint64_t events, double horizon,
+                                                  const Restitution inelastic,
+                                                  DeferredSum& dissipated, Observer& obs) {
+  const int N = sys_.N;
+  std::uint64_t done = 0;
+  while (done < events) {
+    const double next = tree_.min_time();
+    const int k = tree_.min_slot();
+    if (!(next < horizon) || k == 0 || k == N ||
+        ((counters_.collisions + 1) & (CollapseWatch::kEvery - 1)) == 0)
+      break;
+    now_ = next > now_ ? next : now_;  // (the full loop sets it again, to the same value)
+    const double y = y_now(k - 1);
+    if (!obs.inline_flight(k - 1, x_of(k - 1, y)) || !obs.inline_flight(k, x_of(k, y))) break;
+    ++done;
+    collide<kTc, false>(k, y, inelastic, dissipated, obs, [&](int i, double y_end) {
+      Rod& r = rod(i);
+      obs.inline_segment(i, now_ - r.t, r.v);
+      r.y = y_end;
+      r.t = now_;
+    });
   }
   return done;
 }

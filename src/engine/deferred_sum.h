@@ -14,7 +14,7 @@ class DeferredSum {
   DeferredSum& operator=(const DeferredSum&) = delete;
   ~DeferredSum() { flush(); }
 
-  void add(double x) {
+  [[gnu::always_inline]] void add(double x) {
     pending_[count_++] = x;
     if (count_ == kTerms) flush();
   }

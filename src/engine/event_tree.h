@@ -63,13 +63,13 @@ class EventTree {
   }
   static Order earlier(Order a, Order b) { return b < a ? b : a; }
   // Restores the nodes above node n, whose value is x, from the siblings along its path.
-  void walk(unsigned n, Order x) {
+  [[gnu::always_inline]] void walk(unsigned n, Order x) {
     for (; n > 1; n >>= 1) {
       x = earlier(x, order_of(n ^ 1));
       store(n >> 1, x);
     }
   }
-  void walk(unsigned n) { walk(n, order_of(n)); }
+  [[gnu::always_inline]] void walk(unsigned n) { walk(n, order_of(n)); }
   // The leaves of a collision (two or three adjacent ones): the walks from both ends go up side
   // by side until they meet, and one walk goes on from there. No sibling read lies on the other
   // walk (below the meeting point the walks are never siblings, and the middle leaf is a leaf),

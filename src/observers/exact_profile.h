@@ -61,12 +61,18 @@ class ExactProfile {
   // A free flight of rod `rod`, which must start where its previous one ended (as the engine's
   // do), into the rod's running sums when it stays in the bin they belong to.
   void add_flight(int rod, double x_a, double x_b, double dt, double v) {
-    if (rod < rod_count_ && key_of(x_b) == rods_[rod].key) {
-      add(rods_[rod], dt, v);
+    if (in_bin(rod, x_b)) {
+      add_in_bin(rod, dt, v);
       return;
     }
     change_bin(rod, x_a, x_b, dt, v);
   }
+  // Whether a flight of rod `rod` that ends at x_b stays in the bin of its running sums, and
+  // such a flight into them: add_flight's quick path on its own, which calls nothing.
+  bool in_bin(int rod, double x_b) const {
+    return rod < rod_count_ && key_of(x_b) == rods_[rod].key;
+  }
+  void add_in_bin(int rod, double dt, double v) { add(rods_[rod], dt, v); }
   // A free flight into the bins at once.
   void add_segment(double x_a, double x_b, double dt, double v) {
     if (!(dt > 0)) return;

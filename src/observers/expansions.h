@@ -47,6 +47,8 @@ class ExpansionRecorder {
   // The packed boundary x1 = L - (N - 1) d and d; N < 2 records nothing.
   ExpansionRecorder(int N, double L, double d, double T0);
 
+  // The rods whose flights it follows: the commuter (0) and the cluster's edge (1).
+  static bool follows(int i) { return i < 2; }
   void segment(int i, double x_a, double x_b, double dt, double v) {
     if (!enabled_) return;
     if (i == 1) edge_segment(x_a - half_d_, x_b - half_d_, dt);

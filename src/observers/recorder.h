@@ -70,7 +70,7 @@ class Recorder {
   template <bool kProfileOn>
   void segment_into(int i, double x_a, double x_b, double dt, double v) {
     if constexpr (kProfileOn) profile.add_flight(i, x_a, x_b, dt, v);
-    if (i < 2) expansions.segment(i, x_a, x_b, dt, v);
+    if (ExpansionRecorder::follows(i)) expansions.segment(i, x_a, x_b, dt, v);
   }
   void exchange(double x, double dE) { profile.add_exchange(x, dE); }
 
@@ -120,6 +120,16 @@ class Recorder {
     }
     void exchange(double x, double dE) {
       if constexpr ((kMask & kExchange) != 0) rec.exchange(x, dE);
+    }
+    // The engine's inline path (engine::NullObserver): a flight of a rod the expansions do not
+    // follow that stays in its profile bin.
+    bool inline_flight(int i, double x_b) const {
+      if (ExpansionRecorder::follows(i)) return false;
+      if constexpr ((kMask & kProfile) != 0) return rec.profile.in_bin(i, x_b);
+      return true;
+    }
+    void inline_segment(int i, double dt, double v) {
+      if constexpr ((kMask & kProfile) != 0) rec.profile.add_in_bin(i, dt, v);
     }
   };
 

@@ -38,7 +38,15 @@ struct Pinned {
   std::uint64_t fingerprint;
 };
 
-std::uint64_t fingerprint_of(const Pinned& p) {
+// The recorder is observed as a whole (the engine's full event loop only) or, as a production
+// run observes it, through Recorder::Observing (the engine's inline path too, Chain::run_inline).
+enum class Loop { kFull, kInline };
+static_assert(
+    requires(observers::Recorder::Observing<observers::kProfile | observers::kExchange> o) {
+      o.inline_flight(0, 0.0);
+    });
+
+std::uint64_t fingerprint_of(const Pinned& p, Loop loop) {
   const engine::System sys{p.N, 1000.0, 1.0, p.e, 1.0};
   engine::Chain chain(sys, 7);
   chain.set_tc(p.tc * sys.t0());
@@ -48,7 +56,12 @@ std::uint64_t fingerprint_of(const Pinned& p) {
   chain.run_until(start, none);
   chain.flush(none);
   observers::Recorder rec(sys.L, 1.0, (end - start) / 64, (end - start) / 256, start);
-  chain.run_until(end, rec);
+  if (loop == Loop::kFull) {
+    chain.run_until(end, rec);
+  } else {
+    observers::Recorder::Observing<observers::kProfile | observers::kExchange> observing{rec};
+    chain.run_until(end, observing);
+  }
   Fingerprint f;
   const auto& prof = rec.profile;
   for (int b = 0; b < prof.batch_count(); ++b)
@@ -79,8 +92,11 @@ TEST_CASE("Short runs give the pinned bits: the order of events and of the sums 
       {187, 0.99, 1e-5, 200, 0xf167ddf7a75ff63dull},
   };
   for (const Pinned& p : runs) {
-    const std::uint64_t got = fingerprint_of(p);
-    INFO("N = " << p.N << ": fingerprint 0x" << std::hex << got << ", pinned 0x" << p.fingerprint);
-    CHECK(got == p.fingerprint);
+    for (const Loop loop : {Loop::kFull, Loop::kInline}) {
+      const std::uint64_t got = fingerprint_of(p, loop);
+      INFO("N = " << p.N << (loop == Loop::kFull ? ", full loop" : ", inline path")
+                  << ": fingerprint 0x" << std::hex << got << ", pinned 0x" << p.fingerprint);
+      CHECK(got == p.fingerprint);
+    }
   }
 }
