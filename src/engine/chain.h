@@ -349,14 +349,16 @@ template <bool kTc, class Observer>
 [[gnu::noinline]] std::uint64_t Chain::run_inline(std::uint64_t events, double horizon,
                                                   const Restitution inelastic,
                                                   DeferredSum& dissipated, Observer& obs) {
-  const int N = sys_.N;
+  // Every event here is a collision, so the collapse watch's next check comes after this many.
+  const std::uint64_t before_check =
+      (CollapseWatch::kEvery - 1) - (counters_.collisions & (CollapseWatch::kEvery - 1));
+  events = std::min(events, before_check);
+  const unsigned rod_pairs = static_cast<unsigned>(sys_.N - 1);  // slots 1..N-1
   std::uint64_t done = 0;
   while (done < events) {
     const double next = tree_.min_time();
     const int k = tree_.min_slot();
-    if (!(next < horizon) || k == 0 || k == N ||
-        ((counters_.collisions + 1) & (CollapseWatch::kEvery - 1)) == 0)
-      break;
+    if (!(next < horizon) || static_cast<unsigned>(k - 1) >= rod_pairs) break;  // a wall
     now_ = next > now_ ? next : now_;  // (the full loop sets it again, to the same value)
     const double y = y_now(k - 1);
     if (!obs.inline_flight(k - 1, x_of(k - 1, y)) || !obs.inline_flight(k, x_of(k, y))) break;
