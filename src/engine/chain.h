@@ -239,10 +239,22 @@ std::uint64_t Chain::advance(std::uint64_t events, double t_end, Observer& obs) 
     return std::min(std::min(obs.next_stop() - base_, t_end - base_), epoch_);
   };
   double horizon = horizon_now();
+  int skip_inline = 0, backoff = 0;  // see below
   while (done < events) {
     if constexpr (requires { obs.inline_flight(0, 0.0); }) {
-      done += run_inline<kTc>(events - done, horizon, inelastic, dissipated, obs);
-      if (done == events) break;
+      // The call costs more than its tests when it runs nothing, as it mostly does in a dilute
+      // gas, where most flights cross bins: after each run of none it is skipped for twice as
+      // many events as the last time (up to 15), and after a run of some, not at all.
+      if (skip_inline == 0) {
+        const std::uint64_t run =
+            run_inline<kTc>(events - done, horizon, inelastic, dissipated, obs);
+        done += run;
+        backoff = run > 0 ? 0 : std::min(2 * backoff + 1, 15);
+        skip_inline = backoff;
+        if (done == events) break;
+      } else {
+        --skip_inline;
+      }
     }
     const double next = tree_.min_time();
     if (!(next < horizon)) {
