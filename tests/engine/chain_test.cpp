@@ -1,6 +1,7 @@
 #include "engine/chain.h"
 
 #include <cmath>
+#include <limits>
 
 #include "approx.h"
 #include "chain_invariants.h"
@@ -83,4 +84,49 @@ TEST_CASE("An elastic collision sequence conserves kinetic energy without a wall
   // Contact at t = (60 - 40 - 1) / 1.5; then each flies with the other's velocity.
   const double tc = 19.0 / 1.5;
   CHECK(chain.centre(0) == approx(40.0 + tc - 0.5 * (20.0 - tc), 1e-12));
+}
+
+namespace {
+// NullObserver without the inline path: every event through the full loop.
+struct FullLoopOnly {
+  double next_stop() const { return std::numeric_limits<double>::infinity(); }
+  template <class C>
+  void stop(const C&) {}
+  void segment(int, double, double, double, double) {}
+  void exchange(double, double) {}
+};
+}  // namespace
+
+TEST_CASE("A run cut into pieces of a few events each has the bits of one run", "[engine]") {
+  // The inline loop (Chain::run_inline) stops at the end of each piece, at every wall and before
+  // each collapse-watch check, and the full loop takes over: wherever a piece ends, the state
+  // must be the one a single run reaches after as many events, and the one the full loop alone
+  // reaches. Pieces of 1 to 7 events, with and without the TC model, and past a watch check
+  // (every 2^20 collisions).
+  for (const double tc : {0.0, 1e-6}) {
+    const System sys{187, 1000.0, 1.0, 0.9999, 1.0};
+    Chain whole(sys, 5), pieces(sys, 5), full(sys, 5);
+    for (Chain* c : {&whole, &pieces, &full}) {
+      c->set_tc(tc * sys.t0());
+      c->init_cluster();
+    }
+    NullObserver none;
+    FullLoopOnly full_loop;
+    constexpr std::uint64_t kEvents = (std::uint64_t{1} << 20) + 300000;
+    REQUIRE(whole.run_events(kEvents, 1e300, none) == kEvents);
+    REQUIRE(full.run_events(kEvents, 1e300, full_loop) == kEvents);
+    std::uint64_t done = 0;
+    for (std::uint64_t piece = 1; done < kEvents; piece = piece % 7 + 1) {
+      // Long pieces most of the way, then short ones across the watch's check.
+      const std::uint64_t n =
+          std::min(kEvents - done, done + 200000 < (std::uint64_t{1} << 20) ? 100000 : piece);
+      REQUIRE(pieces.run_events(n, 1e300, none) == n);
+      done += n;
+    }
+    INFO("tc = " << tc << ": collisions " << whole.counters().collisions << ", "
+                 << pieces.counters().collisions << " and " << full.counters().collisions);
+    CHECK(whole.counters().collisions > (std::uint64_t{1} << 20));
+    CHECK(pieces.fingerprint() == whole.fingerprint());
+    CHECK(full.fingerprint() == whole.fingerprint());
+  }
 }
