@@ -180,6 +180,10 @@ class Chain {
   void fly(int i, double y_end, Observer& obs) {
     Rod& r = rod(i);
     obs.segment(i, r.y + r.offset, y_end + r.offset, now_ - r.t, r.v);
+    arrive(r, y_end);
+  }
+  // A rod's flight ends at y_end now.
+  void arrive(Rod& r, double y_end) {
     r.y = y_end;
     r.t = now_;
   }
@@ -378,8 +382,7 @@ template <bool kTc, class Observer>
     collide<kTc, false>(k, y, inelastic, dissipated, obs, [&](int i, double y_end) {
       Rod& r = rod(i);
       obs.inline_segment(i, now_ - r.t, r.v);
-      r.y = y_end;
-      r.t = now_;
+      arrive(r, y_end);
     });
   }
   return done;

@@ -1,7 +1,6 @@
 #include "engine/chain.h"
 
 #include <cmath>
-#include <limits>
 
 #include "approx.h"
 #include "chain_invariants.h"
@@ -88,13 +87,14 @@ TEST_CASE("An elastic collision sequence conserves kinetic energy without a wall
 
 namespace {
 // NullObserver without the inline path: every event through the full loop.
-struct FullLoopOnly {
-  double next_stop() const { return std::numeric_limits<double>::infinity(); }
-  template <class C>
-  void stop(const C&) {}
-  void segment(int, double, double, double, double) {}
-  void exchange(double, double) {}
+struct FullLoopOnly : NullObserver {
+  bool inline_flight(int, double) const = delete;
 };
+template <class O>
+constexpr bool kHasInlinePath = requires(O o) {
+  o.inline_flight(0, 0.0);
+};
+static_assert(kHasInlinePath<NullObserver> && !kHasInlinePath<FullLoopOnly>);
 }  // namespace
 
 TEST_CASE("A run cut into pieces of a few events each has the bits of one run", "[engine]") {
