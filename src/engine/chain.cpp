@@ -53,17 +53,19 @@ void Chain::reschedule_all() {
 
 void Chain::new_epoch() {
   const double shift = epoch_ * std::floor(now_ / epoch_);
+  const double now = now_ - shift;
+  // One pass over the cells: gap k brought up to now and rescheduled, and rod k (the right
+  // wall's sentinel for k = N, whose clock nothing reads).
   for (int k = 0; k <= sys_.N; ++k) {
-    Gap& a = gap_at(k);
-    const double g = a.g + a.rate * (now_ - a.t);
-    a.g = g > 0 ? g : 0.0;
-    a.t = now_ - shift;
+    Cell& c = cell_[k + 1];
+    const double g = c.gap.g + c.gap.rate * (now_ - c.gap.t);
+    c.gap = Gap{g > 0 ? g : 0.0, now, c.gap.rate};
+    tree_.set(k, contact_time(c.gap.g, now, c.gap.rate));
+    c.rod.t -= shift;
   }
-  for (int i = 0; i < sys_.N; ++i) rod(i).t -= shift;
   for (double& t : last_) t -= shift;
-  now_ -= shift;
+  now_ = now;
   base_ += shift;
-  for (int k = 0; k <= sys_.N; ++k) tree_.set(k, collision_time(k));
   tree_.rebuild();
 }
 
