@@ -62,11 +62,12 @@ class EventTree {
     return (Order{key_[s]} << 64) | s;
   }
   static Order earlier(Order a, Order b) { return b < a ? b : a; }
-  // Restores the nodes above node n, whose value is x, from the siblings along its path.
+  // Restores the nodes above node n, whose value is x, from the siblings along its path. (The
+  // loop runs over the parent, so that the shift that gives it also ends the loop.)
   [[gnu::always_inline]] void walk(Node n, Order x) {
-    for (; n > 1; n >>= 1) {
+    for (Node p = n >> 1; p != 0; n = p, p >>= 1) {
       x = earlier(x, order_of(n ^ 1));
-      slot_[n >> 1] = static_cast<std::uint32_t>(x);
+      slot_[p] = static_cast<std::uint32_t>(x);
     }
     root_key_ = static_cast<std::uint64_t>(x >> 64);
   }
