@@ -58,9 +58,8 @@ void Chain::new_epoch() {
   // wall's sentinel for k = N, whose clock nothing reads).
   for (int k = 0; k <= sys_.N; ++k) {
     Cell& c = cell_[k + 1];
-    const double g = c.gap.g + c.gap.rate * (now_ - c.gap.t);
-    c.gap = Gap{g > 0 ? g : 0.0, now, c.gap.rate};
-    tree_.set(k, contact_time(c.gap.g, now, c.gap.rate));
+    c.gap = Gap{gap(k), now, c.gap.rate};
+    tree_.set(k, collision_time(k));
     c.rod.t -= shift;
   }
   for (double& t : last_) t -= shift;
@@ -115,12 +114,6 @@ void Chain::init_state(const std::vector<double>& centres, const std::vector<dou
 
 double Chain::centre(int i) const {
   return x_of(i, std::clamp(y_now(i), 0.0, lf_));
-}
-
-double Chain::gap(int k) const {
-  const Gap& a = gap_at(k);
-  const double g = a.g + a.rate * (now_ - a.t);
-  return g > 0 ? g : 0.0;
 }
 
 double Chain::kinetic_energy() const {

@@ -111,7 +111,12 @@ class Chain {
   // The state at the current time.
   double centre(int i) const;
   double velocity(int i) const { return rod(i).v; }
-  double gap(int k) const;  // k = 0..N, in the reduced (point gas) frame
+  // Gap k (0..N, in the reduced point-gas frame) brought up to now with its rate, clamped at 0.
+  double gap(int k) const {
+    const Gap& a = gap_at(k);
+    const double g = a.g + a.rate * (now_ - a.t);
+    return g > 0 ? g : 0.0;
+  }
   double kinetic_energy() const;
   double sum_centres(int first) const;  // sum of x_i over i >= first
 
@@ -164,9 +169,7 @@ class Chain {
   }
   // Brings gap k up to now with its old rate, then gives it the new rate and reschedules it.
   [[gnu::always_inline]] void refresh_gap(int k, double new_rate) {
-    Gap& a = gap_at(k);
-    const double g = a.g + a.rate * (now_ - a.t);
-    a = Gap{g > 0 ? g : 0.0, now_, new_rate};
+    gap_at(k) = Gap{gap(k), now_, new_rate};
     tree_.set(k, collision_time(k));
   }
   // Gap k has just closed (its event): it opens at `rate`, so it has no event.
@@ -327,7 +330,7 @@ void Chain::collide(int k, double y, const Restitution& inelastic, DeferredSum& 
   fly(i, y);
   fly(j, y);
   const double vi = rod(i).v, vj = rod(j).v;
-  const Restitution elastic(1.0);
+  static constexpr Restitution elastic(1.0);  // made at compile time, not per collision
   const Restitution* rule = &inelastic;
   if constexpr (kTc) {
     if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {

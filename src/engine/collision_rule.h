@@ -10,7 +10,7 @@ struct PairVelocities {
 // The rule's coefficients for one e, made once (the event loop's e is fixed); the same
 // operations as making them per collision, so the same bits.
 struct Restitution {
-  explicit Restitution(double e)
+  constexpr explicit Restitution(double e)
       : a(0.5 * (1.0 - e)), b(0.5 * (1.0 + e)), loss(0.25 * (1.0 - e * e)) {}
   PairVelocities collide(double v1, double v2) const { return {a * v1 + b * v2, b * v1 + a * v2}; }
   double energy_loss(double v1, double v2) const {
