@@ -12,8 +12,9 @@ JOBS    ?= 2
 KNUDSEN := $(BUILD)/knudsen
 CMAKE_FLAGS ?=
 
-.PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm deps-test format format-check test unit-tests bench \
-        sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check test-slurm test-e2e clean distclean help
+.PHONY: bench-reference reference build build-pipeline deps-build deps-figures deps-report deps-sanitize deps-lint deps-slurm \
+        deps-test format format-check test unit-tests bench sanitize-build sanitize fuzz fuzz-corpus bad-input bad-input-check \
+        test-slurm test-e2e clean distclean help
 .DEFAULT_GOAL := build
 
 help:
@@ -26,7 +27,8 @@ help:
 	@echo "make release-check this binary against the release's state fingerprint, and the checks on its data"
 	@echo "make plan        the MD shards of FIDELITY=... with their estimated CPU, and the wall time on CORES=K cores"
 	@echo "make test-slurm  the quick MD data through a one-node SLURM started here, against the local run (root)"
-	@echo "make bench       instructions per collision (callgrind), engine speed (collisions/s, ns per collision beside the floor of an event) and solver work-precision"
+	@echo "make bench       instructions per collision (callgrind), engine speed (collisions/s, ns per collision beside the floor"
+	@echo "                 of an event) and solver work-precision"
 	@echo "make NATIVE=1    build for this processor (-march=native) in build-native/ (opt-in)"
 	@echo "make sanitize    unit tests (without [long]) under AddressSanitizer + UBSan, in build-sanitize/"
 	@echo "make fuzz        libFuzzer on the parsing and on damaged checkpoints, FUZZ_SECONDS (60) each"

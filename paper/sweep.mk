@@ -59,7 +59,8 @@ SWEEP_PILOT := 20
 define sweep_start_rule
 $(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1)-relax.txt | $(KNUDSEN)
 	@mkdir -p $(SWEEP_RUNS)
-	$$(call sweep_launch,$(1)-$(2)-pilot,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-pilot) tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
+	$$(call sweep_launch,$(1)-$(2)-pilot,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-pilot) \
+	  tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
 	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) \
 	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-pilot.ckpt) --quiet --out $$@
 $(SWEEP_RUNS)/$(1)-$(2)-relax.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-pilot.json | $(KNUDSEN)
@@ -121,13 +122,19 @@ sweep-plan: $(SWEEP_DIR)/points.mk
 	@n=$(words $(SWEEP_POINTS)); s=$(words $(SWEEP_STARTS)); \
 	awk -v n=$$n -v s=$$s -v r=$(SWEEP_RELAX_CAP) -v a=$(SWEEP_AVERAGE_CAP) -v rate=$(SWEEP_RATE) -v cores=$(CORES) 'BEGIN { \
 	  runs = n * s; cpu = runs * (r + a) / rate; \
-	  printf "sweep-plan: %s: %d points taken from %s; to run: %d points x %d starts = %d relaxation and %d averaging runs\n", "$(SWEEP)", $(words $(SWEEP_TAKEN)), "$(or $(SWEEP_PUBLISHED),no published map)", n, s, runs, runs; \
-	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
-	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), points that reach the target or collapse cost less\n" }'
+	  printf "sweep-plan: %s: %d points taken from %s; to run: %d points x %d starts = %d relaxation and %d averaging runs\n", \
+	    "$(SWEEP)", $(words $(SWEEP_TAKEN)), "$(or $(SWEEP_PUBLISHED),no published map)", n, s, runs, runs; \
+	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", \
+	    cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
+	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), " \
+	    "points that reach the target or collapse cost less\n" }'
 
 # What the sweep takes and runs, for make all's banner.
+sweep_cap_hours = $(words $(SWEEP_POINTS)) * $(words $(SWEEP_STARTS)) * ($(SWEEP_RELAX_CAP) + $(SWEEP_AVERAGE_CAP)) / $(SWEEP_RATE) / 3600
+sweep_cap_text  = (at most $$(awk 'BEGIN { printf "%.2g", $(sweep_cap_hours) }') CPU h by the caps; make sweep-plan)
 sweep-banner: $(SWEEP_DIR)/points.mk
-	@echo "make all: the sweep $(SWEEP) (report, Beyond the paper): $(words $(SWEEP_TAKEN)) points from $(or $(SWEEP_PUBLISHED),no published map), $(words $(SWEEP_POINTS)) to run$(if $(SWEEP_POINTS), (at most $$(awk 'BEGIN { printf "%.2g", $(words $(SWEEP_POINTS)) * $(words $(SWEEP_STARTS)) * ($(SWEEP_RELAX_CAP) + $(SWEEP_AVERAGE_CAP)) / $(SWEEP_RATE) / 3600 }') CPU h by the caps; make sweep-plan))"
+	@echo "make all: the sweep $(SWEEP) (report, Beyond the paper): $(words $(SWEEP_TAKEN)) points from" \
+	  "$(or $(SWEEP_PUBLISHED),no published map), $(words $(SWEEP_POINTS)) to run$(if $(SWEEP_POINTS), $(sweep_cap_text))"
 
 # The published map (results/$(SWEEP)/): this binary re-makes the state of one published run
 # where its transient ended (LIMITS_CHECK_POINT, its first start), and the map remade from the

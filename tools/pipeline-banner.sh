@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# tools/pipeline-banner.sh FIDELITY RUN_FIDELITY "TAKEN..." RELEASE [RUN:RxDxS]...
+# tools/pipeline-banner.sh FIDELITY RUN_FIDELITY "TAKEN..." RELEASE RELAX_SCALE [RUN:RxDxS]...
 #
 # What make all is about to do: the MD runs it takes from the release and those it runs, with
 # the CPU the runs need by their plans (data/plan/RUN[-fidelity].mk, from each scene's
 # calibration on this machine). RUN:RxDxS adds the scene's relaxation runs: R replicas of D t0
-# from each of S starts, at the collision rate of its steady state (a lower bound for a
-# homogeneous start, whose hot gas collides more).
+# times RELAX_SCALE (the fidelity's, paper/pipeline.mk) from each of S starts, at the collision
+# rate of its steady state (a lower bound for a homogeneous start, whose hot gas collides more).
 set -euo pipefail
-fidelity=$1 run_fidelity=$2 taken=$3 release=$4
-shift 4
+fidelity=$1 run_fidelity=$2 taken=$3 release=$4 scale=$5
+shift 5
 sfx=
 case $fidelity in
   best) ;;
@@ -18,8 +18,6 @@ if [ -n "$taken" ]; then
   echo "make all: from the release ($release, the paper's 5e7 t0 a profile): $taken"
 fi
 [ $# -gt 0 ] || { echo "make all: no MD to run"; exit 0; }
-scale=1
-[ "$fidelity" = quick ] && scale=0.05
 total=0 names=()
 for spec in "$@"; do
   run=${spec%%:*} relax=${spec#*:}

@@ -135,7 +135,7 @@ echo "test-slurm: munged, slurmctld and slurmd up (pids ${pids[*]}), node $node 
 tree() {
   mkdir -p "$work/$1/paper"
   cp "$here/Makefile" "$work/$1/"
-  cp -r "$here/paper/pipeline.mk" "$here/paper/scenes" "$here/paper/checks.json" "$work/$1/paper/"
+  cp -r "$here"/paper/*.mk "$here/paper/scenes" "$here/paper/checks.json" "$work/$1/paper/"
   cp -r "$here/tools" "$work/$1/"
   mkdir -p "$work/$1/data"
 }
