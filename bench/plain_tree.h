@@ -1,9 +1,9 @@
 #pragma once
-// The engine's event queue as it was before its walks were rewritten (src/engine/event_tree.h),
-// kept for the floor benchmark (bench/md_engine.cpp) so that what the rewrite buys can be rerun:
-// a tournament tree whose settle() recomputes every node above the changed leaves from both of
-// its children, read back from memory, level by level. Same interface, same order of events
-// (earliest time, lowest slot on ties).
+// A plain tournament tree for the floor benchmark (bench/md_engine.cpp), beside the engine's
+// (src/engine/event_tree.h), so that what the engine's walk buys can be measured: settle()
+// recomputes every node above the changed leaves from both of its children, read back from
+// memory, level by level. Same interface, same order of events (earliest time, lowest slot on
+// ties).
 #include <bit>
 #include <cstdint>
 #include <limits>

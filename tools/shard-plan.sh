@@ -19,8 +19,8 @@
 # time, longer where that is under 2 CPU seconds (so that the fixed cost of the 1024 batches and
 # of the output is small beside the events). The run reports the CPU of its transient apart
 # (meta.cpu_seconds_transient), the cost of starting a replica, and the rest gives the collisions
-# per t0 and per CPU second of the steady state. (A difference of two runs, as before, carried
-# the scatter of two transients' CPU, which at N = 187 was larger than the averaging measured.)
+# per t0 and per CPU second of the steady state. (A difference of two runs would carry the
+# scatter of two transients' CPU, which at N = 187 is larger than the averaging measured.)
 # An event-driven run costs about the same per collision, so a replica averaging D t0 needs
 # CPU(transient) + D * (collisions per t0) / (collisions per CPU second).
 set -euo pipefail

@@ -152,7 +152,8 @@ void Chain::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(sys_.N));
   out.f64(base_);
   out.f64(now_);
-  // The rods and the gaps as six arrays, as they were once stored.
+  // The rods and the gaps as six arrays: the format of a checkpoint and of the state fingerprint,
+  // which the layout of the cells in memory does not change.
   const int N = sys_.N;
   out.f64s(column(N, [](const Cell& c) { return c.rod.y; }));
   out.f64s(column(N, [](const Cell& c) { return c.rod.t; }));

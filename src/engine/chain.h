@@ -330,7 +330,7 @@ void Chain::collide(int k, double y, const Restitution& inelastic, DeferredSum& 
   fly(i, y);
   fly(j, y);
   const double vi = rod(i).v, vj = rod(j).v;
-  static constexpr Restitution elastic(1.0);  // made at compile time, not per collision
+  static constexpr Restitution elastic(1.0);  // the TC model's rule, the same for every run
   const Restitution* rule = &inelastic;
   if constexpr (kTc) {
     if (now_ - last_[i] < tc_ || now_ - last_[j] < tc_) {

@@ -7,8 +7,9 @@ struct PairVelocities {
   double left, right;
 };
 
-// The rule's coefficients for one e, made once (the event loop's e is fixed); the same
-// operations as making them per collision, so the same bits.
+// The rule's coefficients for one e: a = (1 - e)/2, b = (1 + e)/2 and the loss (1 - e^2)/4, made
+// once for an event loop, whose e is fixed. Each is the expression Eqs. (1)-(2) evaluate, so a
+// collision's velocities have the bits of the formula.
 struct Restitution {
   constexpr explicit Restitution(double e)
       : a(0.5 * (1.0 - e)), b(0.5 * (1.0 + e)), loss(0.25 * (1.0 - e * e)) {}
