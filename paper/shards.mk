@@ -3,7 +3,7 @@
 # The shard plan of every MD run, data/plan/<run>[-fidelity].mk (tools/shard-plan.sh): its
 # replicas, the time each averages, and their grouping into shards (replicas --first-replica ..),
 # each estimated to need at most SHARD_HOURS of CPU from the scene's calibration, two short runs
-# of it on this machine (data/calibration/). One shard writes data/<run>[-fidelity].json as ever;
+# of it on this machine (data/calibration/). One shard writes data/<run>[-fidelity].json itself;
 # several write data/<run>-shard<K>[-fidelity].json, which knudsen merge combines, bit for bit as
 # one run of all the replicas. A plan is made once and kept: its replicas and times are in every
 # output, and neither the cores, the nodes nor the order the shards ran in changes a bit.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper-fidelity release, results/paper/ (README, "The release").
+# The paper-fidelity release, results/paper/ (docs/release.md).
 #
 #   tools/release.sh add KNUDSEN SRC RELEASE RUN...
 #     publishes the paper-fidelity MD runs RUN from SRC (a data/ directory of FIDELITY=paper, with

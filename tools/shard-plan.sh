@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The shard plan of the pipeline's MD runs (paper/pipeline.mk; README, "On a cluster").
+# The shard plan of the pipeline's MD runs (paper/shards.mk; docs/cluster.md).
 #
 #   tools/shard-plan.sh calibrate KNUDSEN SCENE CALIBRATION.json
 #     runs the calibration of a scene (below).

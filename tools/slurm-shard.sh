@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs one MD shard of the pipeline as a SLURM job (make SCHEDULER=slurm; README, "On a cluster").
+# Runs one MD shard of the pipeline as a SLURM job (make SCHEDULER=slurm; docs/cluster.md).
 #
 #   tools/slurm-shard.sh --name NAME --cpu SECONDS --checkpoint FILE [--retries N] [--margin M]
 #                        [--flags "SRUN FLAGS"] -- knudsen md ...
