@@ -104,6 +104,10 @@ RELAX_DURATION_fig4-e0.9995 := 1e5
 RELAX_DURATION_fig5-N187    := 1e5
 RELAX_DURATION_fig5-N567    := 1e5
 
+# A file that holds a value, rewritten only when the value changes, so that what depends on it is
+# remade exactly then: $(call keep_value,FILE,VALUE).
+keep_value = $(shell mkdir -p $(dir $(1)) && { echo '$(2)' | cmp -s - $(1) || echo '$(2)' > $(1); })
+
 # The data file of a run at this fidelity, and its CSV or table.
 d   = data/$(1)$(SFX)
 csv = $(foreach r,$(1),data/$(r)$(SFX).csv)

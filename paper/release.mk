@@ -37,8 +37,7 @@ endif
 RUN_SCENES := $(filter-out $(TAKEN),$(MD_SCENES))
 DECISIONS  := data/decision$(SFX)
 decision_of = $(if $(filter $(1),$(TAKEN)),release,run $(RUN_FIDELITY))
-$(shell mkdir -p $(DECISIONS) $(foreach s,$(MD_SCENES),&& { echo '$(call decision_of,$(s))' \
-  | cmp -s - $(DECISIONS)/$(s) || echo '$(call decision_of,$(s))' > $(DECISIONS)/$(s); }))
+$(foreach s,$(MD_SCENES),$(call keep_value,$(DECISIONS)/$(s),$(call decision_of,$(s))))
 
 # The files a taken scene brings: its run and its relaxation runs, each decided by the scene.
 taken_files = data/$(1)$(SFX).json data/$(1)$(SFX).csv \

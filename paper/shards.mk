@@ -33,12 +33,12 @@ PLAN_SETTINGS      := data/plan/settings$(SFX).txt
 PLAN_SETTINGS_TEXT := SHARD_HOURS=$(SHARD_HOURS) QUICK_SCALE=$(QUICK_SCALE) QUICK_REPLICAS=$(QUICK_REPLICAS) \
                       PAPER_DURATION=$(PAPER_DURATION)
 ifneq ($(PLAN_GOALS),)
-  $(shell mkdir -p data/plan data/calibration && { echo '$(PLAN_SETTINGS_TEXT)' | cmp -s - $(PLAN_SETTINGS) \
-    || echo '$(PLAN_SETTINGS_TEXT)' > $(PLAN_SETTINGS); })
+  $(call keep_value,$(PLAN_SETTINGS),$(PLAN_SETTINGS_TEXT))
 endif
 
 # The calibration of a scene, and the plan of its run at this fidelity.
 data/calibration/%.json: $(SCENES)/%.json | $(KNUDSEN)
+	@mkdir -p $(@D)
 	tools/shard-plan.sh calibrate $(KNUDSEN) $< $@
 
 data/plan/%$(SFX).mk: $(SCENES)/%.json data/calibration/%.json tools/shard-plan.sh $(PLAN_SETTINGS) | $(KNUDSEN)
