@@ -36,8 +36,7 @@ ifneq ($(filter $(SWEEP_GOALS) all banner sweep-banner pipeline-all report from-
   endif
   # Which published map the points are taken from (SWEEP_PUBLISHED= takes none), rewritten only
   # when it changes, so that the expansion follows it.
-  $(shell mkdir -p $(SWEEP_DIR) && { echo '$(SWEEP_PUBLISHED)' | cmp -s - $(SWEEP_DIR)/published.txt \
-    || echo '$(SWEEP_PUBLISHED)' > $(SWEEP_DIR)/published.txt; })
+  $(call keep_value,$(SWEEP_DIR)/published.txt,$(SWEEP_PUBLISHED))
   -include $(SWEEP_DIR)/points.mk
 endif
 
