@@ -24,7 +24,7 @@ int run_report_numbers(const Params& p, int, char**) {
   pipeline::figure_numbers(r.numbers, plan, where);
   pipeline::convergence_numbers(r.numbers, plan, where);
   pipeline::relaxation_numbers(r.numbers, plan, where);
-  const auto claims = pipeline::measure_claims(plan, where, r.widths);
+  const auto claims = pipeline::measure_claims(plan, where);
   pipeline::claims_numbers(r.numbers, claims);
   auto one_commuter = pipeline::one_commuter_numbers(r.numbers, where, r.md_scenes);
   pipeline::provenance_numbers(r.numbers, pipeline::read_sources(p.text("sources"), where),

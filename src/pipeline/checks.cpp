@@ -13,6 +13,7 @@
 #include "pipeline/latex_numbers.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "pipeline/tolerances.h"
 #include "runs/two_rods.h"
 
 namespace knudsen::pipeline {
@@ -126,6 +127,16 @@ CheckResult judged(CheckResult r, const Estimate& e) {
   return r;
 }
 
+// A quantity against the band the paper allows it (tolerances.h), the one its claim reads: it
+// passes when its 3-sigma range meets the band, so that a check never passes what the claim
+// finds to disagree, nor fails what the claim confirms.
+CheckResult band_check(const Label& quantity, const std::string& file, const Estimate& e,
+                       const Band& b) {
+  return judged(
+      within(quantity, file, e.value, 0.5 * (b.lo + b.hi), 0.5 * (b.hi - b.lo) + kSigmas * e.err),
+      e);
+}
+
 // The mean density of the md data's dilute window (its summary dilute_n) against `expected`, by
 // `rel`, within 3 of its errors and `slack` more.
 std::vector<CheckResult> dilute_density_against(const nlohmann::json& c, const DataLocation& w,
@@ -142,14 +153,13 @@ double no_slack(const System&) {
   return 0.0;
 }
 
-// The continuum formula does not resolve the commuter's own diameter: its centre ranges over
-// L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
+// Eq. (17) at the model's resolution: one rod over a free length that ends in the boundary
+// region (tolerances.h, the band of the claim).
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
-  return dilute_density_against(
-      c, w, kWithin,
-      {"dilute density n against 1/(L/d - (N-1))", "dilute $\\tilde n$ against $1/(L/d-(N-1))$"},
-      commuter_density,
-      [](const System& s) { return commuter_centre_density(s) - commuter_density(s); });
+  const MdResult m = load_md(w.path(field(c, "md")));
+  return {band_check({"dilute density n against Eq. (17) at the boundary region's resolution",
+                      "dilute $\\tilde n$ against Eq.~(17), free length to the boundary region"},
+                     m.path, md_summary(m, "dilute_n"), eq17_band(boundary_region(m)))};
 }
 
 // The sharper statement the data support (see the report): one rod whose centre ranges over
@@ -176,12 +186,9 @@ std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& 
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
-  const Estimate T = md_summary(m, "plateau_T");
-  return {judged(
-      within({"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
-             m.path, T.value, footnote27_temperature(m.sys),
-             kSigmas * T.err + footnote27_ambiguity(m.sys)),
-      T)};
+  return {band_check(
+      {"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
+      m.path, md_summary(m, "plateau_T"), footnote27_band(m.sys))};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
@@ -193,14 +200,14 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
                          "largest $|E_{\\mathrm{exch}}|$ in the dilute region"},
                         m.path, dil.value, 0.0, kSigmas * dil.err));
 
-  // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
-  // a quarter of the cluster's length inside it.
-  const double lo = first_reaching(m.x, m.n, 0.01).value_or(m.sys.L_over_d());
-  const double hi = m.sys.x1_packed() + (m.sys.N - 1) / 4.0;
-  const double xm = argmax_position(m.x, m.E);
-  out.push_back(within({"position of the largest E_exch against the cluster edge",
-                        "position of the largest $E_{\\mathrm{exch}}$ against the cluster edge"},
-                       m.path, xm, (lo + hi) / 2, (hi - lo) / 2));
+  // The maximum sits at the cluster's edge: the run's summary exch_peak_x against the band of
+  // its claim (tolerances.h), relative to x1.
+  Estimate peak = md_summary(m, "exch_peak_x");
+  peak.value -= m.sys.x1_packed();
+  out.push_back(band_check({"position of the largest E_exch minus x1, against the boundary region",
+                            "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1$, "
+                            "against the boundary region"},
+                           m.path, peak, edge_band(m.sys, boundary_region(m))));
 
   // At the insulating wall the exchange has fallen well below its maximum.
   const std::size_t imax =

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "common/error.h"
@@ -14,11 +15,51 @@
 #include "observers/blocking.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "pipeline/tolerances.h"
 #include "runs/gas_statistics.h"
 #include "runs/jackknife.h"
 #include "runs/summaries.h"
 
 namespace knudsen::pipeline {
+
+// The C each replica allows: the jackknife pseudo-values R C - (R - 1) C_(-j) of the fit.
+std::vector<double> replica_cs(const ModelData& fit) {
+  std::vector<double> out;
+  const auto* f = fit.meta.contains("fit") ? &fit.meta.at("fit") : nullptr;
+  if (!f || !f->contains("C_leave_one_out") || !f->contains("C")) return out;
+  const auto loo = f->at("C_leave_one_out").get<std::vector<double>>();
+  const double R = static_cast<double>(loo.size()), C = f->at("C").get<double>();
+  for (double c : loo) out.push_back(R * C - (R - 1) * c);
+  return out;
+}
+
+// The closed-form model of `m` (its scene and closure) at another C; nullopt for C <= 0, where
+// the model has no cluster.
+std::optional<models::ExactSolution> model_at(const ModelData& m, double C) {
+  if (!(C > 0)) return std::nullopt;
+  models::HydroProblem pb;
+  const auto* params = m.meta.contains("params") ? &m.meta.at("params") : nullptr;
+  pb.model = models::parse_model(params && params->contains("model")
+                                     ? params->at("model").get<std::string>()
+                                     : std::string("vdw"));
+  pb.N = m.sys.N;
+  pb.L = m.sys.L_over_d();
+  pb.epsilon = models::epsilon_of(m.sys.e);
+  pb.C = C;
+  return models::ExactSolution(pb);
+}
+
+// f of the model of `m` at each replica's C of `fit` (NaN where that C is not positive).
+std::vector<double> through_c(const ModelData& m, const ModelData& fit,
+                              const std::function<double(const models::ExactSolution&)>& f) {
+  std::vector<double> out;
+  for (double C : replica_cs(fit)) {
+    const auto sol = model_at(m, C);
+    out.push_back(sol ? f(*sol) : NAN);
+  }
+  return out;
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -86,49 +127,6 @@ std::vector<double> paired(const std::vector<double>& a, const std::vector<doubl
   return out;
 }
 
-// The C each replica allows: the jackknife pseudo-values R C - (R - 1) C_(-j) of the fit.
-std::vector<double> replica_cs(const ModelData& fit) {
-  std::vector<double> out;
-  const auto* f = fit.meta.contains("fit") ? &fit.meta.at("fit") : nullptr;
-  if (!f || !f->contains("C_leave_one_out") || !f->contains("C")) return out;
-  const auto loo = f->at("C_leave_one_out").get<std::vector<double>>();
-  const double R = static_cast<double>(loo.size()), C = f->at("C").get<double>();
-  for (double c : loo) out.push_back(R * C - (R - 1) * c);
-  return out;
-}
-
-// The closed-form model of `m` (its scene and closure) at another C; nullopt for C <= 0, where
-// the model has no cluster.
-std::optional<models::ExactSolution> model_at(const ModelData& m, double C) {
-  if (!(C > 0)) return std::nullopt;
-  models::HydroProblem pb;
-  const auto* params = m.meta.contains("params") ? &m.meta.at("params") : nullptr;
-  pb.model = models::parse_model(params && params->contains("model")
-                                     ? params->at("model").get<std::string>()
-                                     : std::string("vdw"));
-  pb.N = m.sys.N;
-  pb.L = m.sys.L_over_d();
-  pb.epsilon = models::epsilon_of(m.sys.e);
-  pb.C = C;
-  return models::ExactSolution(pb);
-}
-
-// f of the model of `m` at each replica's C of `fit` (NaN where that C is not positive).
-std::vector<double> through_c(const ModelData& m, const ModelData& fit,
-                              const std::function<double(const models::ExactSolution&)>& f) {
-  std::vector<double> out;
-  for (double C : replica_cs(fit)) {
-    const auto sol = model_at(m, C);
-    out.push_back(sol ? f(*sol) : NAN);
-  }
-  return out;
-}
-
-// The model's S (measures.h) in closed form: the rods left of x̃1 beyond the commuter's share.
-double exact_spread(const models::ExactSolution& sol, const System& s) {
-  return sol.mass_left_of(s.x1_packed()) - commuter_density(s) * s.x1_packed();
-}
-
 // The run's own summary of an observable; a value or error written as null reads as NaN and
 // settles nothing.
 Observed observed(const MdResult& m, const char* name) {
@@ -172,17 +170,34 @@ std::string system_text(const System& s) {
   return "$N=" + std::to_string(s.N) + "$, $e=" + latex_exact(s.e) + "$";
 }
 
-Claim interval_claim(std::string statement, std::string measured, std::string allowed,
-                     const Observed& o, double lo, double hi, int digits = 3) {
+// The interval [lo, hi] in the table's words, with the letter of its source.
+std::string band_text(double lo, double hi, int digits, ToleranceSource src) {
+  const char* letter = src == ToleranceSource::PaperNumber   ? "a"
+                       : src == ToleranceSource::PaperFigure ? "b"
+                                                             : "c";
+  const auto end = [&](double v) {
+    return std::isinf(v) ? std::string(v > 0 ? "\\infty" : "-\\infty") : latex_number(v, digits);
+  };
+  return "$[" + end(lo) + ", " + end(hi) + "]$ (" + letter + ")";
+}
+
+// One row of a claim: the measurement `o` of scene `stem` against the band `b`.
+Claim row(const std::string& group, const std::string& stem, std::string statement,
+          std::string measured, const Observed& o, const Band& b, int digits = 3) {
   Claim c;
+  c.group = group;
+  c.scene = stem;
+  c.key = stem.empty() ? group : group + "-" + stem;
   c.statement = std::move(statement);
   c.measured = std::move(measured);
-  c.allowed = std::move(allowed);
+  c.allowed = band_text(b.lo, b.hi, digits, b.source);
+  c.source = b.source;
+  c.source_text = b.why;
   c.value = o.value;
   c.error = o.error;
   c.converged = o.converged;
-  c.lo = lo;
-  c.hi = hi;
+  c.lo = b.lo;
+  c.hi = b.hi;
   c.digits = digits;
   c.averaged_t0 = o.averaged_t0;
   c.needed_t0 = o.needed_t0;
@@ -196,81 +211,65 @@ double dilute_region_end(const MdResult& m) {
   return first_reaching(m.x, m.n, (1 + kVisible) * wall).value_or(m.sys.x1_packed());
 }
 
-// The dilute window (runs/observables.h) as the measured column says it, with where the dilute
-// region of the profile ends, which the window must not reach.
+// The dilute window (runs/observables.h) as the measured column says it.
 std::string window_text(const MdResult& m) {
-  return "$2\\le\\tilde x\\le0.1\\,\\tilde x_1=" + latex_number(dilute_window(m.sys).hi, 3) +
-         "$ (the dilute region ends at $\\tilde x=" + latex_number(dilute_region_end(m), 3) + "$)";
+  return "$2\\le\\tilde x\\le" + latex_number(dilute_window(m.sys).hi, 3) + "$";
 }
 
-// The dilute density of one rod over the free length, Eq. (17), allowed half the one-diameter
-// difference from one rod over the range of its centre, 1/(L/d - N), which a continuum
-// description does not resolve.
-Claim dilute_density_claim(const MdResult& m, const std::string& stem, const Observed& o,
-                           const std::string& state) {
-  const double p = commuter_density(m.sys), half = 0.5 * (commuter_centre_density(m.sys) - p);
-  return interval_claim("dilute density $1/(L/d-(N-1))$, Eq.~(17)" + state,
-                        "$\\tilde n$, " + window_text(m) + ", " + scene(stem),
-                        "$" + latex_number(p, 5) + "\\pm" + latex_number(half, 2) +
-                            "$ (half the one-rod difference to $1/(L/d-N)$)",
-                        o, p - half, p + half, 5);
+std::string boundary_latex(Window b) {
+  return "boundary region $[" + latex_number(b.lo, 4) + ", " + latex_number(b.hi, 4) + "]$";
 }
 
-// Footnote 27: the plateau T̃ ≈ 1 - (N - 1)(1 - e), the leading order of [1 - (1 - e)/2]^{2(N-1)};
-// allowed: both forms and their leading-order ambiguity.
-Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& o,
-                    const std::string& state) {
-  const double lin = 1 - (m.sys.N - 1) * (1 - m.sys.e), fn = footnote27_temperature(m.sys);
-  const double amb = footnote27_ambiguity(m.sys);
-  const double lo = std::min(lin, fn) - amb, hi = std::max(lin, fn) + amb;
-  return interval_claim(
-      "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)" + state,
-      "$\\tilde T$, " + window_text(m) + ", " + scene(stem) + ", " + system_text(m.sys),
-      "$[" + latex_number(lo, 5) + ", " + latex_number(hi, 5) + "]$ (both forms of footnote 27)", o,
-      lo, hi, 5);
+}  // namespace
+
+Claim eq17_claim(const MdResult& m, const std::string& stem, const Observed& o) {
+  const Window b = boundary_region(m);
+  return row("eq17", stem, "dilute density $1/(L/d-(N-1))$, Eq.~(17), at the model's resolution",
+             "$\\tilde n$, " + window_text(m) + ", " + scene(stem) + "; " + boundary_latex(b), o,
+             eq17_band(b), 5);
 }
 
-// "An energy loss of approximately 5 %" at N = 567: one significant digit, [4.5, 5.5] %.
-Claim five_percent_claim(const MdResult& m, const std::string& stem) {
+Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& o) {
+  return row("plateau", stem, "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
+             "$\\tilde T$, " + window_text(m) + ", " + scene(stem) + ", " + system_text(m.sys), o,
+             footnote27_band(m.sys), 5);
+}
+
+Claim energy_loss_claim(const MdResult& m, const std::string& stem) {
   const Observed T = observed_plateau_T(m);
-  return interval_claim("about 5\\,\\% energy loss at $N=567$ (footnote 27)",
-                        "$1-\\tilde T$, " + window_text(m) + ", " + scene(stem),
-                        "$[0.045, 0.055]$ (``about 5\\,\\%'')",
-                        {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0}, 0.045,
-                        0.055, 3);
+  return row("loss", "", "about 5\\,\\% energy loss at $N=567$ (footnote 27)",
+             "$1-\\tilde T$, " + window_text(m) + ", " + scene(stem),
+             {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0},
+             energy_loss_band(m.sys), 3);
 }
 
-// The paper's steady state is always one rod in the gas: the fraction of the time with k >= 2,
-// allowed below 1 %. Its error is the replicas' scatter (runs/gas_statistics.h), converged when
-// every replica met kDeep episodes (the rule of ten of runs/summaries.h).
 Claim one_rod_claim(const std::vector<runs::ReplicaRecord>& records, const std::string& stem) {
   const runs::GasStatistics g = runs::gas_statistics(records);
   const runs::HighFraction f = runs::high_fraction(g);
+  // Converged when every replica met kDeep episodes (the rule of ten of runs/summaries.h).
   const bool enough = !g.episodes_per_replica.empty() &&
                       std::all_of(g.episodes_per_replica.begin(), g.episodes_per_replica.end(),
                                   [](std::uint64_t n) { return n >= runs::kDeep; });
-  Claim c = interval_claim("the steady state is one rod in the gas (Sec.~II)",
-                           "fraction of the time with $k\\ge2$ rods in the gas, " + scene(stem),
-                           "$[0, 0.01]$ (``always'': under 1\\,\\% of the time)",
-                           {f.value, f.error, enough}, 0.0, 0.01, 3);
+  Claim c = row("onerod", stem, "the steady state is one rod in the gas (Sec.~II)",
+                "fraction of the time with $k\\ge2$ rods in the gas, " + scene(stem),
+                {f.value, f.error, enough}, one_rod_band(), 3);
   c.replicas = g.high_fraction_per_replica;
   return c;
 }
 
-// The largest x_CM of the traces against the close-packed bound: a strict bound, exact.
-Claim x_cm_bound_claim(const std::vector<MdResult>& traces, const std::vector<std::string>& stems) {
-  double worst = -kInf;
-  std::string where;
-  for (std::size_t i = 0; i < traces.size(); ++i) {
-    if (traces[i].trace_x_cm.empty()) throw UsageError(traces[i].path + ": no x_CM trace");
-    worst = std::max(worst, max_x_cm(traces[i]) - x_cm_bound(traces[i].sys));
-    where += (i ? ", " : "") + scene(stems[i]);
-  }
-  return interval_claim("$x_{\\mathrm{CM}}\\le L-d(N-1)/2$ (Fig.~3)",
-                        "largest $\\tilde x_{\\mathrm{CM}}-[L/d-(N-1)/2]$ over the traces " + where,
-                        "$\\le0$ (round-off $10^{-9}L/d$)", {worst, 0.0, true}, -kInf,
-                        1e-9 * traces.front().sys.L_over_d(), 3);
+Claim x_cm_bound_claim(const MdResult& trace, const std::string& stem) {
+  if (trace.trace_x_cm.empty()) throw UsageError(trace.path + ": no x_CM trace");
+  const double L = trace.sys.L_over_d();
+  return row("xcmbound", stem, "$x_{\\mathrm{CM}}\\le L-d(N-1)/2$ (Fig.~3)",
+             "largest $\\tilde x_{\\mathrm{CM}}-[L/d-(N-1)/2]$ over the trace, " + scene(stem),
+             {max_x_cm(trace) - x_cm_bound(trace.sys), 0.0, true},
+             {-kInf, 1e-9 * L, ToleranceSource::PaperNumber,
+              "\"the maximal value of x_CM = L - d(N - 1)/2 corresponding to a close-packed "
+              "cluster\" (Fig. 3): a strict bound, to the round-off 1e-9 L/d of the trace"},
+             3);
 }
+
+namespace {
 
 // The mean distance of x_CM below its bound, with its blocking error over the trace.
 Observed distance_below_bound(const MdResult& m) {
@@ -280,187 +279,338 @@ Observed distance_below_bound(const MdResult& m) {
   return {b.mean, b.error, b.converged};
 }
 
-// Fig. 3(b): at e = 0.9999 x_CM stays closer to the bound than at e = 0.99.
+}  // namespace
+
 Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std::string& a,
                         const std::string& b) {
   const Observed da = distance_below_bound(rough), db = distance_below_bound(smooth);
-  return interval_claim(
+  return row(
+      "xcmcloser", "",
       "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_exact(smooth.sys.e) + "$ than at $" +
-          latex_exact(rough.sys.e) + "$",
+          latex_exact(rough.sys.e) + "$ (Fig.~3)",
       "mean distance below the bound, " + scene(a) + " minus " + scene(b) + " (blocking errors)",
-      "$>0$", {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
-      0.0, kInf, 3);
+      {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
+      {0.0, kInf, ToleranceSource::PaperNumber,
+       "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference"},
+      3);
 }
 
-// Fig. 4: from the smallest e to the largest the MD spread S falls and the hydrodynamic one
-// grows, each by a relative change a reader of the figure sees (kVisible). The MD rows' replica
-// values are paired across the two runs; the model's are the closed form at each replica's C.
-std::vector<Claim> width_claims(std::vector<WidthRow> w, const ModelData& fit) {
-  if (w.size() < 2) throw UsageError("check plan: the claims need at least two width scenes");
-  std::sort(w.begin(), w.end(), [](const WidthRow& a, const WidthRow& b) { return a.e < b.e; });
-  const WidthRow &lo = w.front(), &hi = w.back();
-  const std::string es = "$e=" + latex_exact(hi.e) + "$ over $e=" + latex_exact(lo.e) + "$";
-  const auto change = [](double a, double b) { return b / a - 1; };
-  const std::string visible = latex_number(100 * kVisible, 2) + "\\,\\%";
-  // Each S is its run's summary spread_S, with the larger of its blocking and replica errors;
-  // the error of the ratio by first-order propagation.
-  const double rel = std::hypot(hi.md_err / hi.md, lo.md_err / lo.md) * hi.md / lo.md;
-  Claim md = interval_claim(
-      "MD transition narrows as $e\\to1$ (Fig.~4(a, b))",
-      "relative change of the MD spread $S$, " + es + ", the runs' errors",
-      "$\\le-" + latex_number(kVisible, 2) + "$ (a visible narrowing, " + visible + ")",
-      {change(lo.md, hi.md), rel, hi.md_converged && lo.md_converged}, -kInf, -kVisible, 3);
-  md.key = "narrows";
-  md.replicas = paired(lo.md_replicas, hi.md_replicas, change);
-  Claim hydro = interval_claim(
-      "hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
-      "relative change of the hydrodynamic spread $S$ at one $C$, " + es,
-      "$\\ge" + latex_number(kVisible, 2) + "$ (a visible widening, " + visible + ")",
-      {change(lo.hydro, hi.hydro), 0.0, true}, kVisible, kInf, 3);
-  hydro.key = "widens";
-  if (lo.hydro_model && hi.hydro_model) {
-    const auto S = [&](const ModelData& m) {
-      return through_c(m, fit,
-                       [&](const models::ExactSolution& sol) { return exact_spread(sol, m.sys); });
+namespace {
+
+// A change that a reader of the paper's figure sees (b).
+Band visible_change(double lo, double hi, const std::string& figure) {
+  return {lo, hi, ToleranceSource::PaperFigure,
+          "a relative change of " + std::to_string(static_cast<int>(100 * kVisible)) +
+              " %, the least a reader of " + figure + " sees"};
+}
+
+// The relative change b/a - 1 with the error of the replicas' paired changes (their standard
+// deviation over sqrt(R)); a width has no blocking estimate, so it is never converged and the
+// replicas decide.
+Observed relative_change(double a, double b, const std::vector<double>& paired_changes) {
+  double mean = 0, var = 0;
+  const double R = static_cast<double>(paired_changes.size());
+  for (double v : paired_changes) mean += v / R;
+  for (double v : paired_changes) var += (v - mean) * (v - mean) / (R - 1);
+  return {b / a - 1, R >= 2 ? std::sqrt(var / R) : NAN, false};
+}
+
+double length(Window w) {
+  return w.hi - w.lo;
+}
+
+}  // namespace
+
+std::vector<Claim> narrowing_claims(const MdResult& rough, const MdResult& sharp,
+                                    const std::vector<runs::ReplicaRecord>& rough_records,
+                                    const std::vector<runs::ReplicaRecord>& sharp_records,
+                                    const std::string& a, const std::string& b) {
+  const std::string es = "$e=" + latex_exact(sharp.sys.e) +
+                         "$ over $e=" + latex_exact(rough.sys.e) + "$, " + scene(b) + " over " +
+                         scene(a);
+  const std::string statement =
+      "MD transition narrows as $e\\to1$: ``very sharp density and temperature profiles'' "
+      "(Fig.~4(a, b))";
+  const Band band = visible_change(-kInf, -kVisible, "Fig. 4(a, b)");
+  std::vector<Claim> out;
+  for (const bool density : {true, false}) {
+    const auto width = [&](const MdResult& m, const std::vector<double>& v) {
+      return length(density ? rise_region(m.x, v, dilute_window(m.sys))
+                            : fall_region(m.x, v, dilute_window(m.sys)));
     };
-    hydro.replicas = paired(S(*lo.hydro_model), S(*hi.hydro_model), change);
-    hydro.through_c = true;
+    const auto own = [&](const MdResult& m, const std::vector<runs::ReplicaRecord>& r) {
+      return per_replica(
+          m, r, [&](const runs::ReplicaProfile& p) { return width(m, density ? p.n : p.T); });
+    };
+    const double wa = width(rough, density ? rough.n : rough.T);
+    const double wb = width(sharp, density ? sharp.n : sharp.T);
+    const auto changes = paired(own(rough, rough_records), own(sharp, sharp_records),
+                                [](double x, double y) { return y / x - 1; });
+    Claim c = row("narrows", density ? "density" : "temperature", statement,
+                  std::string(density ? "the density's rise, 10--90\\,\\% of it"
+                                      : "the temperature's fall, 90--10\\,\\% of it") +
+                      ": relative change of its width " + es + " (widths $" + latex_number(wa, 3) +
+                      "$ and $" + latex_number(wb, 3) + "$)",
+                  relative_change(wa, wb, changes), band, 3);
+    c.replicas = changes;
+    out.push_back(std::move(c));
   }
-  return {md, hydro};
+  return out;
 }
 
-// Fig. 6: no energy exchange in the gas, relative to the peak (a magnitude: no lower end).
+namespace {
+
+// The closed form's density on the MD bins' centres, for its transition's width.
+std::vector<double> model_density_at(const models::ExactSolution& sol,
+                                     const std::vector<double>& x) {
+  std::vector<double> n;
+  for (double xi : x) n.push_back(sol.at_position(xi).n);
+  return n;
+}
+
+}  // namespace
+
+Claim widening_claim(const ModelData& rough, const ModelData& sharp, const ModelData& fit) {
+  const auto width = [](const ModelData& m, const std::vector<double>& x,
+                        const std::vector<double>& n) {
+    return length(rise_region(x, n, dilute_window(m.sys)));
+  };
+  const double wa = width(rough, rough.x, rough.n), wb = width(sharp, sharp.x, sharp.n);
+  Claim c = row("widens", "", "hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
+                "relative change of the width of the model's density rise (10--90\\,\\%) at one "
+                "$C$, $e=" +
+                    latex_exact(sharp.sys.e) + "$ over $e=" + latex_exact(rough.sys.e) +
+                    "$ (widths $" + latex_number(wa, 3) + "$ and $" + latex_number(wb, 3) + "$)",
+                {wb / wa - 1, 0.0, true}, visible_change(kVisible, kInf, "Fig. 4(c, d)"), 3);
+  // On the MD bins' centres: the same sampling as the MD's width.
+  std::vector<double> bins;
+  for (double x = 0.5; x < rough.sys.L_over_d(); x += 1.0) bins.push_back(x);
+  const auto at = [&](const ModelData& m) {
+    return through_c(m, fit, [&](const models::ExactSolution& sol) {
+      return width(m, bins, model_density_at(sol, bins));
+    });
+  };
+  c.replicas = paired(at(rough), at(sharp), [](double x, double y) { return y / x - 1; });
+  c.through_c = true;
+  return c;
+}
+
 Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
-  const double largest = dil.value, err = dil.err;
   const double peak = *std::max_element(m.E.begin(), m.E.end());
   // No collision at all in the window is exact for this run; otherwise the blocking errors
   // must have converged.
-  const bool exact = largest == 0 && err == 0;
-  return interval_claim(
-      "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
-      "largest $|E_{\\mathrm{exch}}|$ over the peak, " + window_text(m) + ", " + scene(stem),
-      "$\\le0.01$", {largest / peak, err / peak, exact || all_bins_converged(m), averaged_t0(m)},
-      -kInf, 0.01, 2);
+  const bool exact = dil.value == 0 && dil.err == 0;
+  return row("exchzero", stem, "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
+             "largest $|E_{\\mathrm{exch}}|$ over the peak, " + window_text(m) + ", " + scene(stem),
+             {dil.value / peak, dil.err / peak, exact || all_bins_converged(m), averaged_t0(m)},
+             {-kInf, 0.01, ToleranceSource::PaperFigure,
+              "\"no energy exchange at all\" in the dilute region (Fig. 6): below a hundredth of "
+              "the peak, under a line's width on the figure's linear axis"},
+             2);
 }
 
-// Fig. 6: E_exch peaks at the cluster's edge: within a tenth of the cluster's length of x̃1.
 Claim exchange_peak_claim(const MdResult& m, const std::string& stem) {
   Observed o = observed(m, "exch_peak_x");
   o.value -= m.sys.x1_packed();
-  const std::string where = scene(stem);
-  const double tenth = 0.1 * (m.sys.N - 1);
-  return interval_claim(
-      "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
-      "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " + where,
-      "$\\pm" + latex_number(tenth, 3) + "$ (a tenth of the cluster)", o, -tenth, tenth, 3);
+  const Window b = boundary_region(m);
+  return row("exchpeak", stem,
+             "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
+             "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " +
+                 scene(stem) + "; " + boundary_latex(b),
+             o, edge_band(m.sys, b), 3);
 }
 
-// Figs. 4, 5: across the dilute region the MD T̃ is flat while the model's falls almost linearly.
-// MD: the relative change of the mean T̃ from the dilute window next to the hot wall to the last
-// fifth of the dilute region, [0.8, 1] x̃_g (x̃_g: dilute_region_end), each replica's from its
-// own profile. Model: T̃ halfway to x̃½ (where the MD density reaches one half), against the
-// straight line from T̃(0) = 1 to 0 at x̃½, at the fitted C and at each replica's.
 std::vector<Claim> temperature_shape_claims(const MdResult& md,
                                             const std::vector<runs::ReplicaRecord>& records,
-                                            const ModelData& h, const ModelData& fit,
-                                            const std::string& md_stem, const std::string& h_stem) {
-  const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
+                                            const std::string& md_stem) {
   const double xg = dilute_region_end(md);
   const Window near = dilute_window(md.sys), far{0.8 * xg, xg};
   const Estimate a = window_mean(md.x, md.T, md.T_err, near);
   const Estimate b = window_mean(md.x, md.T, md.T_err, far);
-  const double mid = interpolate(h.x, h.T, 0.5 * xh);
-  Claim flat = interval_claim(
-      "MD $\\tilde T$ flat across the dilute region (Figs.~4, 5)",
-      "relative change of $\\tilde T$ from $2\\le\\tilde x\\le" + latex_number(near.hi, 3) +
-          "$ to $[" + latex_number(far.lo, 3) + ", " + latex_number(far.hi, 3) +
+  Claim flat = row(
+      "flat", md_stem, "MD $\\tilde T$ constant across the dilute region (Sec.~III, Figs.~4, 5)",
+      "relative change of $\\tilde T$ from " + window_text(md) + " to $[" +
+          latex_number(far.lo, 3) + ", " + latex_number(far.hi, 3) +
           "]$, the dilute region ending where $\\tilde n$ first exceeds its wall value by " +
           latex_number(100 * kVisible, 2) + "\\,\\%, " + scene(md_stem),
-      "$(-" + latex_number(kVisible, 2) + ", " + latex_number(kVisible, 2) +
-          ")$ (no visible change)",
       {b.value / a.value - 1, std::hypot(a.err / a.value, b.err / b.value) * b.value / a.value,
        all_bins_converged(md), averaged_t0(md)},
-      -kVisible, kVisible, 3);
-  flat.key = "flat";
+      visible_change(-kVisible, kVisible, "Figs. 4(b), 5(b, d)"), 3);
   flat.replicas = per_replica(md, records, [&](const runs::ReplicaProfile& p) {
     const double t0 = window_mean(md.x, p.T, md.T_err, near).value;
     return window_mean(md.x, p.T, md.T_err, far).value / t0 - 1;
   });
-  Claim linear = interval_claim(
-      "hydrodynamic $\\tilde T$ falls almost linearly over the dilute region (Figs.~4, 5)",
-      "model $\\tilde T$ at $\\tilde x_{1/2}/2$, " + scene(h_stem),
-      "$0.5\\pm0.1$ (the straight line from 1 to 0 at $\\tilde x_{1/2}$)", {mid, 0.0, true}, 0.4,
-      0.6, 3);
-  linear.key = "linear";
+  return {flat};
+}
+
+Claim linear_claim(const MdResult& md, const ModelData& h, const ModelData& fit,
+                   const std::string& h_stem) {
+  const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
+  const double mid = interpolate(h.x, h.T, 0.5 * xh);
+  Claim linear =
+      row("linear", "",
+          "hydrodynamic $\\tilde T$ falls almost linearly over the dilute region (Figs.~4, 5)",
+          "model $\\tilde T$ at $\\tilde x_{1/2}/2$ ($\\tilde x_{1/2}$: where the MD $\\tilde n$ "
+          "reaches "
+          "one half), " +
+              scene(h_stem),
+          {mid, 0.0, true},
+          {0.4, 0.6, ToleranceSource::PaperFigure,
+           "\"an almost linear decrease over the entire diluted interval\" (Fig. 4(d), 5(b)): the "
+           "straight line from 1 to 0 gives 0.5 halfway, within 0.1 of the axis, what the figure "
+           "resolves of a curve's bend"},
+          3);
   linear.replicas = through_c(
       h, fit, [&](const models::ExactSolution& sol) { return sol.at_position(0.5 * xh).T; });
   linear.through_c = true;
-  return {flat, linear};
+  return linear;
 }
 
-// Where ñ first reaches one half (bin centre), the error of the crossing from the bin error and
-// the local slope (δx = σ_n / |dñ/dx̃|); NaN if it never does.
+namespace {
+
+// Where the MD density first reaches one half, interpolated between bin centres, with the error
+// of the crossing from the bin error and the local slope (δx = σ_n / |dñ/dx̃|); NaN if never.
 Estimate half_crossing(const std::vector<double>& x, const std::vector<double>& n,
                        const std::vector<double>& n_err) {
   for (std::size_t i = 1; i + 1 < x.size(); ++i)
     if (n[i] >= 0.5) {
       const double slope = (n[i + 1] - n[i - 1]) / (x[i + 1] - x[i - 1]);
-      return {x[i], std::abs(slope) > 0 ? n_err[i] / std::abs(slope) : NAN};
+      const double at = x[i - 1] + (0.5 - n[i - 1]) / (n[i] - n[i - 1]) * (x[i] - x[i - 1]);
+      return {at, std::abs(slope) > 0 ? n_err[i] / std::abs(slope) : NAN};
     }
   return {NAN, NAN};
 }
 
-// Fig. 7: the hybrid model's density jumps to the packed value at x̃1 = L/d - (N - 1). The MD's
-// reaches one half at x̃½; allowed within 1 % of the tube, what the paper's figure can show.
+}  // namespace
+
 Claim hybrid_density_claim(const MdResult& m, const std::vector<runs::ReplicaRecord>& records,
                            const std::string& stem) {
   const Estimate h = half_crossing(m.x, m.n, m.n_err);
-  const double tol = 0.01 * m.sys.L_over_d(), x1 = m.sys.x1_packed();
+  const double x1 = m.sys.x1_packed();
+  const Window b = boundary_region(m);
   Claim c =
-      interval_claim("localised-exchange model matches the MD density (Fig.~7)",
-                     "MD $\\tilde x_{1/2}$ minus the model's step at $\\tilde x_1$, " +
-                         scene(stem) + ", " + system_text(m.sys),
-                     "$\\pm" + latex_number(tol, 2) + "$ (1\\,\\% of $L/d$)",
-                     {h.value - x1, h.err, all_bins_converged(m), averaged_t0(m)}, -tol, tol, 3);
-  c.key = "hybrid";
+      row("hybrid", stem, "localised-exchange model matches the MD density (Fig.~7)",
+          "the model's step at $\\tilde x_1$ minus the MD's $\\tilde x_{1/2}$ ($" +
+              latex_number(h.value, 4) + "$), " + scene(stem) + ", " + system_text(m.sys) + "; " +
+              boundary_latex(b),
+          {x1 - h.value, h.err, all_bins_converged(m), averaged_t0(m)}, step_band(b, h.value), 3);
   c.replicas = per_replica(m, records, [&](const runs::ReplicaProfile& p) {
-    return half_crossing(m.x, p.n, m.n_err).value - x1;
+    return x1 - half_crossing(m.x, p.n, m.n_err).value;
   });
   return c;
 }
 
-// Sec. III: the model's Φ̃ and T̃ vanish at a point x̃1 before the wall. The closed form's T̃ at
-// the wall is sech²(sN/2) > 0; its log is exact (no statistics).
 Claim vanishing_claim(const ModelData& h, const ModelData& fit, const std::string& stem) {
+  const double L = h.sys.L_over_d();
+  const auto before_wall = [L](const models::ExactSolution& sol) {
+    return sol.x_below_roundoff().value_or(L) - L;
+  };
+  const auto sol = model_at(h, h.meta.value("C", NAN));
   const double lnTL = h.meta.value("lnT_L", NAN);
-  Claim c = interval_claim(
-      "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ (Sec.~III)",
-      "$\\log_{10}\\tilde T$ at the elastic wall (closed form), " + scene(stem),
-      "$-\\infty$ ($\\tilde T=0$)", {lnTL / std::log(10.0), 0.0, true}, -kInf, -kInf, 4);
-  c.key = "vanish";
-  c.replicas = through_c(
-      h, fit, [](const models::ExactSolution& sol) { return sol.lnT_L() / std::log(10.0); });
+  Claim c = row("vanish", "",
+                "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ in the paper's "
+                "numerical solution (Sec.~III)",
+                "where the closed form's $\\tilde T$ falls below the double round-off $2^{-53}$, "
+                "minus $L/d$, " +
+                    scene(stem) + " (the closed form itself: $\\log_{10}\\tilde T=" +
+                    latex_number(lnTL / std::log(10.0), 4) + "$ at the wall, never 0)",
+                {sol ? before_wall(*sol) : NAN, 0.0, true},
+                {-kInf, -1.0, ToleranceSource::PaperNumber,
+                 "\"the heat flux vanishes already at some location before the right wall ... "
+                 "The temperature becomes zero here\": a statement about a numerical integration, "
+                 "judged in double precision, where zero is T below 2^-53, at least one diameter "
+                 "before the wall"},
+                4);
+  c.replicas = through_c(h, fit, before_wall);
   c.through_c = true;
   return c;
 }
 
-// Sec. III: one C serves every scene: C fitted on each scene alone, the same within 10 %. The
-// replicas' Cs of the two fits, paired.
-Claim one_c_claim(const ModelData& a, const ModelData& b, const std::string& sa,
-                  const std::string& sb) {
-  const Estimate ca = fitted_C(a), cb = fitted_C(b);
-  const double tol = 0.1 * ca.value;
-  Claim c = interval_claim("one constant $C$ serves every scene (Sec.~III)",
-                           "$C$ fitted on " + scene(sb) + " minus on " + scene(sa),
-                           "$\\pm" + latex_number(tol, 2) + "$ (10\\,\\% of $C$)",
-                           {cb.value - ca.value, std::hypot(ca.err, cb.err), true}, -tol, tol, 3);
-  c.key = "onec";
-  c.replicas = paired(replica_cs(a), replica_cs(b), [](double x, double y) { return y - x; });
-  c.through_c = true;
+CProfile c_profile(const MdResult& md, const ModelData& fit) {
+  CProfile p;
+  p.fitted = fitted_C(fit).value;
+  int nu = 0;
+  for (double e : md.n_err) nu += e > 0;
+  p.chi2_allowed = 1 + kClaimSigmas * std::sqrt(2.0 / nu);
+  for (double lg = kLogCLow; lg <= kLogCHigh + 1e-9; lg += kLogCStep) {
+    const auto sol = model_at(fit, std::pow(10.0, lg));
+    double r = 0, chi2 = 0;
+    for (std::size_t i = 0; i < md.x.size(); ++i) {
+      const double a = std::max(md.x[i] - 0.5 * md.bin, 0.0);
+      const double b = std::min(md.x[i] + 0.5 * md.bin, md.sys.L_over_d());
+      const double d = (sol->mass_left_of(b) - sol->mass_left_of(a)) / (b - a) - md.n[i];
+      r += d * d;
+      if (md.n_err[i] > 0) chi2 += d * d / (md.n_err[i] * md.n_err[i]);
+    }
+    p.log10_C.push_back(lg);
+    p.rms.push_back(std::sqrt(r / static_cast<double>(md.x.size())));
+    p.chi2_reduced.push_back(chi2 / nu);
+  }
+  const auto at = [&](const std::vector<double>& v) {
+    const auto k = std::min_element(v.begin(), v.end()) - v.begin();
+    return std::pow(10.0, p.log10_C[static_cast<std::size_t>(k)]);
+  };
+  p.best_rms = at(p.rms);
+  p.best_chi2 = at(p.chi2_reduced);
+  p.least_chi2 = *std::min_element(p.chi2_reduced.begin(), p.chi2_reduced.end());
+  for (std::size_t k = 0; k < p.log10_C.size(); ++k) {
+    if (p.chi2_reduced[k] > p.chi2_allowed) continue;
+    const double C = std::pow(10.0, p.log10_C[k]);
+    p.lo = std::isnan(p.lo) ? C : std::min(p.lo, C);
+    p.hi = std::isnan(p.hi) ? C : std::max(p.hi, C);
+  }
+  p.at_grid_end =
+      p.lo <= std::pow(10.0, kLogCLow) * 1.0001 || p.hi >= std::pow(10.0, kLogCHigh) * 0.9999;
+  return p;
+}
+
+Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
+                  const std::string& sb, const std::vector<double>& other_fits) {
+  // The two intervals meet when the gap between them is not positive: log10(lo_b / hi_a) for b
+  // above a, log10(lo_a / hi_b) for a above b; the larger of the two is the gap. An empty
+  // interval gives NaN: no gap to judge.
+  const double gap = std::max(std::log10(b.lo / a.hi), std::log10(a.lo / b.hi));
+  const auto interval = [](const CProfile& p) {
+    return std::isnan(p.lo) ? std::string("none (least $\\chi^2_{\\mathrm{red}}=") +
+                                  latex_number(p.least_chi2, 3) +
+                                  "$ at $C=" + latex_number(p.best_chi2, 2) + "$)"
+                            : "$[" + latex_number(p.lo, 3) + ", " + latex_number(p.hi, 3) + "]$";
+  };
+  // The spread of C between the fit choices on the first scene.
+  double fmin = a.fitted, fmax = a.fitted;
+  std::string fits = latex_number(a.fitted, 3);
+  for (double c : other_fits) {
+    fits += ", " + latex_number(c, 3);
+    fmin = std::min(fmin, c);
+    fmax = std::max(fmax, c);
+  }
+  fits = scene(sa) + " $" + fits + "$, " + scene(sb) + " $" + latex_number(b.fitted, 3) + "$";
+  Claim c = row(
+      "onec", "", "one constant $C$ serves every scene (Sec.~III)",
+      "gap in $\\log_{10}C$ between the scenes' intervals of $C$ at which the model's density "
+      "lies within the MD errors ($\\chi^2_{\\mathrm{red}}\\le" +
+          latex_number(a.chi2_allowed, 3) + "$): " + scene(sa) + " " + interval(a) + ", " +
+          scene(sb) + " " + interval(b) + "; the fits' $C$ (unweighted first): " + fits,
+      {std::isnan(a.lo) || std::isnan(b.lo) ? NAN : gap, 0.0, !(a.at_grid_end || b.at_grid_end)},
+      {-kInf, 0.0, ToleranceSource::PhysicalScale,
+       "the MD density's own standard errors: a C is allowed on a scene when the model's density "
+       "at it, averaged over the MD bins, lies within them (reduced chi-square at most 1 + 3 "
+       "sqrt(2/bins)); one C serves both scenes when the two intervals meet"},
+      3);
+  if (std::isnan(a.lo) || std::isnan(b.lo))
+    c.unsettled =
+        "at no $C$ does the model's density lie within the MD errors, so the density "
+        "does not determine $C$: the fit's choice of objective does, and on " +
+        scene(sa) + " the choices differ by a factor $" + latex_number(fmax / fmin, 3) + "$";
+  else if (a.at_grid_end || b.at_grid_end)
+    c.unsettled =
+        "an interval reaches the end of the scanned $C$, so the density does not "
+        "determine $C$ there";
   return c;
 }
 
+namespace {
 // The data stem of a model result's path (data/<stem>[-fidelity].json without the directory).
 std::string stem_of(const ModelData& m) {
   const auto slash = m.path.find_last_of('/');
@@ -567,147 +717,219 @@ std::string settling_time(const Claim& c) {
          "}$" + (c.beta_measured ? ", measured" : "") + ")";
 }
 
-std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where,
-                                  const std::vector<WidthRow>& widths) {
+std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where) {
   if (!plan.contains("claims") || !plan.at("claims").is_object())
     throw UsageError("check plan needs a \"claims\" object naming the data of each claim");
   const auto& cl = plan.at("claims");
-  std::vector<Claim> out;
-  // The key of a claim of scene `stem`: "dilute-fig5-N187".
-  const auto keyed = [&out](const std::string& what, const std::string& stem) {
-    out.back().key = what + "-" + stem;
+  struct Scene {
+    std::string stem;
+    MdResult m;
+    std::vector<runs::ReplicaRecord> records;
   };
-  const std::string k1 = " at $k=1$ (one-commuter batches)";
-  for (const auto& s : stems_at(cl, "dilute")) {
-    const MdResult m = load_md(where.path(s));
-    const auto records = records_of(m);
-    out.push_back(dilute_density_claim(m, s, observed_dilute_n(m), ""));
+  std::map<std::string, Scene> runs_by_stem;
+  const auto md = [&](const std::string& s) -> const Scene& {
+    if (!runs_by_stem.count(s)) {
+      MdResult m = load_md(where.path(s));
+      auto r = records_of(m);
+      runs_by_stem.emplace(s, Scene{s, std::move(m), std::move(r)});
+    }
+    return runs_by_stem.at(s);
+  };
+  std::vector<Claim> out;
+  // The claims about the steady state, one row per MD scene of the release's profiles.
+  const auto steady = stems_at(cl, "steady_state");
+  for (const auto& s : steady) {
+    const Scene& r = md(s);
+    out.push_back(one_rod_claim(r.records, s));
+    out.back().averaged_t0 = averaged_t0(r.m);
+  }
+  for (const auto& s : stems_at(cl, "localised")) {
+    const Scene& r = md(s);
+    out.push_back(eq17_claim(r.m, s, observed_dilute_n(r.m)));
     attach_error_law(out.back(), where, s, "dilute_n");
-    out.back().replicas = replica_numbers(m, records, "dilute_n");
-    keyed("dilute", s);
-    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
-    out.push_back(dilute_density_claim(
-        m, s, {one.n.value, one.n.error, one.n.converged, one.time * averaged_t0(m)}, k1));
-    out.back().replicas = one.n_replicas;
-    keyed("dilute1", s);
-    out.push_back(one_rod_claim(records, s));
-    out.back().averaged_t0 = averaged_t0(m);
-    keyed("onerod", s);
+    out.back().replicas = replica_numbers(r.m, r.records, "dilute_n");
   }
-  for (const auto& s : stems_at(cl, "plateau")) {
-    const MdResult m = load_md(where.path(s));
-    const auto records = records_of(m);
-    out.push_back(plateau_claim(m, s, observed_plateau_T(m), ""));
+  for (const auto& s : steady) {
+    const Scene& r = md(s);
+    out.push_back(plateau_claim(r.m, s, observed_plateau_T(r.m)));
     attach_error_law(out.back(), where, s, "plateau_T");
-    out.back().replicas = replica_numbers(m, records, "plateau_T");
-    keyed("plateau", s);
-    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
-    out.push_back(plateau_claim(
-        m, s, {one.T.value, one.T.error, one.T.converged, one.time * averaged_t0(m)}, k1));
-    out.back().replicas = one.T_replicas;
-    keyed("plateau1", s);
+    out.back().replicas = replica_numbers(r.m, r.records, "plateau_T");
   }
-  const std::string loss = stem_at(cl, "loss");
-  const MdResult lossr = load_md(where.path(loss));
-  out.push_back(five_percent_claim(lossr, loss));
-  attach_error_law(out.back(), where, loss, "plateau_T");
-  for (double T : replica_numbers(lossr, records_of(lossr), "plateau_T"))
-    out.back().replicas.push_back(1 - T);
-  out.back().key = "loss";
+  {
+    const std::string loss = stem_at(cl, "loss");
+    const Scene& r = md(loss);
+    out.push_back(energy_loss_claim(r.m, loss));
+    attach_error_law(out.back(), where, loss, "plateau_T");
+    for (double T : replica_numbers(r.m, r.records, "plateau_T"))
+      out.back().replicas.push_back(1 - T);
+  }
   const auto traces = stems_at(cl, "traces");
-  std::vector<MdResult> tr;
-  for (const auto& s : traces) tr.push_back(load_md(where.path(s)));
-  out.push_back(x_cm_bound_claim(tr, traces));
-  out.back().key = "xcmbound";
-  if (tr.size() < 2) throw UsageError("check plan: \"claims\".\"traces\" needs two scenes");
-  out.push_back(x_cm_closer_claim(tr[0], tr[1], traces[0], traces[1]));
-  out.back().key = "xcmcloser";
+  if (traces.size() != 2)
+    throw UsageError("check plan: \"claims\".\"traces\" needs two scenes (e rising)");
+  for (const auto& s : traces) out.push_back(x_cm_bound_claim(md(s).m, s));
+  out.push_back(x_cm_closer_claim(md(traces[0]).m, md(traces[1]).m, traces[0], traces[1]));
+  {
+    const auto w = stems_at(cl, "narrows");
+    if (w.size() != 2)
+      throw UsageError("check plan: \"claims\".\"narrows\" needs two MD scenes (e rising)");
+    const Scene &a = md(w[0]), &b = md(w[1]);
+    for (auto& c : narrowing_claims(a.m, b.m, a.records, b.records, w[0], w[1]))
+      out.push_back(std::move(c));
+  }
   const std::string c0 = stem_at(cl, "C", 0), c1 = stem_at(cl, "C", 1);
   const ModelData ca = load_model(where.path(c0)), cb = load_model(where.path(c1));
-  auto widths_claims = width_claims(widths, ca);
-  out.push_back(std::move(widths_claims.at(0)));
-  out.push_back(unless_c_settled(std::move(widths_claims.at(1)), ca));  // the hydro spread
-  const std::string ex = stem_at(cl, "exchange");
-  const MdResult exr = load_md(where.path(ex));
-  out.push_back(exchange_zero_claim(exr, ex));
-  out.back().key = "exchzero";
-  out.push_back(exchange_peak_claim(exr, ex));
-  out.back().key = "exchpeak";
-  for (double x : replica_numbers(exr, records_of(exr), "exch_peak_x"))
-    out.back().replicas.push_back(x - exr.sys.x1_packed());
-  const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
-  const ModelData hydro_t = load_model(where.path(th));
-  const MdResult tmr = load_md(where.path(tm));
-  for (auto& c : temperature_shape_claims(tmr, records_of(tmr), hydro_t, ca, tm, th))
-    out.push_back(c.through_c ? unless_c_settled(std::move(c), ca) : std::move(c));
-  const std::string hy = stem_at(cl, "hybrid");
-  const MdResult hyr = load_md(where.path(hy));
-  out.push_back(hybrid_density_claim(hyr, records_of(hyr), hy));
+  {
+    const auto w = stems_at(cl, "widens");
+    if (w.size() != 2)
+      throw UsageError("check plan: \"claims\".\"widens\" needs two model runs (e rising)");
+    out.push_back(unless_c_settled(
+        widening_claim(load_model(where.path(w[0])), load_model(where.path(w[1])), ca), ca));
+  }
+  for (const auto& s : steady) out.push_back(exchange_zero_claim(md(s).m, s));
+  for (const auto& s : steady) {
+    const Scene& r = md(s);
+    out.push_back(exchange_peak_claim(r.m, s));
+    for (double x : replica_numbers(r.m, r.records, "exch_peak_x"))
+      out.back().replicas.push_back(x - r.m.sys.x1_packed());
+  }
+  for (const auto& s : steady)
+    for (auto& c : temperature_shape_claims(md(s).m, md(s).records, s)) out.push_back(c);
+  {
+    const std::string tm = stem_at(cl, "temperature", 0), th = stem_at(cl, "temperature", 1);
+    out.push_back(unless_c_settled(linear_claim(md(tm).m, load_model(where.path(th)), ca, th), ca));
+  }
+  for (const auto& s : stems_at(cl, "localised"))
+    out.push_back(hybrid_density_claim(md(s).m, md(s).records, s));
   const ModelData vanishing = load_model(where.path(stem_at(cl, "vanishing")));
   out.push_back(unless_c_settled(vanishing_claim(vanishing, ca, stem_at(cl, "vanishing")), ca));
-  out.push_back(unless_c_settled(unless_c_settled(one_c_claim(ca, cb, c0, c1), ca), cb));
+  {
+    const std::string m0 = stem_at(cl, "C_md", 0), m1 = stem_at(cl, "C_md", 1);
+    std::vector<double> fits;
+    for (const auto& s : stems_at(cl, "C_other_fits"))
+      fits.push_back(fitted_C(load_model(where.path(s))).value);
+    out.push_back(one_c_claim(c_profile(md(m0).m, ca), c_profile(md(m1).m, cb), m0, m1, fits));
+  }
   return out;
 }
 
+std::vector<ClaimVerdict> claim_verdicts(const std::vector<Claim>& rows) {
+  std::vector<ClaimVerdict> out;
+  for (const auto& c : rows) {
+    auto it = std::find_if(out.begin(), out.end(),
+                           [&](const ClaimVerdict& v) { return v.group == c.group; });
+    if (it == out.end()) {
+      out.push_back({c.group, c.statement, Verdict::Confirmed, {}, {}, 0});
+      it = out.end() - 1;
+    }
+    ++it->rows;
+    const Verdict v = verdict(c);
+    const std::string name = c.scene.empty() ? c.key : c.scene;
+    if (v == Verdict::Disagrees) it->disagreeing.push_back(name);
+    if (v == Verdict::NotSettled) it->unsettled.push_back(name);
+    it->verdict = !it->disagreeing.empty() ? Verdict::Disagrees
+                  : !it->unsettled.empty() ? Verdict::NotSettled
+                                           : Verdict::Confirmed;
+  }
+  return out;
+}
+
+namespace {
+
+std::string verdict_word(Verdict v) {
+  return v == Verdict::Confirmed   ? "confirmed"
+         : v == Verdict::Disagrees ? "\\textbf{disagrees}"
+                                   : "\\emph{not settled}";
+}
+
+// "3 are confirmed, none disagrees and 13 are not settled".
+std::string counts_clause(const int counts[3]) {
+  auto some = [](int n) { return n == 0 ? std::string("none") : std::to_string(n); };
+  return some(counts[0]) + " " + plural(counts[0], "is", "are") + " confirmed, " + some(counts[1]) +
+         " " + plural(counts[1] == 0 ? 1 : counts[1], "disagrees", "disagree") + " and " +
+         some(counts[2]) + " " + plural(counts[2], "is", "are") + " not settled";
+}
+
+std::string value_cell(const Claim& c) {
+  std::string value = cell(c.value, c.digits);
+  if (c.error > 0 && std::isfinite(c.error) && std::isfinite(c.value))
+    value = "$" + latex_pm(c.value, c.error) + "$";
+  return value + (c.converged ? "" : "\\,(n.c.)");
+}
+
+std::string names(const std::vector<std::string>& v) {
+  std::vector<std::string> t;
+  for (const auto& s : v) t.push_back("\\texttt{" + latex_text(s) + "}");
+  return latex_join(t);
+}
+
+}  // namespace
+
 void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
+  const auto verdicts = claim_verdicts(claims);
   std::string table;
-  int counts[3] = {0, 0, 0};
+  int rows[3] = {0, 0, 0}, groups[3] = {0, 0, 0};
+  std::string group;
   for (const auto& c : claims) {
     const Decision d = decide(c);
-    ++counts[static_cast<int>(d.verdict)];
-    std::string value = cell(c.value, c.digits);
-    if (c.error > 0 && std::isfinite(c.error) && std::isfinite(c.value))
-      value = "$" + latex_pm(c.value, c.error) + "$";
-    if (!c.converged) value += "\\,(n.c.)";
+    ++rows[static_cast<int>(d.verdict)];
     std::string why;
     if (d.verdict == Verdict::NotSettled) {
       why = settling_time(c);
       if (!c.unsettled.empty()) why = c.unsettled + (why.empty() ? "" : "; " + why);
     }
-    const std::string word = d.verdict == Verdict::Confirmed   ? "confirmed"
-                             : d.verdict == Verdict::Disagrees ? "\\textbf{disagrees}"
-                                                               : "\\emph{not settled}";
-    table += c.statement + " & " + c.measured + " & " + value + " & " + c.allowed + " & " + word +
+    // The statement and its verdict over every row once, on its first row.
+    std::string head;
+    if (c.group != group) {
+      group = c.group;
+      const auto& v = *std::find_if(verdicts.begin(), verdicts.end(),
+                                    [&](const ClaimVerdict& x) { return x.group == c.group; });
+      head = c.statement;
+      if (v.rows > 1) {
+        head += "\\newline claim: " + verdict_word(v.verdict);
+        if (!v.disagreeing.empty()) head += " (" + names(v.disagreeing) + ")";
+      }
+      if (!table.empty()) table += "\\midrule\n";
+    }
+    table += head + " & " + c.measured + " & " + value_cell(c) + " & " + c.allowed + " & " +
+             verdict_word(d.verdict) +
              (d.route == Route::None ? "" : std::string(" (") + route_name(d.route) + ")") +
              (why.empty() ? "" : ": " + why) + "\\\\\n";
-    if (!c.key.empty()) {
-      out.set("claims", c.key, verdict_name(d.verdict));
-      out.set("claims", c.key + "route", route_name(d.route));
-      out.set("claims", c.key + "v",
-              c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
-                                                    : latex_number(c.value, c.digits));
-      // The range of the sign test's values ("--" without any), defined for every claim so
-      // that the report builds at every fidelity.
-      const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
-      const bool any = !c.replicas.empty();
-      out.set("claims", c.key + "lo", any ? latex_number(*a, c.digits) : "--");
-      out.set("claims", c.key + "hi", any ? latex_number(*b, c.digits) : "--");
-    }
+    out.set("claims", c.key, verdict_name(d.verdict));
+    out.set("claims", c.key + "route", route_name(d.route));
+    out.set("claims", c.key + "v",
+            c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
+                                                  : latex_number(c.value, c.digits));
+    // The range of the sign test's values ("--" without any), defined for every claim so
+    // that the report builds at every fidelity.
+    const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
+    const bool any = !c.replicas.empty();
+    out.set("claims", c.key + "lo", any ? latex_number(*a, c.digits) : "--");
+    out.set("claims", c.key + "hi", any ? latex_number(*b, c.digits) : "--");
   }
-  // The claims that disagree, as \item lines for the report's list of disagreements.
+  // Each claim's verdict over its rows, \kn{claims}{<group>} (a claim of one row: its row's),
+  // and the claims that disagree, as \item lines naming the rows that do.
   std::string disagree;
-  for (const auto& c : claims) {
-    const Decision d = decide(c);
-    if (d.verdict != Verdict::Disagrees) continue;
-    const std::string value = c.error > 0 && std::isfinite(c.error)
-                                  ? "$" + latex_pm(c.value, c.error) + "$"
-                                  : cell(c.value, c.digits);
-    disagree += "\\item " + c.statement + ": " + c.measured + ", " + value + " against " +
-                c.allowed + " (route: " + route_name(d.route) + ").\n";
+  for (const auto& v : verdicts) {
+    ++groups[static_cast<int>(v.verdict)];
+    out.set("claims", v.group, verdict_name(v.verdict));
+    out.set("claims", v.group + "where", names(v.disagreeing));
+    if (v.verdict != Verdict::Disagrees) continue;
+    std::string items;
+    for (const auto& c : claims)
+      if (c.group == v.group && verdict(c) == Verdict::Disagrees)
+        items += (items.empty() ? "" : "; ") + c.measured + ", " + value_cell(c) + " against " +
+                 c.allowed + " (" + route_name(decide(c).route) + ")";
+    disagree += "\\item " + v.statement + ": " + items + ".\n";
   }
   out.set("claims", "disagreeitems", disagree.empty() ? "\\item none." : disagree);
   out.set("claims", "table", table);
+  out.set("claims", "n", std::to_string(verdicts.size()));
   out.set("claims", "rows", std::to_string(claims.size()));
-  out.set("claims", "confirmed", std::to_string(counts[0]));
-  out.set("claims", "disagrees", std::to_string(counts[1]));
-  out.set("claims", "notsettled", std::to_string(counts[2]));
-  // The counts as a clause: "3 are confirmed, none disagrees and 13 are not settled".
-  auto some = [](int n) { return n == 0 ? std::string("none") : std::to_string(n); };
-  out.set("claims", "counts",
-          some(counts[0]) + " " + plural(counts[0], "is", "are") + " confirmed, " +
-              some(counts[1]) + " " +
-              plural(counts[1] == 0 ? 1 : counts[1], "disagrees", "disagree") + " and " +
-              some(counts[2]) + " " + plural(counts[2], "is", "are") + " not settled");
+  out.set("claims", "confirmed", std::to_string(groups[0]));
+  out.set("claims", "disagrees", std::to_string(groups[1]));
+  out.set("claims", "notsettled", std::to_string(groups[2]));
+  out.set("claims", "counts", counts_clause(groups));
+  out.set("claims", "rowcounts", counts_clause(rows));
   out.number("claims", "sigmas", kClaimSigmas, 1);
   out.number("claims", "level", kSignLevel, 2);
   out.set("claims", "minreplicas", std::to_string(kMinReplicas));
@@ -728,38 +950,63 @@ nlohmann::json rounded(double v) {
 }  // namespace
 
 nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& c : claims) {
-    const Decision d = decide(c);
-    nlohmann::json values = nlohmann::json::array();
-    for (double v : c.replicas) values.push_back(rounded(v));
-    rows.push_back(
-        {{"key", c.key},
-         {"claim", c.statement},
-         {"measured", c.measured},
-         {"value", rounded(c.value)},
-         {"error", rounded(c.error)},
-         {"converged", c.converged},
-         {"allowed", {rounded(c.lo), rounded(c.hi)}},
-         {"allowed_text", c.allowed},
-         {"verdict", verdict_name(d.verdict)},
-         {"route", route_name(d.route)},
-         {"sign_test_values", values},
-         {"sign_test_values_are",
-          c.through_c ? "the model at each replica's C" : "each replica's own value"},
-         {"time_to_settle", d.verdict == Verdict::NotSettled ? nlohmann::json(settling_time(c))
-                                                             : nlohmann::json(nullptr)},
-         {"not_settled_because", c.unsettled.empty() || d.verdict != Verdict::NotSettled
-                                     ? nlohmann::json(nullptr)
-                                     : nlohmann::json(c.unsettled)}});
+  nlohmann::json out_claims = nlohmann::json::array();
+  nlohmann::json counts = {{"claims", {{"confirmed", 0}, {"disagrees", 0}, {"not settled", 0}}},
+                           {"rows", {{"confirmed", 0}, {"disagrees", 0}, {"not settled", 0}}}};
+  for (const auto& v : claim_verdicts(claims)) {
+    counts["claims"][verdict_name(v.verdict)] =
+        counts["claims"][verdict_name(v.verdict)].get<int>() + 1;
+    nlohmann::json rows = nlohmann::json::array();
+    const Claim* first = nullptr;
+    for (const auto& c : claims) {
+      if (c.group != v.group) continue;
+      if (!first) first = &c;
+      const Decision d = decide(c);
+      counts["rows"][verdict_name(d.verdict)] =
+          counts["rows"][verdict_name(d.verdict)].get<int>() + 1;
+      nlohmann::json values = nlohmann::json::array();
+      for (double x : c.replicas) values.push_back(rounded(x));
+      rows.push_back(
+          {{"key", c.key},
+           {"scene", c.scene},
+           {"measured", c.measured},
+           {"value", rounded(c.value)},
+           {"error", rounded(c.error)},
+           {"converged", c.converged},
+           {"allowed", {rounded(c.lo), rounded(c.hi)}},
+           {"allowed_text", c.allowed},
+           {"tolerance_source", c.source_text},
+           {"verdict", verdict_name(d.verdict)},
+           {"route", route_name(d.route)},
+           {"sign_test_values", values},
+           {"sign_test_values_are",
+            c.through_c ? "the model at each replica's C" : "each replica's own value"},
+           {"time_to_settle", d.verdict == Verdict::NotSettled ? nlohmann::json(settling_time(c))
+                                                               : nlohmann::json(nullptr)},
+           {"not_settled_because", c.unsettled.empty() || d.verdict != Verdict::NotSettled
+                                       ? nlohmann::json(nullptr)
+                                       : nlohmann::json(c.unsettled)}});
+    }
+    out_claims.push_back(
+        {{"key", v.group},
+         {"claim", v.statement},
+         {"tolerance_source",
+          {{"kind", tolerance_source_name(first->source)}, {"text", first->source_text}}},
+         {"verdict", verdict_name(v.verdict)},
+         {"disagrees_in", v.disagreeing},
+         {"not_settled_in", v.unsettled},
+         {"rows", rows}});
   }
   return {{"rule",
            {{"sigmas", kClaimSigmas},
             {"sign_test_level", kSignLevel},
             {"sign_test_min_replicas", kMinReplicas},
             {"visible_change", kVisible},
+            {"claim_verdict",
+             "confirmed when every row is, disagrees when any row does, else not settled"},
             {"definition", "docs/claims.md"}}},
-          {"claims", rows},
+          {"counts", counts},
+          {"claims", out_claims},
           {"one_commuter", std::move(one_commuter)}};
 }
 

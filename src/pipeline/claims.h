@@ -33,14 +33,19 @@
 // kAtEnd s of an end is at the end: no run length settles it. A claim whose error is not
 // converged needs at least the summary's own needed time (runs/summaries.h).
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "models/exact_solution.h"
 #include "pipeline/checks.h"
 #include "pipeline/latex_numbers.h"
 #include "pipeline/report_numbers.h"
 #include "pipeline/run_data.h"
+#include "pipeline/tolerances.h"
+#include "runs/jackknife.h"
 
 namespace knudsen::pipeline {
 
@@ -55,11 +60,18 @@ const char* verdict_name(Verdict v);
 enum class Route { Error, Replicas, ThroughC, None };
 const char* route_name(Route r);  // "error", "replicas", "through C", "none"
 
+// One row of a claim: the paper's statement measured on one scene it speaks of (or on a pair of
+// scenes, or a model). The rows of one statement share its `group`; the statement's verdict
+// combines theirs (claim_verdicts).
 struct Claim {
-  std::string key;        // a short name for the report's macros and claims.json
+  std::string key;        // group-scene (group alone for a claim of one row): the report's macros
+  std::string group;      // the claim this row belongs to
+  std::string scene;      // the row's scene, or "" for a claim of one row
   std::string statement;  // the paper's statement (LaTeX)
   std::string measured;   // what is measured, on which scene (LaTeX)
   std::string allowed;    // the interval the statement allows, in words (LaTeX)
+  ToleranceSource source = ToleranceSource::PaperNumber;  // where the interval comes from
+  std::string source_text;  // the paper's words quoted, or the scale and its value (tolerances.h)
   double value = 0, error = 0;
   bool converged = true;
   double lo = 0, hi = 0;
@@ -103,10 +115,77 @@ struct Observed {
 Observed observed_dilute_n(const MdResult& m);   // "dilute_n", else the dilute window's mean
 Observed observed_plateau_T(const MdResult& m);  // "plateau_T", else the dilute window's mean
 
-// The claims the plan's "claims" section names data for (paper/checks.json), measured. The MD
-// transition widths are those of the report (the replicas of the width scenes).
-std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where,
-                                  const std::vector<WidthRow>& widths);
+// The replicas' C of a `hydro --fit` result: the jackknife pseudo-values R C - (R - 1) C_(-j),
+// empty without meta.fit.C_leave_one_out.
+std::vector<double> replica_cs(const ModelData& fit);
+// The closed-form model of `m` (its scene and closure) at another C; nullopt for C <= 0, where
+// the model has no cluster.
+std::optional<models::ExactSolution> model_at(const ModelData& m, double C);
+// f of the model of `m` at each replica's C of `fit` (NaN where that C is not positive): the
+// values of the route through C.
+std::vector<double> through_c(const ModelData& m, const ModelData& fit,
+                              const std::function<double(const models::ExactSolution&)>& f);
+
+// Each claim's rows, measured on one scene's data (the bands: tolerances.h). `records` are the
+// run's replica records (runs::read_md_result), empty for no sign test.
+Claim eq17_claim(const MdResult& m, const std::string& stem, const Observed& dilute_n);
+Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& plateau_T);
+Claim energy_loss_claim(const MdResult& m, const std::string& stem);
+Claim one_rod_claim(const std::vector<runs::ReplicaRecord>& records, const std::string& stem);
+Claim x_cm_bound_claim(const MdResult& trace, const std::string& stem);
+Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std::string& a,
+                        const std::string& b);
+// "Narrows" on both halves of the transition: the width of the density's rise and of the
+// temperature's fall (measures.h), from `rough` (the smaller e) to `sharp`, replicas paired.
+std::vector<Claim> narrowing_claims(const MdResult& rough, const MdResult& sharp,
+                                    const std::vector<runs::ReplicaRecord>& rough_records,
+                                    const std::vector<runs::ReplicaRecord>& sharp_records,
+                                    const std::string& a, const std::string& b);
+// The model's density rise at the fitted C of `fit`, from `rough` to `sharp`.
+Claim widening_claim(const ModelData& rough, const ModelData& sharp, const ModelData& fit);
+Claim exchange_zero_claim(const MdResult& m, const std::string& stem);
+Claim exchange_peak_claim(const MdResult& m, const std::string& stem);
+std::vector<Claim> temperature_shape_claims(const MdResult& md,
+                                            const std::vector<runs::ReplicaRecord>& records,
+                                            const std::string& md_stem);
+Claim linear_claim(const MdResult& md, const ModelData& h, const ModelData& fit,
+                   const std::string& h_stem);
+Claim hybrid_density_claim(const MdResult& m, const std::vector<runs::ReplicaRecord>& records,
+                           const std::string& stem);
+Claim vanishing_claim(const ModelData& h, const ModelData& fit, const std::string& stem);
+
+// C as the density profile of one scene determines it: on a grid in log10 C the closed form's
+// density averaged over the MD bins, its rms difference from the MD and its reduced chi-square
+// against the MD's standard errors; the interval [lo, hi] of C at which that chi-square is at
+// most chi2_allowed = 1 + kClaimSigmas sqrt(2/bins), the model within the MD errors (NaN ends
+// when no C is).
+constexpr double kLogCLow = 0.0, kLogCHigh = 7.0, kLogCStep = 0.05;
+struct CProfile {
+  std::vector<double> log10_C, rms, chi2_reduced;
+  double best_rms = NAN, best_chi2 = NAN, least_chi2 = NAN, chi2_allowed = NAN;
+  double lo = NAN, hi = NAN, fitted = NAN;
+  bool at_grid_end = false;  // the interval reaches the grid's end: the density does not fix C
+};
+CProfile c_profile(const MdResult& md, const ModelData& fit);
+// One C for two scenes: the gap in log10 C between their intervals, allowed <= 0 (they meet);
+// not settled when either is empty. `other_fits`: the C of other fit choices on the first
+// scene, whose spread is said beside it.
+Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
+                  const std::string& sb, const std::vector<double>& other_fits);
+
+// The claims the plan's "claims" section names data for (paper/checks.json), measured, each in
+// every scene it speaks of.
+std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where);
+
+// One statement of the paper judged in every scene it speaks of: confirmed when every row is,
+// disagrees when any row does (`disagreeing` names those rows' scenes), else not settled.
+struct ClaimVerdict {
+  std::string group, statement;
+  Verdict verdict = Verdict::NotSettled;
+  std::vector<std::string> disagreeing, unsettled;  // the rows' scenes (or keys)
+  int rows = 0;
+};
+std::vector<ClaimVerdict> claim_verdicts(const std::vector<Claim>& rows);
 
 // The table body (one row per claim: statement & measured & value +- error & allowed & verdict
 // and route) as \kn{claims}{table}, the counts of each verdict as \kn{claims}{confirmed} etc.,

@@ -103,6 +103,52 @@ std::optional<double> first_reaching(const std::vector<double>& x, const std::ve
   return std::nullopt;
 }
 
+namespace {
+
+// Where v, scanning from the first sample, first reaches `level` from the side of v[0]
+// (upwards when `rising`), linearly interpolated between samples; NaN if it never does.
+double first_crossing(const std::vector<double>& x, const std::vector<double>& v, double level,
+                      bool rising) {
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (rising ? v[i] < level : v[i] > level) continue;
+    const double a = v[i - 1], b = v[i];
+    if (b == a) return x[i];
+    return x[i - 1] + std::clamp((level - a) / (b - a), 0.0, 1.0) * (x[i] - x[i - 1]);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The region between the 10 % and 90 % levels of v's change from its mean over `start` to its
+// extreme beyond (its largest value when rising, its least when falling), in scanning order.
+Window change_region(const std::vector<double>& x, const std::vector<double>& v, Window start,
+                     bool rising) {
+  const double from = window_mean(x, v, std::vector<double>(v.size(), 0.0), start).value;
+  const auto ext =
+      rising ? std::max_element(v.begin(), v.end()) : std::min_element(v.begin(), v.end());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // A change within round-off of the start is no change.
+  const double span = v.empty() ? 0.0 : *ext - from;
+  if (!std::isfinite(from) || !(std::abs(span) > 1e-9 * std::abs(from)) ||
+      (rising ? span < 0 : span > 0))
+    return {nan, nan};
+  return {first_crossing(x, v, from + 0.1 * span, rising),
+          first_crossing(x, v, from + 0.9 * span, rising)};
+}
+
+}  // namespace
+
+Window rise_region(const std::vector<double>& x, const std::vector<double>& n, Window dilute) {
+  return change_region(x, n, dilute, true);
+}
+
+Window fall_region(const std::vector<double>& x, const std::vector<double>& T, Window dilute) {
+  return change_region(x, T, dilute, false);
+}
+
+Window boundary_region(const MdResult& m) {
+  return rise_region(m.x, m.n, dilute_window(m.sys));
+}
+
 double argmax_position(const std::vector<double>& x, const std::vector<double>& v) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < v.size(); ++i)

@@ -76,6 +76,19 @@ double model_spread(const ModelData& m);
 std::optional<double> first_reaching(const std::vector<double>& x, const std::vector<double>& n,
                                      double level);
 
+// The boundary region of a density profile: from where ñ, scanning from the hot wall, first
+// reaches 10 % of its rise from the dilute window's mean to the profile's largest value, to
+// where it first reaches 90 % (linear interpolation between bin centres); NaN ends if the profile
+// never rises. Its length is the width of the transition's density half.
+Window rise_region(const std::vector<double>& x, const std::vector<double>& n, Window dilute);
+// The same for the temperature's fall from the dilute window's mean to the profile's least
+// value: from its 90 % level to its 10 % level; the width of the transition's temperature half.
+Window fall_region(const std::vector<double>& x, const std::vector<double>& T, Window dilute);
+
+// The boundary region between the gas and the cluster of an MD run: its density profile's
+// rise_region (tolerances.h judges positions at the cluster's edge against it).
+Window boundary_region(const MdResult& m);
+
 // Position of the largest E_exch.
 double argmax_position(const std::vector<double>& x, const std::vector<double>& v);
 

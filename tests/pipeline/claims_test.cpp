@@ -11,7 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "approx.h"
+#include "pipeline/measures.h"
+
 using namespace knudsen::pipeline;
+using knudsen::test::approx;
+namespace models = knudsen::models;
 
 namespace {
 Claim claim(double v, double s, double lo, double hi, bool converged = true) {
@@ -236,9 +241,10 @@ TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][clai
 TEST_CASE("claims.json and the report's macros give every claim its verdict and route",
           "[pipeline][claims]") {
   Claim by_error = claim(0.05, 0.001, 0.045, 0.055);
-  by_error.key = "loss";
+  by_error.key = by_error.group = "loss";
+  by_error.source_text = "approximately 5%";
   Claim by_replicas = unconverged({3, 4, 5, 6, 7, 8, 9, 10}, -kInf, 2.0);
-  by_replicas.key = "onec";
+  by_replicas.key = by_replicas.group = "onec";
   by_replicas.through_c = true;
   const std::vector<Claim> claims = {by_error, by_replicas};
   const auto j = claims_json(claims, nlohmann::json::object());
@@ -247,13 +253,15 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   const auto& b = j.at("claims").at(1);
   CAPTURE(j.dump(1));
   CHECK(a.at("verdict") == "confirmed");
-  CHECK(a.at("route") == "error");
-  CHECK(a.at("time_to_settle").is_null());
+  CHECK(a.at("tolerance_source").at("text") == "approximately 5%");
+  CHECK(a.at("rows").at(0).at("route") == "error");
+  CHECK(a.at("rows").at(0).at("time_to_settle").is_null());
   CHECK(b.at("verdict") == "disagrees");
-  CHECK(b.at("route") == "through C");
-  CHECK(b.at("allowed").at(0) == "-inf");
-  CHECK(b.at("sign_test_values").size() == 8);
+  CHECK(b.at("rows").at(0).at("route") == "through C");
+  CHECK(b.at("rows").at(0).at("allowed").at(0) == "-inf");
+  CHECK(b.at("rows").at(0).at("sign_test_values").size() == 8);
   CHECK(j.at("rule").at("sign_test_level") == kSignLevel);
+  CHECK(j.at("counts").at("claims").at("confirmed") == 1);
   LatexNumbers out;
   claims_numbers(out, claims);
   const std::string tex = out.text();
@@ -261,5 +269,224 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   CHECK(tex.find("kn@claims@loss\\endcsname{confirmed}") != std::string::npos);
   CHECK(tex.find("kn@claims@onecroute\\endcsname{through C}") != std::string::npos);
   CHECK(tex.find("kn@claims@onechi\\endcsname{10.0}") != std::string::npos);
-  CHECK(tex.find("(route: through C)") != std::string::npos);  // the list of disagreements
+  CHECK(tex.find("(through C)") != std::string::npos);  // the list of disagreements
+}
+
+TEST_CASE("A claim judged in several scenes holds only where every scene confirms it",
+          "[pipeline][claims]") {
+  const auto rows = [](std::vector<double> values) {
+    std::vector<Claim> out;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      Claim c = claim(values[i], 0.0005, 0.0, 0.01);
+      c.group = "onerod";
+      c.scene = "scene" + std::to_string(i);
+      c.key = c.group + "-" + c.scene;
+      out.push_back(c);
+    }
+    return out;
+  };
+  SECTION("every scene inside: confirmed, one claim of three rows") {
+    const auto v = claim_verdicts(rows({0.002, 0.004, 0.005}));
+    REQUIRE(v.size() == 1);
+    CHECK(v[0].verdict == Verdict::Confirmed);
+    CHECK(v[0].rows == 3);
+  }
+  SECTION("one scene outside: disagrees, naming it, whatever the others") {
+    const auto v = claim_verdicts(rows({0.002, 0.054, 0.0095}));
+    REQUIRE(v.size() == 1);
+    CHECK(v[0].verdict == Verdict::Disagrees);
+    CHECK(v[0].disagreeing == std::vector<std::string>{"scene1"});
+    CHECK(v[0].unsettled == std::vector<std::string>{"scene2"});  // 0.0095 + 3 s > 0.01
+  }
+  SECTION("no scene outside and one undecided: not settled") {
+    CHECK(claim_verdicts(rows({0.002, 0.0095}))[0].verdict == Verdict::NotSettled);
+  }
+  SECTION("the headline counts claims, the rows apart") {
+    auto all = rows({0.002, 0.054});
+    Claim other = claim(0.5, 0.01, 0.4, 0.6);
+    other.key = other.group = "linear";
+    all.push_back(other);
+    LatexNumbers out;
+    claims_numbers(out, all);
+    const std::string tex = out.text();
+    CAPTURE(tex);
+    CHECK(tex.find("kn@claims@n\\endcsname{2}") != std::string::npos);
+    CHECK(tex.find("kn@claims@rows\\endcsname{3}") != std::string::npos);
+    CHECK(tex.find("kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none") !=
+          std::string::npos);
+    CHECK(tex.find("kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees") !=
+          std::string::npos);
+  }
+}
+
+namespace {
+
+// An MD result of the hybrid model's shape with a logistic edge of scale a at x̃1 + shift: its
+// boundary region is x̃1 + shift -+ a ln 9. Its summaries are the given values with tiny,
+// converged errors; its profile's errors converged.
+knudsen::runs::MdResult edge_md(int N, double a, double shift) {
+  knudsen::runs::MdResult m;
+  m.sys = {N, 1000.0, 1.0, 0.9999, 1.0};
+  m.bin = 1;
+  const double x1 = m.sys.x1_packed(), nd = 1 / (m.sys.L_over_d() - N);
+  for (int k = 0; k < 1000; ++k) {
+    const double x = k + 0.5, s = 1 / (1 + std::exp(-(x - x1 - shift) / a));
+    m.x.push_back(x);
+    m.n.push_back(nd + (1 - nd) * s);
+    m.n_err.push_back(1e-6);
+    m.T.push_back(1 - s);
+    m.T_err.push_back(1e-4);
+    m.E.push_back(0);
+    m.E_err.push_back(0);
+  }
+  m.meta["errors"]["all_converged"] = true;
+  return m;
+}
+
+void summary(knudsen::runs::MdResult& m, const char* name, double v, double err) {
+  m.meta["observables"][name] = {{"value", v}, {"error", err}, {"converged", true}};
+}
+
+}  // namespace
+
+TEST_CASE("Each claim's band holds the paper's statement on a profile that obeys it",
+          "[pipeline][claims]") {
+  auto m = edge_md(187, 3.0, 0.0);
+  SECTION("Eq. (17): one rod over its centre's range is agreement at the model's resolution") {
+    summary(m, "dilute_n", commuter_centre_density(m.sys), 1e-8);
+    const Claim c = eq17_claim(m, "edge", observed_dilute_n(m));
+    CAPTURE(c.lo, c.hi, c.value);
+    CHECK(verdict(c) == Verdict::Confirmed);
+    CHECK(c.source == ToleranceSource::PhysicalScale);
+    summary(m, "dilute_n", 2 * commuter_density(m.sys), 1e-8);  // a second rod in the gas
+    CHECK(verdict(eq17_claim(m, "edge", observed_dilute_n(m))) == Verdict::Disagrees);
+  }
+  SECTION("footnote 27: the linear form itself, and the 5 % loss at N = 567") {
+    summary(m, "plateau_T", 1 - (m.sys.N - 1) * (1 - m.sys.e), 1e-5);
+    CHECK(verdict(plateau_claim(m, "edge", observed_plateau_T(m))) == Verdict::Confirmed);
+    auto big = edge_md(567, 3.0, 0.0);
+    summary(big, "plateau_T", 1 - 566 * 1e-4, 1e-4);  // the footnote's own 5.66 %
+    const Claim loss = energy_loss_claim(big, "edge");
+    CAPTURE(loss.lo, loss.hi, loss.value);
+    CHECK(verdict(loss) == Verdict::Confirmed);
+    summary(big, "plateau_T", 0.92, 1e-4);  // an 8 % loss
+    CHECK(verdict(energy_loss_claim(big, "edge")) == Verdict::Disagrees);
+  }
+  SECTION("E_exch peaks at the edge: inside the boundary region, not past it") {
+    summary(m, "exch_peak_x", m.sys.x1_packed() + 2, 0.1);
+    CHECK(verdict(exchange_peak_claim(m, "edge")) == Verdict::Confirmed);
+    summary(m, "exch_peak_x", m.sys.x1_packed() + 30, 0.1);  // 30 d into the cluster
+    CHECK(verdict(exchange_peak_claim(m, "edge")) == Verdict::Disagrees);
+  }
+  SECTION("the hybrid model's step: inside the MD's boundary region") {
+    CHECK(verdict(hybrid_density_claim(m, {}, "edge")) == Verdict::Confirmed);
+    auto shifted = edge_md(187, 3.0, -40.0);  // the MD's edge 40 d before x1
+    const Claim c = hybrid_density_claim(shifted, {}, "edge");
+    CAPTURE(c.value, c.lo, c.hi);
+    CHECK(c.value == approx(40, 0, 0.05));
+    CHECK(verdict(c) == Verdict::Disagrees);
+  }
+  SECTION("the MD temperature is flat across the gas") {
+    const auto flat = temperature_shape_claims(m, {}, "edge");
+    REQUIRE(flat.size() == 1);
+    CAPTURE(flat[0].value, flat[0].error);
+    CHECK(verdict(flat[0]) == Verdict::Confirmed);
+  }
+}
+
+TEST_CASE("The transition narrows when both of its halves narrow", "[pipeline][claims]") {
+  const auto wide = edge_md(187, 8.0, 0.0), sharp = edge_md(187, 3.0, 0.0);
+  const auto rows = narrowing_claims(wide, sharp, {}, {}, "wide", "sharp");
+  REQUIRE(rows.size() == 2);
+  for (const auto& c : rows) {
+    CAPTURE(c.key, c.value);
+    CHECK(c.value == approx(3.0 / 8.0 - 1, 0, 0.01));
+    CHECK(c.group == "narrows");
+  }
+  CHECK(rows[0].scene == "density");
+  CHECK(rows[1].scene == "temperature");
+}
+
+namespace {
+
+// A fit of C = 600 at N = 187, e = 0.9999, with eight replicas' leave-one-out values.
+knudsen::pipeline::ModelData fitted_model(std::vector<double> loo) {
+  knudsen::pipeline::ModelData h;
+  h.sys = {187, 1000.0, 1.0, 0.9999, 1.0};
+  h.meta["params"]["model"] = "vdw";
+  h.meta["C"] = 600.0;
+  h.meta["fit"] = {{"C", 600.0}, {"C_leave_one_out", std::move(loo)}, {"converged", false}};
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("The route through C evaluates the model at each replica's C", "[pipeline][claims]") {
+  const std::vector<double> loo = {590, 600, 610, 605, 595, 602, 598, 600};
+  const auto h = fitted_model(loo);
+  SECTION("the replicas' C are the jackknife pseudo-values") {
+    const auto cs = replica_cs(h);
+    REQUIRE(cs.size() == 8);
+    for (std::size_t j = 0; j < cs.size(); ++j) CHECK(cs[j] == approx(8 * 600.0 - 7 * loo[j]));
+  }
+  SECTION("the model at every replica's C conserves the rods") {
+    const auto mass =
+        through_c(h, h, [&](const models::ExactSolution& s) { return s.mass_left_of(1000.0); });
+    REQUIRE(mass.size() == 8);
+    for (double v : mass) CHECK(v == approx(187, 1e-9));
+  }
+  SECTION("the paper's numerical x1 lies before the wall at every replica's C") {
+    Claim c = vanishing_claim(h, h, "model");
+    c.converged = false;  // C not converged: the route through C decides
+    CAPTURE(c.replicas);
+    const Decision d = decide(c);
+    CHECK(d.verdict == Verdict::Confirmed);
+    CHECK(d.route == Route::ThroughC);
+  }
+  SECTION("a replica whose C is not positive settles nothing") {
+    auto bad = loo;
+    bad[3] = 8 * 600.0 / 7 + 1;  // its pseudo-value is negative
+    Claim c = vanishing_claim(fitted_model(bad), fitted_model(bad), "model");
+    c.converged = false;
+    CHECK(std::isnan(c.replicas[3]));
+    CHECK(verdict(c) == Verdict::NotSettled);
+  }
+}
+
+TEST_CASE("One C serves two scenes when their intervals of C meet", "[pipeline][claims]") {
+  CProfile a, b;
+  a.lo = 500, a.hi = 700, a.fitted = 600, a.chi2_allowed = 1.1;
+  b.lo = 650, b.hi = 900, b.fitted = 800, b.chi2_allowed = 1.1;
+  CHECK(verdict(one_c_claim(a, b, "a", "b", {})) == Verdict::Confirmed);
+  b.lo = 2000, b.hi = 3000;
+  const Claim apart = one_c_claim(a, b, "a", "b", {});
+  CHECK(apart.value == approx(std::log10(2000.0 / 700.0)));
+  CHECK(verdict(apart) == Verdict::Disagrees);
+  SECTION("a scene where the model lies within the MD errors at no C decides nothing") {
+    b.lo = b.hi = NAN;
+    const Claim none = one_c_claim(a, b, "a", "b", {3000});
+    CHECK(verdict(none) == Verdict::NotSettled);
+    CHECK(none.unsettled.find("does not determine") != std::string::npos);
+  }
+}
+
+TEST_CASE("The profile in C finds the C of a model profile", "[pipeline][claims]") {
+  // MD data that are the model itself at C = 1000 (bin averages), with small errors: the
+  // interval holds 1000, and the model at C = 100 lies far outside the errors.
+  const auto h = fitted_model({600, 600, 600, 600, 600, 600, 600, 600});
+  const auto sol = model_at(h, 1000.0);
+  knudsen::runs::MdResult md;
+  md.sys = h.sys;
+  md.bin = 1;
+  for (int k = 0; k < 1000; ++k) {
+    md.x.push_back(k + 0.5);
+    md.n.push_back(sol->mass_left_of(k + 1.0) - sol->mass_left_of(k));
+    md.n_err.push_back(1e-3);
+  }
+  const CProfile p = c_profile(md, h);
+  CAPTURE(p.lo, p.hi, p.least_chi2);
+  CHECK(p.lo <= 1000.0 * 1.0001);
+  CHECK(p.hi >= 1000.0 * 0.9999);
+  CHECK(p.lo > 100.0);
+  CHECK(p.least_chi2 < 1e-6);
 }

@@ -84,3 +84,28 @@ TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
     CHECK(pl::latex_join({"a", "b"}) == "a and b");
   }
 }
+
+TEST_CASE("The widths of the transition are the 10-90 % distances of its two halves",
+          "[pipeline]") {
+  // A logistic rise of scale a from the dilute density to 1 has a 10-90 % width of 2 a ln 9; a
+  // logistic fall of the temperature from 1 to 0 the same. Fine bins keep the interpolation's
+  // error below a hundredth of a diameter.
+  const double a = 4.0, x0 = 800.0, nd = 1.0 / 813;
+  std::vector<double> x, n, T;
+  for (double xi = 0.05; xi < 1000; xi += 0.1) {
+    x.push_back(xi);
+    const double s = 1 / (1 + std::exp(-(xi - x0) / a));
+    n.push_back(nd + (1 - nd) * s);
+    T.push_back(1 - s);
+  }
+  const pl::Window dilute{2, 80};
+  const pl::Window rise = pl::rise_region(x, n, dilute), fall = pl::fall_region(x, T, dilute);
+  CAPTURE(rise.lo, rise.hi, fall.lo, fall.hi);
+  CHECK(rise.hi - rise.lo == approx(2 * a * std::log(9.0), 0, 0.01));
+  CHECK(0.5 * (rise.lo + rise.hi) == approx(x0, 0, 0.01));
+  CHECK(fall.hi - fall.lo == approx(2 * a * std::log(9.0), 0, 0.01));
+  SECTION("a profile that never rises has no region") {
+    const pl::Window flat = pl::rise_region(x, std::vector<double>(x.size(), nd), dilute);
+    CHECK(std::isnan(flat.lo));
+  }
+}
