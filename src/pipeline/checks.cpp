@@ -14,6 +14,7 @@
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
 #include "pipeline/tolerances.h"
+#include "runs/gas_statistics.h"
 #include "runs/two_rods.h"
 
 namespace knudsen::pipeline {
@@ -184,6 +185,21 @@ std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& 
       commuter_centre_density, no_slack);
 }
 
+// The finding the dilute density gives in the one-commuter state (runs/gas_statistics.h): one
+// rod over the range of its centre, 1/(L/d - N), within 3 of its errors. An exact value against
+// a converged error: a statistical check that fails when the data or the estimator change.
+std::vector<CheckResult> one_commuter_density_check(const nlohmann::json& c,
+                                                    const DataLocation& w) {
+  const MdResult m = load_md(w.path(field(c, "md")));
+  const auto records = runs::read_md_result(m.path, runs::MdContent::Records).records;
+  const runs::Summary n = runs::one_commuter(records, m.sys, m.bin * m.sys.d).n;
+  const Estimate e{n.value, n.error, n.converged, n.reason()};
+  return {judged(within({"dilute density n at k = 1 against 1/(L/d - N)",
+                         "dilute $\\tilde n$ at $k=1$ against $1/(L/d-N)$"},
+                        m.path, e.value, commuter_centre_density(m.sys), kSigmas * e.err),
+                 e)};
+}
+
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   return {band_check(
@@ -310,6 +326,7 @@ const std::map<std::string, Runner>& runners() {
       {"dilute-centre-density", dilute_centre_density_check},
       {"dilute-density-lower-bound", dilute_density_lower_bound_check},
       {"dilute-temperature", dilute_temperature_check},
+      {"one-commuter-density", one_commuter_density_check},
       {"exchange", exchange_checks},
       {"x-cm-bound", x_cm_check},
       {"hydro-widening", widening_check},

@@ -896,6 +896,8 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
              (why.empty() ? "" : ": " + why) + "\\\\\n";
     out.set("claims", c.key, verdict_name(d.verdict));
     out.set("claims", c.key + "route", route_name(d.route));
+    // Why no route decides ("" for a row that is decided), for the report's prose.
+    out.set("claims", c.key + "why", d.verdict == Verdict::NotSettled ? c.unsettled : "");
     out.set("claims", c.key + "v",
             c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
                                                   : latex_number(c.value, c.digits));
@@ -934,6 +936,9 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
   out.number("claims", "level", kSignLevel, 2);
   out.set("claims", "minreplicas", std::to_string(kMinReplicas));
   out.number("claims", "visible", 100 * kVisible, 2);
+  out.number("claims", "logclow", kLogCLow, 2);
+  out.number("claims", "logchigh", kLogCHigh, 2);
+  out.number("claims", "logcstep", kLogCStep, 2);
 }
 
 namespace {

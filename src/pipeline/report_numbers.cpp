@@ -66,6 +66,12 @@ void md_numbers(LatexNumbers& out, const std::string& stem, const MdResult& m) {
   out.number(stem, "Eargmax", argmax_position(m.x, m.E), 4);
   out.number(stem, "Einside", argmax_position(m.x, m.E) - s.x1_packed(), 2);
   out.number(stem, "xhalf", first_reaching(m.x, m.n, 0.5).value_or(NAN), 4);
+  // The boundary region of the density's rise (measures.h), whose length is the resolution at
+  // which the claims judge positions at the cluster's edge (tolerances.h).
+  const Window b = boundary_region(m);
+  out.number(stem, "boundarylo", b.lo, 4);
+  out.number(stem, "boundaryhi", b.hi, 4);
+  out.number(stem, "boundarywidth", b.hi - b.lo, 2);
   if (!m.trace_x_cm.empty()) {
     out.number(stem, "xcmmax", max_x_cm(m), 6);
     out.exact(stem, "xcmbound", x_cm_bound(s));
@@ -462,8 +468,8 @@ void model_section(LatexNumbers& out, const std::vector<ModelRun>& models, const
     const auto it = runs.find(mr.md);
     const double n0 = meta_number(mo.meta, "n0");
     if (it == runs.end() || !std::isfinite(n0)) continue;
-    const Estimate n =
-        window_mean(it->second.x, it->second.n, it->second.n_err, dilute_window(it->second.sys));
+    // The dilute density and its one error, the run's summary (the one the report quotes).
+    const Estimate n = md_summary(it->second, "dilute_n");
     out.number(mr.stem, "nzeroratio", n0 / n.value, 3);
     out.number(mr.stem, "nzerosig", (n0 - n.value) / n.err, 2);
     out.set(mr.stem, "nzerowhere", n0 > n.value ? "above" : "below");

@@ -17,9 +17,10 @@ std::string fmt(const char* f, double a, double b = 0) {
 }
 
 std::string boundary_text(Window b) {
-  return fmt("the boundary region, where the MD density rises from 10 %% to 90 %% of its rise: "
-             "x/d in [%.4g, %.4g]",
-             b.lo, b.hi);
+  return fmt(
+      "the boundary region, where the MD density rises from 10 %% to 90 %% of its rise: "
+      "x/d in [%.4g, %.4g]",
+      b.lo, b.hi);
 }
 
 }  // namespace

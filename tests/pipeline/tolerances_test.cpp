@@ -18,10 +18,10 @@ TEST_CASE("Footnote 27's 5 % energy loss allows the footnote's own numbers", "[p
   const pl::System s = system_of(567, 0.9999);  // Fig. 7's parameters, as footnote 27 says
   const pl::Band b = pl::energy_loss_band(s);
   CAPTURE(b.lo, b.hi);
-  CHECK(b.contains(0.05));                          // "approximately 5%"
-  CHECK(b.contains((s.N - 1) * (1 - s.e)));         // (N - 1)(1 - e) = 5.66 %
+  CHECK(b.contains(0.05));                               // "approximately 5%"
+  CHECK(b.contains((s.N - 1) * (1 - s.e)));              // (N - 1)(1 - e) = 5.66 %
   CHECK(b.contains(1 - pl::footnote27_temperature(s)));  // the exponential form, 5.50 %
-  CHECK(b.contains(0.046));                         // one significant digit: [4.5, 5.5] %
+  CHECK(b.contains(0.046));                              // one significant digit: [4.5, 5.5] %
   CHECK_FALSE(b.contains(0.04));
   CHECK_FALSE(b.contains(0.07));
   CHECK(b.source == pl::ToleranceSource::PaperNumber);
@@ -35,10 +35,10 @@ TEST_CASE("Footnote 27's plateau band holds both of its forms", "[pipeline][clai
     CHECK(b.contains(1 - (s.N - 1) * (1 - s.e)));
     CHECK(b.contains(pl::footnote27_temperature(s)));
     // Its width is the two forms' difference and their leading-order ambiguity, nothing more.
-    CHECK(b.hi - b.lo == approx(std::abs(1 - (s.N - 1) * (1 - s.e) -
-                                         pl::footnote27_temperature(s)) +
-                                    2 * pl::footnote27_ambiguity(s),
-                                1e-12));
+    CHECK(b.hi - b.lo ==
+          approx(std::abs(1 - (s.N - 1) * (1 - s.e) - pl::footnote27_temperature(s)) +
+                     2 * pl::footnote27_ambiguity(s),
+                 1e-12));
   }
   // In the elastic limit both forms give T0: the band shrinks to the wall's temperature.
   const pl::Band elastic = pl::footnote27_band(system_of(187, 1.0));
