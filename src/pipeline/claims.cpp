@@ -291,7 +291,8 @@ Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std
       "mean distance below the bound, " + scene(a) + " minus " + scene(b) + " (blocking errors)",
       {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
       {0.0, kInf, ToleranceSource::PaperNumber,
-       "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference"},
+       "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference "
+       "(the paper's \"much\" gives no number, so the direction is tested)"},
       3);
 }
 
@@ -600,9 +601,12 @@ Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
       3);
   if (std::isnan(a.lo) || std::isnan(b.lo))
     c.unsettled =
-        "at no $C$ does the model's density lie within the MD errors, so the density "
-        "does not determine $C$: the fit's choice of objective does, and on " +
-        scene(sa) + " the choices differ by a factor $" + latex_number(fmax / fmin, 3) + "$";
+        "at no $C$ does the model's density lie within the MD errors, so those "
+        "errors single out no $C$ and the density does not determine it: the fit's "
+        "objective sets it, and on " +
+        scene(sa) + " the objectives tried put $C$ a factor $" + latex_number(fmax / fmin, 3) +
+        "$ apart, the two scenes' unweighted fits a factor $" +
+        latex_number(b.fitted / a.fitted, 3) + "$";
   else if (a.at_grid_end || b.at_grid_end)
     c.unsettled =
         "an interval reaches the end of the scanned $C$, so the density does not "

@@ -9,6 +9,8 @@
 #include "approx.h"
 #include "cli.h"
 #include "common/output.h"
+#include "pipeline/claims.h"
+#include "pipeline/tolerances.h"
 #include "runs/ensemble.h"
 #include "runs/md_output.h"
 #include "runs/small_run.h"
@@ -114,6 +116,33 @@ TEST_CASE("A missing data file fails its checks, or in a partial release leaves 
     CHECK(results[1].published);
     CHECK_FALSE(results[1].passed);
     REQUIRE(system(("rm -f " + dir + "/absent.json").c_str()) == 0);
+  }
+  REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
+}
+
+TEST_CASE("A check and the claim on the same quantity never disagree", "[pipeline][claims]") {
+  const std::string dir = test::scratch("checks_claims_test");
+  REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
+  write_run(dir, "scene", 2);
+  const std::string path = dir + "/scene.json";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path));
+  const pipeline::System s{20, 1000.0, 1.0, 0.99, 1.0};
+  const pipeline::Band band = pipeline::footnote27_band(s);
+  // The plateau inside footnote 27's band, a little outside it (within three errors), and far
+  // outside it, with a converged error: the check passes exactly when the claim does not
+  // disagree.
+  for (const double v : {0.5 * (band.lo + band.hi), band.hi + 0.002, band.hi + 0.05}) {
+    j["meta"]["observables"]["plateau_T"] = {{"value", v}, {"error", 0.001}, {"converged", true}};
+    std::ofstream(path) << dump_json(j);
+    const auto check = pipeline::run_check(
+        {{"figure", "t"}, {"kind", "dilute-temperature"}, {"md", "scene"}}, {dir, ""});
+    const auto m = pipeline::load_md(path);
+    const pipeline::Claim claim =
+        pipeline::plateau_claim(m, "scene", pipeline::observed_plateau_T(m));
+    const pipeline::Verdict verdict = pipeline::verdict(claim);
+    CAPTURE(v, band.lo, band.hi, pipeline::describe(check.at(0)), pipeline::verdict_name(verdict));
+    CHECK(check.at(0).converged);
+    CHECK(check.at(0).passed == (verdict != pipeline::Verdict::Disagrees));
   }
   REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
 }
