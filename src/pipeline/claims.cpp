@@ -193,6 +193,7 @@ Claim row(const std::string& group, const std::string& stem, std::string stateme
   c.allowed = band_text(b.lo, b.hi, digits, b.source);
   c.source = b.source;
   c.source_text = b.why;
+  c.source_value = b.value;
   c.value = o.value;
   c.error = o.error;
   c.converged = o.converged;
@@ -984,7 +985,8 @@ nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_
            {"converged", c.converged},
            {"allowed", {rounded(c.lo), rounded(c.hi)}},
            {"allowed_text", c.allowed},
-           {"tolerance_source", c.source_text},
+           {"tolerance_source",
+            c.source_text + (c.source_value.empty() ? "" : " (here " + c.source_value + ")")},
            {"verdict", verdict_name(d.verdict)},
            {"route", route_name(d.route)},
            {"sign_test_values", values},

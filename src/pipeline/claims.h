@@ -71,7 +71,8 @@ struct Claim {
   std::string measured;   // what is measured, on which scene (LaTeX)
   std::string allowed;    // the interval the statement allows, in words (LaTeX)
   ToleranceSource source = ToleranceSource::PaperNumber;  // where the interval comes from
-  std::string source_text;  // the paper's words quoted, or the scale and its value (tolerances.h)
+  std::string source_text;   // the paper's words quoted, or the scale (tolerances.h)
+  std::string source_value;  // the scale's value in this row's scene, "" if none
   double value = 0, error = 0;
   bool converged = true;
   double lo = 0, hi = 0;

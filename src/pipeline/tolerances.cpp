@@ -16,11 +16,11 @@ std::string fmt(const char* f, double a, double b = 0) {
   return buf;
 }
 
-std::string boundary_text(Window b) {
-  return fmt(
-      "the boundary region, where the MD density rises from 10 %% to 90 %% of its rise: "
-      "x/d in [%.4g, %.4g]",
-      b.lo, b.hi);
+constexpr const char* kBoundary =
+    "the boundary region, where the MD density rises from 10 % to 90 % of its rise";
+
+std::string boundary_value(Window b) {
+  return fmt("the boundary region x/d in [%.4g, %.4g]", b.lo, b.hi);
 }
 
 }  // namespace
@@ -39,20 +39,25 @@ const char* tolerance_source_name(ToleranceSource s) {
 
 Band eq17_band(Window boundary) {
   return {1.0 / boundary.hi, 1.0 / boundary.lo, ToleranceSource::PhysicalScale,
-          "Eq. (17)'s free length L/d - (N - 1) ends at the cluster's edge, which lies in " +
-              boundary_text(boundary) + "; one rod over a free length ending there"};
+          std::string("Eq. (17)'s free length L/d - (N - 1) ends at the cluster's edge, which "
+                      "lies in ") +
+              kBoundary + "; one rod over a free length ending there",
+          boundary_value(boundary)};
 }
 
 Band edge_band(const System& s, Window boundary) {
   const double x1 = s.x1_packed();
   return {boundary.lo - x1, boundary.hi - x1, ToleranceSource::PhysicalScale,
-          "\"at the boundary of the cluster\": inside " + boundary_text(boundary)};
+          std::string("\"at the boundary of the cluster\": inside ") + kBoundary,
+          boundary_value(boundary)};
 }
 
 Band step_band(Window boundary, double x_half) {
   return {boundary.lo - x_half, boundary.hi - x_half, ToleranceSource::PhysicalScale,
-          "\"not only the density profiles match well\" (Fig. 7): the model's step inside " +
-              boundary_text(boundary)};
+          std::string("\"not only the density profiles match well\" (Fig. 7): the model's step "
+                      "inside ") +
+              kBoundary,
+          boundary_value(boundary)};
 }
 
 Band footnote27_band(const System& s) {
@@ -61,17 +66,18 @@ Band footnote27_band(const System& s) {
   return {std::min(lin, fn) - amb, std::max(lin, fn) + amb, ToleranceSource::PaperNumber,
           "\"the average temperature in the dilute region thus approximately is equal to "
           "[1 - (N - 1)(1 - e)] T0\", the leading order of [1 - (1 - e)/2]^(2(N - 1)): both "
-          "forms, widened by their leading-order ambiguity " +
-              fmt("%.3g (exponential form %.6g)", amb, fn)};
+          "forms, widened by their leading-order ambiguity |a - (1 + a^2)/2|",
+          fmt("ambiguity %.3g, exponential form %.6g", amb, fn)};
 }
 
 Band energy_loss_band(const System& s) {
   const Band T = footnote27_band(s);
   return {std::min(0.045, 1 - T.hi), std::max(0.055, 1 - T.lo), ToleranceSource::PaperNumber,
           "\"this amounts to an energy loss of approximately 5%\": one significant digit, "
-          "[4.5 %, 5.5 %], joined with the footnote's own numbers that it rounds: " +
-              fmt("(N - 1)(1 - e) = %.3g %%, and 1 - T over the plateau's interval, from %.4g %%",
-                  100 * (s.N - 1) * (1 - s.e), 100 * (1 - T.hi)) +
+          "[4.5 %, 5.5 %], joined with the footnote's own numbers that it rounds: (N - 1)(1 - e) "
+          "and 1 - T over the plateau's interval",
+          fmt("(N - 1)(1 - e) = %.3g %%, 1 - T from %.4g %%", 100 * (s.N - 1) * (1 - s.e),
+              100 * (1 - T.hi)) +
               fmt(" to %.4g %%", 100 * (1 - T.lo))};
 }
 

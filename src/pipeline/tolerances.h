@@ -21,7 +21,8 @@ const char* tolerance_source_name(ToleranceSource s);
 struct Band {
   double lo = 0, hi = 0;
   ToleranceSource source = ToleranceSource::PaperNumber;
-  std::string why;  // the paper's words quoted, or the scale and its value (plain text)
+  std::string why;    // the rule: the paper's words quoted, or the scale (plain text)
+  std::string value;  // the scale's or the numbers' value in this scene, "" if none
   bool contains(double v) const { return v >= lo && v <= hi; }
 };
 
