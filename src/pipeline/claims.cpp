@@ -567,8 +567,19 @@ CProfile c_profile(const MdResult& md, const ModelData& fit) {
   return p;
 }
 
+double model_half_point(const models::ExactSolution& sol) {
+  double lo = 0, hi = sol.problem().L;
+  if (!(sol.at_position(hi).n >= 0.5)) return NAN;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (sol.at_position(mid).n < 0.5 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
-                  const std::string& sb, const std::vector<double>& other_fits) {
+                  const std::string& sb, const std::vector<double>& other_fits,
+                  std::pair<double, double> b_half, double b_half_md) {
   // The two intervals meet when the gap between them is not positive: log10(lo_b / hi_a) for b
   // above a, log10(lo_a / hi_b) for a above b; the larger of the two is the gap. An empty
   // interval gives NaN: no gap to judge.
@@ -588,6 +599,11 @@ Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
     fmax = std::max(fmax, c);
   }
   fits = scene(sa) + " $" + fits + "$, " + scene(sb) + " $" + latex_number(b.fitted, 3) + "$";
+  if (std::isfinite(b_half.first))
+    fits += "; on " + scene(sb) + " the model's $\\tilde x_{1/2}$ is $" +
+            latex_number(b_half.first, 4) + "$ at its own $C$ and $" +
+            latex_number(b_half.second, 4) + "$ at that of " + scene(sa) + ", the MD's $" +
+            latex_number(b_half_md, 4) + "$";
   Claim c = row(
       "onec", "", "one constant $C$ serves every scene (Sec.~III)",
       "gap in $\\log_{10}C$ between the scenes' intervals of $C$ at which the model's density "
@@ -812,7 +828,12 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
     std::vector<double> fits;
     for (const auto& s : stems_at(cl, "C_other_fits"))
       fits.push_back(fitted_C(load_model(where.path(s))).value);
-    out.push_back(one_c_claim(c_profile(md(m0).m, ca), c_profile(md(m1).m, cb), m0, m1, fits));
+    const auto own = model_at(cb, fitted_C(cb).value), other = model_at(cb, fitted_C(ca).value);
+    const MdResult& mb = md(m1).m;
+    out.push_back(
+        one_c_claim(c_profile(md(m0).m, ca), c_profile(mb, cb), m0, m1, fits,
+                    {own ? model_half_point(*own) : NAN, other ? model_half_point(*other) : NAN},
+                    half_crossing(mb.x, mb.n, mb.n_err).value));
   }
   return out;
 }

@@ -37,6 +37,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/exact_solution.h"
@@ -168,11 +169,16 @@ struct CProfile {
   bool at_grid_end = false;  // the interval reaches the grid's end: the density does not fix C
 };
 CProfile c_profile(const MdResult& md, const ModelData& fit);
+// Where the closed form's density reaches one half (bisection in x̃ over the tube).
+double model_half_point(const models::ExactSolution& sol);
 // One C for two scenes: the gap in log10 C between their intervals, allowed <= 0 (they meet);
 // not settled when either is empty. `other_fits`: the C of other fit choices on the first
 // scene, whose spread is said beside it.
+// `b_half`: the model's half-density point on scene b at b's fitted C and at a's, against the
+// MD's (`b_half_md`): how much the density depends on C.
 Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
-                  const std::string& sb, const std::vector<double>& other_fits);
+                  const std::string& sb, const std::vector<double>& other_fits,
+                  std::pair<double, double> b_half = {NAN, NAN}, double b_half_md = NAN);
 
 // The claims the plan's "claims" section names data for (paper/checks.json), measured, each in
 // every scene it speaks of.

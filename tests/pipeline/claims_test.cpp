@@ -443,6 +443,14 @@ TEST_CASE("The route through C evaluates the model at each replica's C", "[pipel
     CHECK(d.verdict == Verdict::Confirmed);
     CHECK(d.route == Route::ThroughC);
   }
+  SECTION("the model's half-density point lies just past x1 and moves towards it as C grows") {
+    const auto low = model_at(h, 600.0), high = model_at(h, 6000.0);
+    const double a = model_half_point(*low), b = model_half_point(*high);
+    CAPTURE(a, b);
+    CHECK(low->at_position(a).n == approx(0.5, 1e-9));
+    CHECK(b < a);
+    CHECK(b > h.sys.x1_packed() - 1);
+  }
   SECTION("a replica whose C is not positive settles nothing") {
     auto bad = loo;
     bad[3] = 8 * 600.0 / 7 + 1;  // its pseudo-value is negative
