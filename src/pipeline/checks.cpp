@@ -254,7 +254,7 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
   std::sort(ms.begin(), ms.end(),
             [](const ModelData& a, const ModelData& b) { return a.sys.e < b.sys.e; });
   std::vector<CheckResult> out;
-  // A C at its fit's bound is no fit: the spreads it gives compare nothing.
+  // A C at its fit's bound is no fit: the widths it gives compare nothing.
   for (const auto& m : ms)
     if (const std::string why = fit_at_bound(m); !why.empty()) {
       CheckResult r = compare(kWithin,
@@ -265,15 +265,26 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
       r.relation = why;
       return {r};
     }
+  // The width of the model's density rise (10-90 %, measures.h), the measure its claim reads;
+  // a crossing interpolated between samples is off by less than the largest sample spacing in
+  // the region, the tolerance.
+  const auto width = [](const ModelData& m) {
+    const Window r = rise_region(m.x, m.n, dilute_window(m.sys));
+    double spacing = 0;
+    for (std::size_t k = 1; k < m.x.size(); ++k)
+      if (m.x[k] >= r.lo && m.x[k - 1] <= r.hi) spacing = std::max(spacing, m.x[k] - m.x[k - 1]);
+    return std::pair<double, double>{r.hi - r.lo, spacing};
+  };
   for (std::size_t i = 1; i < ms.size(); ++i) {
     char q[160];
-    std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)",
+    std::snprintf(q, sizeof q,
+                  "hydro density rise width at e = %.6g minus at e = %.6g (widening as e -> 1)",
                   ms[i].sys.e, ms[i - 1].sys.e);
-    const Label label{q, "hydro $S$ at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
+    const Label label{q, "hydro rise width at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
                              latex_exact(ms[i - 1].sys.e) + "$ (widening as $e\\to1$)"};
-    const double dS = model_spread(ms[i]) - model_spread(ms[i - 1]);
-    const double tol = kSigmas * (quadrature_error(ms[i]) + quadrature_error(ms[i - 1]));
-    out.push_back(compare(kExceeds, label, ms[i].path, dS, 0.0, tol));
+    const auto [wb, sb] = width(ms[i]);
+    const auto [wa, sa] = width(ms[i - 1]);
+    out.push_back(compare(kExceeds, label, ms[i].path, wb - wa, 0.0, sa + sb));
   }
   return out;
 }
