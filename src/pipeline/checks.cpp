@@ -13,6 +13,8 @@
 #include "pipeline/latex_numbers.h"
 #include "pipeline/measures.h"
 #include "pipeline/run_data.h"
+#include "pipeline/tolerances.h"
+#include "runs/gas_statistics.h"
 #include "runs/two_rods.h"
 
 namespace knudsen::pipeline {
@@ -126,6 +128,16 @@ CheckResult judged(CheckResult r, const Estimate& e) {
   return r;
 }
 
+// A quantity against the band the paper allows it (tolerances.h), the one its claim reads: it
+// passes when its 3-sigma range meets the band, so that a check never passes what the claim
+// finds to disagree, nor fails what the claim confirms.
+CheckResult band_check(const Label& quantity, const std::string& file, const Estimate& e,
+                       const Band& b) {
+  return judged(
+      within(quantity, file, e.value, 0.5 * (b.lo + b.hi), 0.5 * (b.hi - b.lo) + kSigmas * e.err),
+      e);
+}
+
 // The mean density of the md data's dilute window (its summary dilute_n) against `expected`, by
 // `rel`, within 3 of its errors and `slack` more.
 std::vector<CheckResult> dilute_density_against(const nlohmann::json& c, const DataLocation& w,
@@ -142,14 +154,13 @@ double no_slack(const System&) {
   return 0.0;
 }
 
-// The continuum formula does not resolve the commuter's own diameter: its centre ranges over
-// L/d - N, not L/d - (N - 1); the difference is allowed on top of the error bar.
+// Eq. (17) at the model's resolution: one rod over a free length that ends in the boundary
+// region (tolerances.h, the band of the claim).
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
-  return dilute_density_against(
-      c, w, kWithin,
-      {"dilute density n against 1/(L/d - (N-1))", "dilute $\\tilde n$ against $1/(L/d-(N-1))$"},
-      commuter_density,
-      [](const System& s) { return commuter_centre_density(s) - commuter_density(s); });
+  const MdResult m = load_md(w.path(field(c, "md")));
+  return {band_check({"dilute density n against Eq. (17) at the boundary region's resolution",
+                      "dilute $\\tilde n$ against Eq.~(17), free length to the boundary region"},
+                     m.path, md_summary(m, "dilute_n"), eq17_band(boundary_region(m)))};
 }
 
 // The sharper statement the data support (see the report): one rod whose centre ranges over
@@ -174,14 +185,26 @@ std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& 
       commuter_centre_density, no_slack);
 }
 
+// The finding the dilute density gives in the one-commuter state (runs/gas_statistics.h): one
+// rod over the range of its centre, 1/(L/d - N), within 3 of its errors. An exact value against
+// a converged error: a statistical check that fails when the data or the estimator change.
+std::vector<CheckResult> one_commuter_density_check(const nlohmann::json& c,
+                                                    const DataLocation& w) {
+  const MdResult m = load_md(w.path(field(c, "md")));
+  const auto records = runs::read_md_result(m.path, runs::MdContent::Records).records;
+  const runs::Summary n = runs::one_commuter(records, m.sys, m.bin * m.sys.d).n;
+  const Estimate e{n.value, n.error, n.converged, n.reason()};
+  return {judged(within({"dilute density n at k = 1 against 1/(L/d - N)",
+                         "dilute $\\tilde n$ at $k=1$ against $1/(L/d-N)$"},
+                        m.path, e.value, commuter_centre_density(m.sys), kSigmas * e.err),
+                 e)};
+}
+
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
-  const Estimate T = md_summary(m, "plateau_T");
-  return {judged(
-      within({"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
-             m.path, T.value, footnote27_temperature(m.sys),
-             kSigmas * T.err + footnote27_ambiguity(m.sys)),
-      T)};
+  return {band_check(
+      {"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
+      m.path, md_summary(m, "plateau_T"), footnote27_band(m.sys))};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
@@ -193,14 +216,14 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
                          "largest $|E_{\\mathrm{exch}}|$ in the dilute region"},
                         m.path, dil.value, 0.0, kSigmas * dil.err));
 
-  // The maximum must sit on the cluster's edge: between the first bin of appreciable density and
-  // a quarter of the cluster's length inside it.
-  const double lo = first_reaching(m.x, m.n, 0.01).value_or(m.sys.L_over_d());
-  const double hi = m.sys.x1_packed() + (m.sys.N - 1) / 4.0;
-  const double xm = argmax_position(m.x, m.E);
-  out.push_back(within({"position of the largest E_exch against the cluster edge",
-                        "position of the largest $E_{\\mathrm{exch}}$ against the cluster edge"},
-                       m.path, xm, (lo + hi) / 2, (hi - lo) / 2));
+  // The maximum sits at the cluster's edge: the run's summary exch_peak_x against the band of
+  // its claim (tolerances.h), relative to x1.
+  Estimate peak = md_summary(m, "exch_peak_x");
+  peak.value -= m.sys.x1_packed();
+  out.push_back(band_check({"position of the largest E_exch minus x1, against the boundary region",
+                            "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1$, "
+                            "against the boundary region"},
+                           m.path, peak, edge_band(m.sys, boundary_region(m))));
 
   // At the insulating wall the exchange has fallen well below its maximum.
   const std::size_t imax =
@@ -231,7 +254,7 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
   std::sort(ms.begin(), ms.end(),
             [](const ModelData& a, const ModelData& b) { return a.sys.e < b.sys.e; });
   std::vector<CheckResult> out;
-  // A C at its fit's bound is no fit: the spreads it gives compare nothing.
+  // A C at its fit's bound is no fit: the widths it gives compare nothing.
   for (const auto& m : ms)
     if (const std::string why = fit_at_bound(m); !why.empty()) {
       CheckResult r = compare(kWithin,
@@ -242,15 +265,26 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
       r.relation = why;
       return {r};
     }
+  // The width of the model's density rise (10-90 %, measures.h), the measure its claim reads;
+  // a crossing interpolated between samples is off by less than the largest sample spacing in
+  // the region, the tolerance.
+  const auto width = [](const ModelData& m) {
+    const Window r = rise_region(m.x, m.n, dilute_window(m.sys));
+    double spacing = 0;
+    for (std::size_t k = 1; k < m.x.size(); ++k)
+      if (m.x[k] >= r.lo && m.x[k - 1] <= r.hi) spacing = std::max(spacing, m.x[k] - m.x[k - 1]);
+    return std::pair<double, double>{r.hi - r.lo, spacing};
+  };
   for (std::size_t i = 1; i < ms.size(); ++i) {
     char q[160];
-    std::snprintf(q, sizeof q, "hydro spread S at e = %.6g minus at e = %.6g (widening as e -> 1)",
+    std::snprintf(q, sizeof q,
+                  "hydro density rise width at e = %.6g minus at e = %.6g (widening as e -> 1)",
                   ms[i].sys.e, ms[i - 1].sys.e);
-    const Label label{q, "hydro $S$ at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
+    const Label label{q, "hydro rise width at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
                              latex_exact(ms[i - 1].sys.e) + "$ (widening as $e\\to1$)"};
-    const double dS = model_spread(ms[i]) - model_spread(ms[i - 1]);
-    const double tol = kSigmas * (quadrature_error(ms[i]) + quadrature_error(ms[i - 1]));
-    out.push_back(compare(kExceeds, label, ms[i].path, dS, 0.0, tol));
+    const auto [wb, sb] = width(ms[i]);
+    const auto [wa, sa] = width(ms[i - 1]);
+    out.push_back(compare(kExceeds, label, ms[i].path, wb - wa, 0.0, sa + sb));
   }
   return out;
 }
@@ -303,6 +337,7 @@ const std::map<std::string, Runner>& runners() {
       {"dilute-centre-density", dilute_centre_density_check},
       {"dilute-density-lower-bound", dilute_density_lower_bound_check},
       {"dilute-temperature", dilute_temperature_check},
+      {"one-commuter-density", one_commuter_density_check},
       {"exchange", exchange_checks},
       {"x-cm-bound", x_cm_check},
       {"hydro-widening", widening_check},
