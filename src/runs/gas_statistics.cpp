@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "runs/md_result.h"
+#include "runs/standard_error.h"
 
 namespace knudsen::runs {
 
@@ -42,16 +43,7 @@ GasStatistics gas_statistics(const std::vector<ReplicaRecord>& records) {
 HighFraction high_fraction(const GasStatistics& s) {
   HighFraction h;
   h.value = s.time > 0 ? 1 - s.time_at_k[observers::GasCount::bin(1)] / s.time : NAN;
-  const auto& f = s.high_fraction_per_replica;
-  const double n = static_cast<double>(f.size());
-  if (f.size() < 2) {
-    h.error = NAN;
-    return h;
-  }
-  const double mean = std::accumulate(f.begin(), f.end(), 0.0) / n;
-  double ss = 0;
-  for (double v : f) ss += (v - mean) * (v - mean);
-  h.error = std::sqrt(ss / (n - 1) / n);
+  h.error = standard_error(s.high_fraction_per_replica);
   return h;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "runs/standard_error.h"
 #include "runs/summaries.h"
 
 namespace knudsen::runs {
@@ -87,10 +88,8 @@ std::vector<RelaxationWindow> relaxation_windows(const std::vector<ReplicaRecord
     for (const auto& r : replica_values(records, s, bin, name, hi, lo))
       if (std::isfinite(r.value)) v.push_back(r.value);
     w.replicas = static_cast<int>(v.size());
-    double ss = 0;
     for (double x : v) w.mean += x / w.replicas;
-    for (double x : v) ss += (x - w.mean) * (x - w.mean);
-    w.error = w.replicas >= 2 ? std::sqrt(ss / (w.replicas - 1) / w.replicas) : kNaN;
+    w.error = standard_error(v);
     if (w.replicas == 0) w.mean = kNaN;
     out.push_back(w);
   }
