@@ -324,7 +324,7 @@ ALL_DATA    := $(CHECK_DATA) $(call d,$(C_SCENE)-hydro-errfit).json $(call d,$(C
                $(foreach s,$(RARE_SCENES),$(call d,$(s)-expansion-stats).json)
 NUMBERS     := paper/generated/report$(SFX)-numbers.tex
 WIDTHS      := $(call d,transition-width).dat
-# The claims table as data, beside the report (src/pipeline/claims.h, docs/claims.md).
+# The claims table as data, beside the report (src/analysis/claims.h, docs/claims.md).
 CLAIMS      := paper/claims$(SFX).json
 
 check: $(CHECK_DATA) | $(KNUDSEN)

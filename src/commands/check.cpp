@@ -1,11 +1,11 @@
 // knudsen check: the figure-data checks of `make check` (plan in paper/checks.json).
 #include <cstdio>
 
+#include "analysis/checks.h"
+#include "analysis/run_data.h"
 #include "common/command.h"
 #include "common/json_file.h"
 #include "common/params.h"
-#include "pipeline/checks.h"
-#include "pipeline/run_data.h"
 
 namespace knudsen {
 namespace {

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/run_data.h"
 #include "common/command.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "pipeline/run_data.h"
 
 namespace knudsen {
 namespace {

@@ -1,17 +1,20 @@
 // knudsen report-numbers: every number of paper/report.tex as LaTeX macros, from the data.
-#include "pipeline/report_numbers.h"
+#include "report/report_numbers.h"
 
+#include "analysis/claims.h"
+#include "analysis/provenance.h"
+#include "analysis/run_data.h"
 #include "common/command.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "pipeline/claims.h"
-#include "pipeline/convergence_numbers.h"
-#include "pipeline/figure_numbers.h"
-#include "pipeline/provenance.h"
-#include "pipeline/relaxation_numbers.h"
-#include "pipeline/run_data.h"
+#include "report/claims_json.h"
+#include "report/claims_table.h"
+#include "report/convergence_numbers.h"
+#include "report/figure_numbers.h"
+#include "report/provenance_numbers.h"
+#include "report/relaxation_numbers.h"
 
 namespace knudsen {
 namespace {
@@ -26,7 +29,8 @@ int run_report_numbers(const Params& p, int, char**) {
   pipeline::relaxation_numbers(r.numbers, plan, where);
   const auto claims = pipeline::measure_claims(plan, where);
   pipeline::claims_numbers(r.numbers, claims);
-  auto one_commuter = pipeline::one_commuter_numbers(r.numbers, where, r.md_scenes);
+  const auto one_commuter = pipeline::one_commuter_scenes(where, r.md_scenes);
+  pipeline::one_commuter_numbers(r.numbers, one_commuter);
   pipeline::provenance_numbers(r.numbers, pipeline::read_sources(p.text("sources"), where),
                                p.text("fidelity"));
   const double shard_hours = p.real("shard-hours");
@@ -38,8 +42,9 @@ int run_report_numbers(const Params& p, int, char**) {
   write_file_atomically(p.text("out"), r.numbers.text());
   if (p.has("widths")) write_file_atomically(p.text("widths"), pipeline::width_table(r.widths));
   if (p.has("claims"))
-    write_file_atomically(p.text("claims"),
-                          pipeline::claims_json(claims, std::move(one_commuter)).dump(1) + "\n");
+    write_file_atomically(
+        p.text("claims"),
+        pipeline::claims_json(claims, pipeline::one_commuter_json(one_commuter)).dump(1) + "\n");
   return 0;
 }
 

@@ -11,8 +11,8 @@
 #include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "pipeline/latex_numbers.h"
 #include "pipeline/limits_map.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen {
 namespace {

@@ -7,10 +7,10 @@
 #include <limits>
 #include <sstream>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
 #include "runs/gas_statistics.h"
 #include "runs/md_result.h"
 #include "runs/summaries.h"

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "pipeline/latex_numbers.h"
 #include "pipeline/sweep.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/checks.h"
 #include "approx.h"
 #include "cli.h"
-#include "pipeline/checks.h"
 
 using knudsen::test::approx;
 using knudsen::test::file_exists;

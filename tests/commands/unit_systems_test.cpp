@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/checks.h"
 #include "approx.h"
 #include "cli.h"
-#include "pipeline/checks.h"
-#include "pipeline/report_numbers.h"
+#include "report/report_numbers.h"
 
 using namespace knudsen::test;
 namespace pl = knudsen::pipeline;

@@ -8,11 +8,11 @@
 #include <string>
 #include <tuple>
 
+#include "analysis/checks.h"
 #include "approx.h"
 #include "cli.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/checks.h"
 
 using namespace knudsen;
 using knudsen::test::approx;

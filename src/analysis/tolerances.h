@@ -6,10 +6,10 @@
 //   (b) what the paper's figure resolves, naming the figure and the scale;
 //   (c) a physical scale of the system: d, the transition width, T0.
 // An interval that the paper's own stated number fails, for its own claim, is wrong; the tests
-// of tests/pipeline/tolerances_test.cpp hold each interval to the paper's numbers.
+// of tests/analysis/tolerances_test.cpp hold each interval to the paper's numbers.
 #include <string>
 
-#include "pipeline/run_data.h"
+#include "analysis/run_data.h"
 #include "runs/observables.h"
 
 namespace knudsen::pipeline {

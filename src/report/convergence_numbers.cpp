@@ -1,4 +1,4 @@
-#include "pipeline/convergence_numbers.h"
+#include "report/convergence_numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "observers/gas_count.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
 #include "runs/summaries.h"
 
 namespace knudsen::pipeline {

@@ -1,13 +1,14 @@
-#include "pipeline/relaxation_numbers.h"
+#include "report/relaxation_numbers.h"
 
 #include <cctype>
 #include <cmath>
 #include <string>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
+#include "report/summary_names.h"
 #include "runs/relaxation.h"
 #include "runs/summaries.h"
 

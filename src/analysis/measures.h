@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/run_data.h"
+#include "analysis/run_data.h"
 #include "runs/observables.h"
 
 namespace knudsen::pipeline {
@@ -24,9 +24,6 @@ struct Estimate {
 // summary gives, for dilute_n and plateau_T, the profile's window mean, else NaN; either way
 // not converged.
 Estimate md_summary(const runs::MdResult& m, const std::string& name);
-
-// A summary's name (as md_summary takes it, or "x_cm") in the report's words and symbols.
-std::string summary_latex_name(const std::string& name);
 
 // The fitted C of a `hydro --fit` result, its one error (meta.fit.C_err: the jackknife over the
 // MD replicas, commands/hydro.cpp) and whether it is settled (meta.fit.converged: the profile's

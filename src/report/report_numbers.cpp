@@ -1,4 +1,4 @@
-#include "pipeline/report_numbers.h"
+#include "report/report_numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <map>
 #include <set>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
 #include "runs/summaries.h"
 
 namespace knudsen::pipeline {

@@ -31,8 +31,8 @@
 //                          another beside the inverse ratio of their N epsilon.
 #include <nlohmann/json.hpp>
 
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
+#include "analysis/checks.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
 

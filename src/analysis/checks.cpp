@@ -1,4 +1,4 @@
-#include "pipeline/checks.h"
+#include "analysis/checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,12 +8,13 @@
 #include <map>
 #include <utility>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
+#include "analysis/tolerances.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/latex_numbers.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
-#include "pipeline/tolerances.h"
+#include "report/latex_numbers.h"
+#include "report/summary_names.h"
 #include "runs/gas_statistics.h"
 #include "runs/two_rods.h"
 

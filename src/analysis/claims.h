@@ -24,7 +24,7 @@
 // reader of the paper's figure sees when it is at least kVisible: "narrows" allows
 // (S' - S)/S <= -kVisible, "flat" allows |dT/T| < kVisible.
 //
-// How long a not-settled claim of an MD summary needs (settling_time): with the run's averaging
+// How long a not-settled claim of an MD summary needs (settling): with the run's averaging
 // time T (in all, over its replicas) and its error falling as s(t) = s (T/t)^beta, the range
 // clears the interval's nearer end at distance D from v when 3 s(t) = D, at
 // t = T (3 s / D)^(1/beta). beta is the exponent measured on the run's nested prefixes
@@ -40,12 +40,11 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/checks.h"
+#include "analysis/run_data.h"
+#include "analysis/tolerances.h"
 #include "models/exact_solution.h"
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
-#include "pipeline/report_numbers.h"
-#include "pipeline/run_data.h"
-#include "pipeline/tolerances.h"
+#include "runs/gas_statistics.h"
 #include "runs/jackknife.h"
 
 namespace knudsen::pipeline {
@@ -89,9 +88,15 @@ struct Claim {
   std::string unsettled;  // why the error route cannot decide, said when nothing decides (LaTeX)
 };
 
-// The averaging time that would settle a not-settled claim, in words for the table (LaTeX); ""
-// for a settled claim or one with no law in t.
-std::string settling_time(const Claim& c);
+// The averaging time that would settle a not-settled claim: none for a settled claim or one
+// with no law in t; the summary's own needed time for an error not converged; none at all for
+// a value at an end of its interval; else the time at which the range clears the nearer end.
+struct Settling {
+  enum class Kind { None, NeedsError, AtEnd, SettledBy };
+  Kind kind = Kind::None;
+  double t0 = NAN;  // NeedsError, SettledBy: the averaging time in all
+};
+Settling settling(const Claim& c);
 
 // The sign test of the rule on R values: a verdict when every value is on one side of an end
 // (or all inside) and R >= kMinReplicas, else NotSettled.
@@ -194,20 +199,19 @@ struct ClaimVerdict {
 };
 std::vector<ClaimVerdict> claim_verdicts(const std::vector<Claim>& rows);
 
-// The table body (one row per claim: statement & measured & value +- error & allowed & verdict
-// and route) as \kn{claims}{table}, the counts of each verdict as \kn{claims}{confirmed} etc.,
-// and each claim's verdict and route as \kn{claims}{<key>} and \kn{claims}{<key>route}: the
-// one source of every verdict word of the report.
-void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims);
-
-// The one-commuter state of every MD scene (runs::one_commuter) beside the unconditional
-// values: per scene \kn{<stem>}{ndilone}, \kn{<stem>}{Tdilone}, \kn{<stem>}{highfrac}, and the
-// table \kn{onecommuter}{table}; as JSON for claims.json's "one_commuter".
-nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where,
-                                    const std::vector<std::string>& md_scenes);
-
-// claims.json: per claim its key, statement, measured, value, error, converged, allowed
-// interval, verdict, route, the values of the sign test and the time to settle (docs/claims.md).
-nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter);
+// The one-commuter state of an MD scene (runs::one_commuter) beside the unconditional values
+// and the two predictions of the dilute density and footnote 27's temperature.
+struct OneCommuterScene {
+  std::string stem;
+  runs::OneCommuter one;
+  runs::HighFraction high;
+  Observed n, T;  // the run's own dilute density and plateau temperature
+  double eq17_free_length = NAN, centre_range = NAN, footnote27 = NAN;
+  // The least and largest of the replicas' own dilute_n, when the run has replica records.
+  bool has_replicas = false;
+  double dilute_n_least = NAN, dilute_n_largest = NAN;
+};
+std::vector<OneCommuterScene> one_commuter_scenes(const DataLocation& where,
+                                                  const std::vector<std::string>& md_scenes);
 
 }  // namespace knudsen::pipeline

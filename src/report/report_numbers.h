@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
-#include "pipeline/run_data.h"
+#include "analysis/checks.h"
+#include "analysis/run_data.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
 

@@ -1,4 +1,4 @@
-#include "pipeline/latex_numbers.h"
+#include "report/latex_numbers.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,24 +1,21 @@
-// Each MD run's source as the report states it: taken from the release (with or without this
-// build's still making its bits) or run by this build at a fidelity.
-#include "pipeline/provenance.h"
+// Each MD run's source in the report's words: the caption phrase of every run and the title
+// page's account.
+#include "report/provenance_numbers.h"
 
 #include <catch2/catch.hpp>
-#include <map>
 #include <string>
-
-#include "common/error.h"
 
 using namespace knudsen::pipeline;
 
 namespace {
-Source released(bool stale) {
+Source from_release(bool stale) {
   Source s;
   s.from_release = true;
   s.stale = stale;
   s.release_version = "0.1.0+gabc";
   return s;
 }
-Source run(const std::string& fidelity) {
+Source run_at(const std::string& fidelity) {
   Source s;
   s.fidelity = fidelity;
   return s;
@@ -33,29 +30,19 @@ std::string value(const LatexNumbers& n, const std::string& stem, const std::str
 }
 }  // namespace
 
-TEST_CASE("A sources line is one of the three forms the pipeline writes",
-          "[pipeline][provenance]") {
-  CHECK(parse_source("release match", "f").from_release);
-  CHECK_FALSE(parse_source("release match", "f").stale);
-  CHECK(parse_source("release stale", "f").stale);
-  CHECK(parse_source("run default", "f").fidelity == "default");
-  CHECK(parse_source("run quick", "f").fidelity == "quick");
-  for (const char* bad : {"", "release", "release maybe", "run", "run best", "run default extra"})
-    CHECK_THROWS_AS(parse_source(bad, "f"), knudsen::UsageError);
-}
-
 TEST_CASE("A report whose runs all come from the release says so, and a mixed one names both",
           "[pipeline][provenance]") {
   SECTION("every run taken from the release: paper fidelity, the release's binary named") {
     LatexNumbers n;
-    provenance_numbers(n, {{"fig1", released(false)}, {"fig3a", released(false)}}, "default");
+    provenance_numbers(n, {{"fig1", from_release(false)}, {"fig3a", from_release(false)}},
+                       "default");
     CHECK(value(n, "build", "fidelity") == "paper (the release)");
     CHECK(value(n, "fig1", "source").find("0.1.0+gabc") != std::string::npos);
     CHECK(value(n, "build", "sources").find("Run by this build") == std::string::npos);
   }
   SECTION("one scene edited and run now: mixed, and its caption says it was run by this build") {
     LatexNumbers n;
-    provenance_numbers(n, {{"fig1", run("default")}, {"fig3a", released(false)}}, "default");
+    provenance_numbers(n, {{"fig1", run_at("default")}, {"fig3a", from_release(false)}}, "default");
     CHECK(value(n, "build", "fidelity").rfind("mixed", 0) == 0);
     CHECK(value(n, "fig1", "source") == "run by this build at default fidelity");
     CHECK(value(n, "build", "sources").find("Run by this build at default fidelity") !=
@@ -63,12 +50,12 @@ TEST_CASE("A report whose runs all come from the release says so, and a mixed on
   }
   SECTION("no run from the release: the fidelity of the runs") {
     LatexNumbers n;
-    provenance_numbers(n, {{"fig1", run("quick")}}, "quick");
+    provenance_numbers(n, {{"fig1", run_at("quick")}}, "quick");
     CHECK(value(n, "build", "fidelity") == "quick");
   }
   SECTION("stale bits: the title page and the caption say the results are not this build's") {
     LatexNumbers n;
-    provenance_numbers(n, {{"fig1", released(true)}}, "default");
+    provenance_numbers(n, {{"fig1", from_release(true)}}, "default");
     CHECK(value(n, "fig1", "source").find("no longer makes") != std::string::npos);
     CHECK(value(n, "build", "sources").find("not of this build") != std::string::npos);
   }

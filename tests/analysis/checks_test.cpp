@@ -1,16 +1,16 @@
 // A figure-data check on a quantity whose error is not established says "not converged" instead
 // of passing or failing.
-#include "pipeline/checks.h"
+#include "analysis/checks.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
+#include "analysis/claims.h"
+#include "analysis/tolerances.h"
 #include "approx.h"
 #include "cli.h"
 #include "common/output.h"
-#include "pipeline/claims.h"
-#include "pipeline/tolerances.h"
 #include "runs/ensemble.h"
 #include "runs/md_output.h"
 #include "runs/small_run.h"

@@ -1,21 +1,10 @@
-#include "pipeline/measures.h"
+#include "analysis/measures.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "pipeline/latex_numbers.h"
-
 namespace knudsen::pipeline {
-
-std::string summary_latex_name(const std::string& name) {
-  if (name == "dilute_n") return "the window's $\\tilde n$";
-  if (name == "plateau_T") return "the window's $\\tilde T$";
-  if (name == "spread_S") return "$S$";
-  if (name == "exch_peak_x") return "the position of the $E_{\\mathrm{exch}}$ peak";
-  if (name == "x_cm") return "$x_{\\mathrm{CM}}$";
-  return latex_text(name);
-}
 
 double commuter_density(const System& s) {
   return 1.0 / s.x1_packed();

@@ -1,10 +1,10 @@
-#include "pipeline/tolerances.h"
+#include "analysis/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "pipeline/measures.h"
+#include "analysis/measures.h"
 
 namespace knudsen::pipeline {
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/run_data.h"
+#include "analysis/run_data.h"
 
 #include <cmath>
 #include <cstdio>

@@ -9,8 +9,8 @@
 //                       transient (\kn{relax}{fig5N187clustertau}, ...clusterneeded).
 #include <nlohmann/json.hpp>
 
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
+#include "analysis/checks.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
 

@@ -1,9 +1,9 @@
 // The interval each shared quantity is allowed, against the paper's own numbers: a band that the
 // paper's stated number fails, for its own claim, is wrong.
-#include "pipeline/tolerances.h"
+#include "analysis/tolerances.h"
 
+#include "analysis/measures.h"
 #include "approx.h"
-#include "pipeline/measures.h"
 
 using knudsen::test::approx;
 namespace pl = knudsen::pipeline;

@@ -1,4 +1,4 @@
-#include "pipeline/claims.h"
+#include "analysis/claims.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,13 +9,14 @@
 #include <map>
 #include <optional>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
+#include "analysis/tolerances.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "models/exact_solution.h"
 #include "observers/blocking.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
-#include "pipeline/tolerances.h"
+#include "report/latex_numbers.h"
 #include "runs/gas_statistics.h"
 #include "runs/jackknife.h"
 #include "runs/summaries.h"
@@ -655,11 +656,6 @@ Claim unless_c_settled(Claim c, const ModelData& fit) {
   return c;
 }
 
-std::string cell(double v, int digits) {
-  if (std::isinf(v)) return v > 0 ? "$\\infty$" : "$-\\infty$";
-  return "$" + latex_number(v, digits) + "$";
-}
-
 }  // namespace
 
 Observed observed_dilute_n(const MdResult& m) {
@@ -721,21 +717,19 @@ Decision decide(const Claim& c) {
   return {v, c.through_c ? Route::ThroughC : Route::Replicas};
 }
 
-std::string settling_time(const Claim& c) {
-  if (verdict(c) != Verdict::NotSettled || !std::isfinite(c.averaged_t0)) return "";
-  const auto t0s = [](double t) { return "$" + latex_number(t, 1) + "\\,t_0$"; };
+Settling settling(const Claim& c) {
+  if (verdict(c) != Verdict::NotSettled || !std::isfinite(c.averaged_t0)) return {};
   if (!c.converged)
-    return c.needed_t0 > c.averaged_t0 ? "its error needs " + t0s(c.needed_t0) + " in all"
-                                       : std::string();
+    return c.needed_t0 > c.averaged_t0 ? Settling{Settling::Kind::NeedsError, c.needed_t0}
+                                       : Settling{};
   double D = kInf;
   for (double end : {c.lo, c.hi})
     if (std::isfinite(end) && std::abs(c.value - end) < kClaimSigmas * c.error)
       D = std::min(D, std::abs(c.value - end));
-  if (!(D < kInf)) return "";
-  if (D < kAtEnd * c.error) return "at an end of the interval: no run length settles it";
-  const double t = c.averaged_t0 * std::pow(kClaimSigmas * c.error / D, 1 / c.beta);
-  return "settled by about " + t0s(t) + " in all (error $\\propto t^{-" + latex_number(c.beta, 2) +
-         "}$" + (c.beta_measured ? ", measured" : "") + ")";
+  if (!(D < kInf)) return {};
+  if (D < kAtEnd * c.error) return {Settling::Kind::AtEnd};
+  return {Settling::Kind::SettledBy,
+          c.averaged_t0 * std::pow(kClaimSigmas * c.error / D, 1 / c.beta)};
 }
 
 std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation& where) {
@@ -859,248 +853,31 @@ std::vector<ClaimVerdict> claim_verdicts(const std::vector<Claim>& rows) {
   return out;
 }
 
-namespace {
-
-std::string verdict_word(Verdict v) {
-  return v == Verdict::Confirmed   ? "confirmed"
-         : v == Verdict::Disagrees ? "\\textbf{disagrees}"
-                                   : "\\emph{not settled}";
-}
-
-// "3 are confirmed, none disagrees and 13 are not settled".
-std::string counts_clause(const int counts[3]) {
-  auto some = [](int n) { return n == 0 ? std::string("none") : std::to_string(n); };
-  return some(counts[0]) + " " + plural(counts[0], "is", "are") + " confirmed, " + some(counts[1]) +
-         " " + plural(counts[1] == 0 ? 1 : counts[1], "disagrees", "disagree") + " and " +
-         some(counts[2]) + " " + plural(counts[2], "is", "are") + " not settled";
-}
-
-std::string value_cell(const Claim& c) {
-  std::string value = cell(c.value, c.digits);
-  if (c.error > 0 && std::isfinite(c.error) && std::isfinite(c.value))
-    value = "$" + latex_pm(c.value, c.error) + "$";
-  return value + (c.converged ? "" : "\\,(n.c.)");
-}
-
-std::string names(const std::vector<std::string>& v) {
-  std::vector<std::string> t;
-  for (const auto& s : v) t.push_back("\\texttt{" + latex_text(s) + "}");
-  return latex_join(t);
-}
-
-}  // namespace
-
-void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
-  const auto verdicts = claim_verdicts(claims);
-  std::string table;
-  int rows[3] = {0, 0, 0}, groups[3] = {0, 0, 0};
-  std::string group;
-  for (const auto& c : claims) {
-    const Decision d = decide(c);
-    ++rows[static_cast<int>(d.verdict)];
-    std::string why;
-    if (d.verdict == Verdict::NotSettled) {
-      why = settling_time(c);
-      if (!c.unsettled.empty()) why = c.unsettled + (why.empty() ? "" : "; " + why);
-    }
-    // The statement and its verdict over every row once, on its first row.
-    std::string head;
-    if (c.group != group) {
-      group = c.group;
-      const auto& v = *std::find_if(verdicts.begin(), verdicts.end(),
-                                    [&](const ClaimVerdict& x) { return x.group == c.group; });
-      head = c.statement;
-      if (v.rows > 1) {
-        head += "\\newline claim: " + verdict_word(v.verdict);
-        if (!v.disagreeing.empty()) head += " (" + names(v.disagreeing) + ")";
-      }
-      if (!table.empty()) table += "\\midrule\n";
-    }
-    table += head + " & " + c.measured + " & " + value_cell(c) + " & " + c.allowed + " & " +
-             verdict_word(d.verdict) +
-             (d.route == Route::None ? "" : std::string(" (") + route_name(d.route) + ")") +
-             (why.empty() ? "" : ": " + why) + "\\\\\n";
-    out.set("claims", c.key, verdict_name(d.verdict));
-    out.set("claims", c.key + "route", route_name(d.route));
-    // Why no route decides ("" for a row that is decided), for the report's prose.
-    out.set("claims", c.key + "why", d.verdict == Verdict::NotSettled ? c.unsettled : "");
-    out.set("claims", c.key + "v",
-            c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
-                                                  : latex_number(c.value, c.digits));
-    // The range of the sign test's values ("--" without any), defined for every claim so
-    // that the report builds at every fidelity.
-    const auto [a, b] = std::minmax_element(c.replicas.begin(), c.replicas.end());
-    const bool any = !c.replicas.empty();
-    out.set("claims", c.key + "lo", any ? latex_number(*a, c.digits) : "--");
-    out.set("claims", c.key + "hi", any ? latex_number(*b, c.digits) : "--");
-  }
-  // Each claim's verdict over its rows, \kn{claims}{<group>} (a claim of one row: its row's),
-  // and the claims that disagree, as \item lines naming the rows that do.
-  std::string disagree;
-  for (const auto& v : verdicts) {
-    ++groups[static_cast<int>(v.verdict)];
-    out.set("claims", v.group, verdict_name(v.verdict));
-    out.set("claims", v.group + "where", names(v.disagreeing));
-    if (v.verdict != Verdict::Disagrees) continue;
-    std::string items;
-    for (const auto& c : claims)
-      if (c.group == v.group && verdict(c) == Verdict::Disagrees)
-        items += (items.empty() ? "" : "; ") + c.measured + ", " + value_cell(c) + " against " +
-                 c.allowed + " (" + route_name(decide(c).route) + ")";
-    disagree += "\\item " + v.statement + ": " + items + ".\n";
-  }
-  out.set("claims", "disagreeitems", disagree.empty() ? "\\item none." : disagree);
-  out.set("claims", "table", table);
-  out.set("claims", "n", std::to_string(verdicts.size()));
-  out.set("claims", "rows", std::to_string(claims.size()));
-  out.set("claims", "confirmed", std::to_string(groups[0]));
-  out.set("claims", "disagrees", std::to_string(groups[1]));
-  out.set("claims", "notsettled", std::to_string(groups[2]));
-  out.set("claims", "counts", counts_clause(groups));
-  out.set("claims", "rowcounts", counts_clause(rows));
-  out.number("claims", "sigmas", kClaimSigmas, 1);
-  out.number("claims", "level", kSignLevel, 2);
-  out.set("claims", "minreplicas", std::to_string(kMinReplicas));
-  out.number("claims", "visible", 100 * kVisible, 2);
-  out.number("claims", "logclow", kLogCLow, 2);
-  out.number("claims", "logchigh", kLogCHigh, 2);
-  out.number("claims", "logcstep", kLogCStep, 2);
-}
-
-namespace {
-// Seven significant digits: what the table shows and more, and the same text on every build of
-// the same data (claims.json is compared as text by make release-check). Infinite ends as
-// "inf"/"-inf" strings, NaN as null.
-nlohmann::json rounded(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.7g", v);
-  return std::stod(b);
-}
-}  // namespace
-
-nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter) {
-  nlohmann::json out_claims = nlohmann::json::array();
-  nlohmann::json counts = {{"claims", {{"confirmed", 0}, {"disagrees", 0}, {"not settled", 0}}},
-                           {"rows", {{"confirmed", 0}, {"disagrees", 0}, {"not settled", 0}}}};
-  for (const auto& v : claim_verdicts(claims)) {
-    counts["claims"][verdict_name(v.verdict)] =
-        counts["claims"][verdict_name(v.verdict)].get<int>() + 1;
-    nlohmann::json rows = nlohmann::json::array();
-    const Claim* first = nullptr;
-    for (const auto& c : claims) {
-      if (c.group != v.group) continue;
-      if (!first) first = &c;
-      const Decision d = decide(c);
-      counts["rows"][verdict_name(d.verdict)] =
-          counts["rows"][verdict_name(d.verdict)].get<int>() + 1;
-      nlohmann::json values = nlohmann::json::array();
-      for (double x : c.replicas) values.push_back(rounded(x));
-      rows.push_back(
-          {{"key", c.key},
-           {"scene", c.scene},
-           {"measured", c.measured},
-           {"value", rounded(c.value)},
-           {"error", rounded(c.error)},
-           {"converged", c.converged},
-           {"allowed", {rounded(c.lo), rounded(c.hi)}},
-           {"allowed_text", c.allowed},
-           {"tolerance_source",
-            c.source_text + (c.source_value.empty() ? "" : " (here " + c.source_value + ")")},
-           {"verdict", verdict_name(d.verdict)},
-           {"route", route_name(d.route)},
-           {"sign_test_values", values},
-           {"sign_test_values_are",
-            c.through_c ? "the model at each replica's C" : "each replica's own value"},
-           {"time_to_settle", d.verdict == Verdict::NotSettled ? nlohmann::json(settling_time(c))
-                                                               : nlohmann::json(nullptr)},
-           {"not_settled_because", c.unsettled.empty() || d.verdict != Verdict::NotSettled
-                                       ? nlohmann::json(nullptr)
-                                       : nlohmann::json(c.unsettled)}});
-    }
-    out_claims.push_back(
-        {{"key", v.group},
-         {"claim", v.statement},
-         {"tolerance_source",
-          {{"kind", tolerance_source_name(first->source)}, {"text", first->source_text}}},
-         {"verdict", verdict_name(v.verdict)},
-         {"disagrees_in", v.disagreeing},
-         {"not_settled_in", v.unsettled},
-         {"rows", rows}});
-  }
-  return {{"rule",
-           {{"sigmas", kClaimSigmas},
-            {"sign_test_level", kSignLevel},
-            {"sign_test_min_replicas", kMinReplicas},
-            {"visible_change", kVisible},
-            {"claim_verdict",
-             "confirmed when every row is, disagrees when any row does, else not settled"},
-            {"definition", "docs/claims.md"}}},
-          {"counts", counts},
-          {"claims", out_claims},
-          {"one_commuter", std::move(one_commuter)}};
-}
-
-nlohmann::json one_commuter_numbers(LatexNumbers& out, const DataLocation& where,
-                                    const std::vector<std::string>& md_scenes) {
-  nlohmann::json j = nlohmann::json::object();
-  std::string table;
+std::vector<OneCommuterScene> one_commuter_scenes(const DataLocation& where,
+                                                  const std::vector<std::string>& md_scenes) {
+  std::vector<OneCommuterScene> out;
   for (const auto& stem : md_scenes) {
     const MdResult m = load_md(where.path(stem));
     const auto records = records_of(m);
-    const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
-    const runs::HighFraction high = runs::high_fraction(runs::gas_statistics(records));
-    const Observed n = observed_dilute_n(m), T = observed_plateau_T(m);
-    const double K = commuter_density(m.sys), Cc = commuter_centre_density(m.sys);
-    const double fn = footnote27_temperature(m.sys);
-    out.pm(stem, "ndilone", one.n.value, one.n.error);
-    out.pm(stem, "Tdilone", one.T.value, one.T.error);
-    out.pm(stem, "highfrac", high.value, high.error);
-    out.pm(stem, "highfracpct", 100 * high.value, 100 * high.error);
-    out.number(stem, "ndiloneKsig", (one.n.value - K) / one.n.error, 2);
-    out.number(stem, "ndilCrel", 100 * (n.value / Cc - 1), 2);
-    out.number(stem, "Tdilonefn", (one.T.value - fn) / one.T.error, 2);
-    out.set(stem, "Tdilonewhere", one.T.value > fn ? "above" : "below");
+    OneCommuterScene o;
+    o.stem = stem;
+    o.one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
+    o.high = runs::high_fraction(runs::gas_statistics(records));
+    o.n = observed_dilute_n(m);
+    o.T = observed_plateau_T(m);
+    o.eq17_free_length = commuter_density(m.sys);
+    o.centre_range = commuter_centre_density(m.sys);
+    o.footnote27 = footnote27_temperature(m.sys);
     const auto all = replica_numbers(m, records, "dilute_n");
     if (!all.empty()) {
       const auto [a, b] = std::minmax_element(all.begin(), all.end());
-      out.number(stem, "ndilrepmin", 100 * (*a / Cc - 1), 2);
-      out.number(stem, "ndilrepmax", 100 * (*b / Cc - 1), 2);
+      o.has_replicas = true;
+      o.dilute_n_least = *a;
+      o.dilute_n_largest = *b;
     }
-    out.number(stem, "ndiloneCsig", (one.n.value - Cc) / one.n.error, 2);
-    const auto pm = [](double v, double e) {
-      return std::isfinite(e) && e > 0 ? "$" + latex_pm(v, e) + "$"
-                                       : "$" + latex_number(v, 4) + "$";
-    };
-    const auto conv = [](bool c) { return std::string(c ? "" : "\\,(n.c.)"); };
-    table += "\\texttt{" + latex_text(stem) + "} & " + pm(high.value, high.error) + " & " +
-             latex_number(100 * one.time, 3) + "\\,\\% & " + pm(n.value, n.error) +
-             conv(n.converged) + " & " + pm(one.n.value, one.n.error) + conv(one.n.converged) +
-             " & $" + latex_number((one.n.value - K) / one.n.error, 2) + "$ & $" +
-             latex_number((one.n.value - Cc) / one.n.error, 2) + "$ & " + pm(T.value, T.error) +
-             conv(T.converged) + " & " + pm(one.T.value, one.T.error) + conv(one.T.converged) +
-             " & $" + latex_number(fn, 4) + "$\\\\\n";
-    const auto summary = [](const runs::Summary& x, const std::vector<double>& reps) {
-      nlohmann::json r = nlohmann::json::array();
-      for (double v : reps) r.push_back(rounded(v));
-      return nlohmann::json{{"value", rounded(x.value)},
-                            {"error", rounded(x.error)},
-                            {"converged", x.converged},
-                            {"not_converged_because", x.reason()},
-                            {"replicas", r}};
-    };
-    j[stem] = {
-        {"time_kept", rounded(one.time)},
-        {"fraction_k_ge_2", {{"value", rounded(high.value)}, {"error", rounded(high.error)}}},
-        {"dilute_n", summary(one.n, one.n_replicas)},
-        {"plateau_T", summary(one.T, one.T_replicas)},
-        {"eq17_free_length", rounded(K)},
-        {"centre_range", rounded(Cc)},
-        {"footnote27", rounded(fn)}};
+    out.push_back(std::move(o));
   }
-  out.set("onecommuter", "table", table);
-  return j;
+  return out;
 }
 
 }  // namespace knudsen::pipeline

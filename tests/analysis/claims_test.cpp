@@ -1,7 +1,7 @@
 // The verdict rule of the claims table: a verdict by the error when the 3-sigma range of the
 // measurement lies wholly inside or wholly outside what the claim allows, else by the sign test
 // over the replicas.
-#include "pipeline/claims.h"
+#include "analysis/claims.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/measures.h"
 #include "approx.h"
-#include "pipeline/measures.h"
 
 using namespace knudsen::pipeline;
 using knudsen::test::approx;
@@ -75,36 +75,30 @@ TEST_CASE("A run's own summary of an observable sets the claim's error and conve
   CHECK_FALSE(observed_dilute_n(m).converged);
 }
 
-TEST_CASE("A claim that is not settled says how long a run would settle it", "[pipeline][claims]") {
+TEST_CASE("A claim that is not settled knows how long a run would settle it",
+          "[pipeline][claims]") {
   // 1 +- 0.1 against [0.9, 2]: the lower end 0.1 away, inside the 3-sigma range.
   Claim c = claim(1.0, 0.1, 0.9, 2.0);
   c.averaged_t0 = 1e6;
   c.needed_t0 = 0;
   SECTION("with an error falling as 1/sqrt(t) the range clears the end at 9 times the run") {
-    REQUIRE(verdict(c) == Verdict::NotSettled);
-    CAPTURE(settling_time(c));
-    CHECK(settling_time(c).find("$9\\times10^{6}\\,t_0$") != std::string::npos);
-  }
-  SECTION("a measured error law sets the exponent") {
-    c.beta = 1.0;
-    c.beta_measured = true;
-    CAPTURE(settling_time(c));
-    CHECK(settling_time(c).find("$3\\times10^{6}\\,t_0$") != std::string::npos);
-    CHECK(settling_time(c).find("measured") != std::string::npos);
+    const Settling s = settling(c);
+    CHECK(s.kind == Settling::Kind::SettledBy);
+    CHECK(s.t0 == approx(9e6, 1e-12));
   }
   SECTION("a value at an end of the interval is settled by no run length") {
     c.value = 0.905;
-    CHECK(settling_time(c).find("no run length") != std::string::npos);
+    CHECK(settling(c).kind == Settling::Kind::AtEnd);
   }
   SECTION("an error not yet converged needs the summary's own time") {
     c.converged = false;
     c.needed_t0 = 2e7;
-    CHECK(settling_time(c).find("$2\\times10^{7}\\,t_0$") != std::string::npos);
+    CHECK(settling(c).kind == Settling::Kind::NeedsError);
+    CHECK(settling(c).t0 == 2e7);
   }
-  SECTION("a settled claim, or one not from a run, says nothing") {
-    CHECK(settling_time(claim(1.0, 0.01, 0.9, 2.0)).empty());
-    Claim untimed = claim(1.0, 0.1, 0.9, 2.0);
-    CHECK(settling_time(untimed).empty());
+  SECTION("a settled claim, or one not from a run, needs nothing") {
+    CHECK(settling(claim(1.0, 0.01, 0.9, 2.0)).kind == Settling::Kind::None);
+    CHECK(settling(claim(1.0, 0.1, 0.9, 2.0)).kind == Settling::Kind::None);
   }
 }
 
@@ -238,40 +232,6 @@ TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][clai
   CHECK(rate > 0.99);
 }
 
-TEST_CASE("claims.json and the report's macros give every claim its verdict and route",
-          "[pipeline][claims]") {
-  Claim by_error = claim(0.05, 0.001, 0.045, 0.055);
-  by_error.key = by_error.group = "loss";
-  by_error.source_text = "approximately 5%";
-  Claim by_replicas = unconverged({3, 4, 5, 6, 7, 8, 9, 10}, -kInf, 2.0);
-  by_replicas.key = by_replicas.group = "onec";
-  by_replicas.through_c = true;
-  const std::vector<Claim> claims = {by_error, by_replicas};
-  const auto j = claims_json(claims, nlohmann::json::object());
-  REQUIRE(j.at("claims").size() == 2);
-  const auto& a = j.at("claims").at(0);
-  const auto& b = j.at("claims").at(1);
-  CAPTURE(j.dump(1));
-  CHECK(a.at("verdict") == "confirmed");
-  CHECK(a.at("tolerance_source").at("text") == "approximately 5%");
-  CHECK(a.at("rows").at(0).at("route") == "error");
-  CHECK(a.at("rows").at(0).at("time_to_settle").is_null());
-  CHECK(b.at("verdict") == "disagrees");
-  CHECK(b.at("rows").at(0).at("route") == "through C");
-  CHECK(b.at("rows").at(0).at("allowed").at(0) == "-inf");
-  CHECK(b.at("rows").at(0).at("sign_test_values").size() == 8);
-  CHECK(j.at("rule").at("sign_test_level") == kSignLevel);
-  CHECK(j.at("counts").at("claims").at("confirmed") == 1);
-  LatexNumbers out;
-  claims_numbers(out, claims);
-  const std::string tex = out.text();
-  CAPTURE(tex);
-  CHECK(tex.find("kn@claims@loss\\endcsname{confirmed}") != std::string::npos);
-  CHECK(tex.find("kn@claims@onecroute\\endcsname{through C}") != std::string::npos);
-  CHECK(tex.find("kn@claims@onechi\\endcsname{10.0}") != std::string::npos);
-  CHECK(tex.find("(through C)") != std::string::npos);  // the list of disagreements
-}
-
 TEST_CASE("A claim judged in several scenes holds only where every scene confirms it",
           "[pipeline][claims]") {
   const auto rows = [](std::vector<double> values) {
@@ -300,22 +260,6 @@ TEST_CASE("A claim judged in several scenes holds only where every scene confirm
   }
   SECTION("no scene outside and one undecided: not settled") {
     CHECK(claim_verdicts(rows({0.002, 0.0095}))[0].verdict == Verdict::NotSettled);
-  }
-  SECTION("the headline counts claims, the rows apart") {
-    auto all = rows({0.002, 0.054});
-    Claim other = claim(0.5, 0.01, 0.4, 0.6);
-    other.key = other.group = "linear";
-    all.push_back(other);
-    LatexNumbers out;
-    claims_numbers(out, all);
-    const std::string tex = out.text();
-    CAPTURE(tex);
-    CHECK(tex.find("kn@claims@n\\endcsname{2}") != std::string::npos);
-    CHECK(tex.find("kn@claims@rows\\endcsname{3}") != std::string::npos);
-    CHECK(tex.find("kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none") !=
-          std::string::npos);
-    CHECK(tex.find("kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees") !=
-          std::string::npos);
   }
 }
 

@@ -6,8 +6,8 @@
 // "collision": STEM}; the fits are those of "claims"."C".
 #include <nlohmann/json.hpp>
 
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
+#include "analysis/checks.h"
+#include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
 

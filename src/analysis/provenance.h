@@ -3,12 +3,12 @@
 // (results/paper/), with or without this build still making the release's bits, or run by this
 // build at a fidelity. The pipeline writes one line per MD run into a sources directory,
 // <dir>/<stem>.txt: "release match", "release stale" or "run quick|default|paper"
-// (paper/pipeline.mk); the report states it on its title page and in every caption.
+// (paper/pipeline.mk); the report states it on its title page and in every caption
+// (report/provenance_numbers.h).
 #include <map>
 #include <string>
 
-#include "pipeline/checks.h"
-#include "pipeline/latex_numbers.h"
+#include "analysis/checks.h"
 
 namespace knudsen::pipeline {
 
@@ -25,11 +25,5 @@ Source parse_source(const std::string& line, const std::string& path);
 // Every <stem>.txt of `dir`, by stem; the released ones get the version of their data
 // (meta.version of where.path(stem)).
 std::map<std::string, Source> read_sources(const std::string& dir, const DataLocation& where);
-
-// {stem}{source} for every MD run (a caption phrase), {build}{fidelity} (the level, or "mixed"
-// when some runs come from the release and some were run now) and {build}{sources} (the title
-// page's account, with a warning when the release's bits are stale).
-void provenance_numbers(LatexNumbers& out, const std::map<std::string, Source>& sources,
-                        const std::string& fidelity);
 
 }  // namespace knudsen::pipeline

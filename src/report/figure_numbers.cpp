@@ -1,13 +1,13 @@
-#include "pipeline/figure_numbers.h"
+#include "report/figure_numbers.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
+#include "analysis/measures.h"
+#include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "pipeline/measures.h"
-#include "pipeline/run_data.h"
 #include "runs/two_rods.h"
 
 namespace knudsen::pipeline {

@@ -1,0 +1,127 @@
+// The claims table and claims.json: each claim's verdict, route and time to settle in the
+// report's words.
+#include "report/claims_table.h"
+
+#include <catch2/catch.hpp>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/claims_json.h"
+
+using namespace knudsen::pipeline;
+
+namespace {
+Claim claim(double v, double s, double lo, double hi, bool converged = true) {
+  Claim c;
+  c.value = v;
+  c.error = s;
+  c.lo = lo;
+  c.hi = hi;
+  c.converged = converged;
+  return c;
+}
+// A claim whose error is not converged, with these replica values.
+Claim unconverged(std::vector<double> replicas, double lo, double hi) {
+  Claim c = claim(0.0, 1.0, lo, hi, false);
+  c.replicas = std::move(replicas);
+  return c;
+}
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+TEST_CASE("A claim that is not settled says how long a run would settle it", "[pipeline][claims]") {
+  // 1 +- 0.1 against [0.9, 2]: the lower end 0.1 away, inside the 3-sigma range.
+  Claim c = claim(1.0, 0.1, 0.9, 2.0);
+  c.averaged_t0 = 1e6;
+  c.needed_t0 = 0;
+  SECTION("with an error falling as 1/sqrt(t) the range clears the end at 9 times the run") {
+    REQUIRE(verdict(c) == Verdict::NotSettled);
+    CAPTURE(settling_time(c));
+    CHECK(settling_time(c).find("$9\\times10^{6}\\,t_0$") != std::string::npos);
+  }
+  SECTION("a measured error law sets the exponent") {
+    c.beta = 1.0;
+    c.beta_measured = true;
+    CAPTURE(settling_time(c));
+    CHECK(settling_time(c).find("$3\\times10^{6}\\,t_0$") != std::string::npos);
+    CHECK(settling_time(c).find("measured") != std::string::npos);
+  }
+  SECTION("a value at an end of the interval is settled by no run length") {
+    c.value = 0.905;
+    CHECK(settling_time(c).find("no run length") != std::string::npos);
+  }
+  SECTION("an error not yet converged needs the summary's own time") {
+    c.converged = false;
+    c.needed_t0 = 2e7;
+    CHECK(settling_time(c).find("$2\\times10^{7}\\,t_0$") != std::string::npos);
+  }
+  SECTION("a settled claim, or one not from a run, says nothing") {
+    CHECK(settling_time(claim(1.0, 0.01, 0.9, 2.0)).empty());
+    Claim untimed = claim(1.0, 0.1, 0.9, 2.0);
+    CHECK(settling_time(untimed).empty());
+  }
+}
+
+TEST_CASE("claims.json and the report's macros give every claim its verdict and route",
+          "[pipeline][claims]") {
+  Claim by_error = claim(0.05, 0.001, 0.045, 0.055);
+  by_error.key = by_error.group = "loss";
+  by_error.source_text = "approximately 5%";
+  Claim by_replicas = unconverged({3, 4, 5, 6, 7, 8, 9, 10}, -kInf, 2.0);
+  by_replicas.key = by_replicas.group = "onec";
+  by_replicas.through_c = true;
+  const std::vector<Claim> claims = {by_error, by_replicas};
+  const auto j = claims_json(claims, nlohmann::json::object());
+  REQUIRE(j.at("claims").size() == 2);
+  const auto& a = j.at("claims").at(0);
+  const auto& b = j.at("claims").at(1);
+  CAPTURE(j.dump(1));
+  CHECK(a.at("verdict") == "confirmed");
+  CHECK(a.at("tolerance_source").at("text") == "approximately 5%");
+  CHECK(a.at("rows").at(0).at("route") == "error");
+  CHECK(a.at("rows").at(0).at("time_to_settle").is_null());
+  CHECK(b.at("verdict") == "disagrees");
+  CHECK(b.at("rows").at(0).at("route") == "through C");
+  CHECK(b.at("rows").at(0).at("allowed").at(0) == "-inf");
+  CHECK(b.at("rows").at(0).at("sign_test_values").size() == 8);
+  CHECK(j.at("rule").at("sign_test_level") == kSignLevel);
+  CHECK(j.at("counts").at("claims").at("confirmed") == 1);
+  LatexNumbers out;
+  claims_numbers(out, claims);
+  const std::string tex = out.text();
+  CAPTURE(tex);
+  CHECK(tex.find("kn@claims@loss\\endcsname{confirmed}") != std::string::npos);
+  CHECK(tex.find("kn@claims@onecroute\\endcsname{through C}") != std::string::npos);
+  CHECK(tex.find("kn@claims@onechi\\endcsname{10.0}") != std::string::npos);
+  CHECK(tex.find("(through C)") != std::string::npos);  // the list of disagreements
+}
+
+TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipeline][claims]") {
+  const auto rows = [](std::vector<double> values) {
+    std::vector<Claim> out;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      Claim c = claim(values[i], 0.0005, 0.0, 0.01);
+      c.group = "onerod";
+      c.scene = "scene" + std::to_string(i);
+      c.key = c.group + "-" + c.scene;
+      out.push_back(c);
+    }
+    return out;
+  };
+  auto all = rows({0.002, 0.054});
+  Claim other = claim(0.5, 0.01, 0.4, 0.6);
+  other.key = other.group = "linear";
+  all.push_back(other);
+  LatexNumbers out;
+  claims_numbers(out, all);
+  const std::string tex = out.text();
+  CAPTURE(tex);
+  CHECK(tex.find("kn@claims@n\\endcsname{2}") != std::string::npos);
+  CHECK(tex.find("kn@claims@rows\\endcsname{3}") != std::string::npos);
+  CHECK(tex.find("kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none") !=
+        std::string::npos);
+  CHECK(tex.find("kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees") !=
+        std::string::npos);
+}
