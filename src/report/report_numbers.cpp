@@ -8,6 +8,7 @@
 
 #include "analysis/measures.h"
 #include "analysis/run_data.h"
+#include "analysis/work_precision.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "runs/summaries.h"
@@ -220,18 +221,6 @@ void hydro_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
              meta_number(tight, "cpu_seconds") / meta_number(j.at("exact"), "cpu_seconds"), 2);
 }
 
-// Least-squares slope of log(error) against log(CPU seconds).
-double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int k = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!(x[i] > 0 && y[i] > 0)) continue;
-    const double lx = std::log(x[i]), ly = std::log(y[i]);
-    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly, ++k;
-  }
-  return k < 2 ? NAN : (k * sxy - sx * sy) / (k * sxx - sx * sx);
-}
-
 // The macro keys of the MD work-precision series, spelled out: per protocol (exact averages
 // "ex", snapshots "sn") and per quantity (n, T over the profile; ndil, Tdil in the dilute region)
 // the error of the shortest and the longest run and the log-log slope against CPU time.
@@ -262,23 +251,6 @@ constexpr CompareKeys kCompareKeys[4] = {
     {"rationdilfirst", "rationdillast", "matchndilcpu", "matchndilratio"},
     {"ratioTdilfirst", "ratioTdillast", "matchTdilcpu", "matchTdilratio"}};
 
-struct Series {
-  std::vector<double> dur, cpu, err[4];
-};
-
-// The CPU time along `sn` (log-log interpolation) at which its error of quantity q falls to
-// `target`; NaN if it never does.
-double cpu_to_reach(const Series& sn, int q, double target) {
-  for (std::size_t i = 0; i < sn.dur.size(); ++i) {
-    if (sn.err[q][i] > target) continue;
-    if (i == 0) return sn.cpu[0];
-    const double f =
-        std::log(sn.err[q][i - 1] / target) / std::log(sn.err[q][i - 1] / sn.err[q][i]);
-    return std::exp(std::log(sn.cpu[i - 1]) + f * std::log(sn.cpu[i] / sn.cpu[i - 1]));
-  }
-  return NAN;
-}
-
 void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   const std::string st = "mdwp";
   const auto& meta = j.at("meta");
@@ -291,15 +263,15 @@ void md_bench_numbers(LatexNumbers& out, const nlohmann::json& j) {
   out.set(st, "dilutebins", std::to_string(meta.value("dilute_bins", 0)));
   out.number(st, "transient", meta_number(meta, "transient_t0"), 3);
   const char* qs[] = {"error_n", "error_T", "error_n_dilute", "error_T_dilute"};
-  Series ser[2];  // 0: exact averages, 1: snapshots
+  WorkPrecisionSeries ser[2];  // 0: exact averages, 1: snapshots
   for (const auto& r : j.at("series")) {
-    Series& s = ser[r.value("snapshot_every_t0", 0.0) > 0 ? 1 : 0];
+    WorkPrecisionSeries& s = ser[r.value("snapshot_every_t0", 0.0) > 0 ? 1 : 0];
     s.dur.push_back(meta_number(r, "duration_t0"));
     s.cpu.push_back(meta_number(r, "cpu_seconds"));
     for (int q = 0; q < 4; ++q) s.err[q].push_back(meta_number(r, qs[q]));
   }
   for (int p = 0; p < 2; ++p) {
-    const Series& s = ser[p];
+    const WorkPrecisionSeries& s = ser[p];
     if (s.dur.empty()) continue;
     const std::size_t a = 0, b = s.dur.size() - 1;
     out.number(st, kRunKeys[p].durfirst, s.dur[a], 2);
