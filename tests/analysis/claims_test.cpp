@@ -11,23 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "analysis/claim_fixtures.h"
 #include "analysis/measures.h"
 #include "approx.h"
 
 using namespace knudsen::pipeline;
 using knudsen::test::approx;
+using knudsen::test::claim;
+using knudsen::test::scene_rows;
+using knudsen::test::unconverged;
 namespace models = knudsen::models;
 
 namespace {
-Claim claim(double v, double s, double lo, double hi, bool converged = true) {
-  Claim c;
-  c.value = v;
-  c.error = s;
-  c.lo = lo;
-  c.hi = hi;
-  c.converged = converged;
-  return c;
-}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -101,15 +96,6 @@ TEST_CASE("A claim that is not settled knows how long a run would settle it",
     CHECK(settling(claim(1.0, 0.1, 0.9, 2.0)).kind == Settling::Kind::None);
   }
 }
-
-namespace {
-// A claim whose error is not converged, with these replica values.
-Claim unconverged(std::vector<double> replicas, double lo, double hi) {
-  Claim c = claim(0.0, 1.0, lo, hi, false);
-  c.replicas = std::move(replicas);
-  return c;
-}
-}  // namespace
 
 TEST_CASE("A claim whose error is not converged is decided when every replica lies on one side",
           "[pipeline][claims]") {
@@ -234,32 +220,21 @@ TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][clai
 
 TEST_CASE("A claim judged in several scenes holds only where every scene confirms it",
           "[pipeline][claims]") {
-  const auto rows = [](std::vector<double> values) {
-    std::vector<Claim> out;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      Claim c = claim(values[i], 0.0005, 0.0, 0.01);
-      c.group = "onerod";
-      c.scene = "scene" + std::to_string(i);
-      c.key = c.group + "-" + c.scene;
-      out.push_back(c);
-    }
-    return out;
-  };
   SECTION("every scene inside: confirmed, one claim of three rows") {
-    const auto v = claim_verdicts(rows({0.002, 0.004, 0.005}));
+    const auto v = claim_verdicts(scene_rows({0.002, 0.004, 0.005}));
     REQUIRE(v.size() == 1);
     CHECK(v[0].verdict == Verdict::Confirmed);
     CHECK(v[0].rows == 3);
   }
   SECTION("one scene outside: disagrees, naming it, whatever the others") {
-    const auto v = claim_verdicts(rows({0.002, 0.054, 0.0095}));
+    const auto v = claim_verdicts(scene_rows({0.002, 0.054, 0.0095}));
     REQUIRE(v.size() == 1);
     CHECK(v[0].verdict == Verdict::Disagrees);
     CHECK(v[0].disagreeing == std::vector<std::string>{"scene1"});
     CHECK(v[0].unsettled == std::vector<std::string>{"scene2"});  // 0.0095 + 3 s > 0.01
   }
   SECTION("no scene outside and one undecided: not settled") {
-    CHECK(claim_verdicts(rows({0.002, 0.0095}))[0].verdict == Verdict::NotSettled);
+    CHECK(claim_verdicts(scene_rows({0.002, 0.0095}))[0].verdict == Verdict::NotSettled);
   }
 }
 

@@ -8,26 +8,15 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/claim_fixtures.h"
 #include "report/claims_json.h"
 
 using namespace knudsen::pipeline;
+using knudsen::test::claim;
+using knudsen::test::scene_rows;
+using knudsen::test::unconverged;
 
 namespace {
-Claim claim(double v, double s, double lo, double hi, bool converged = true) {
-  Claim c;
-  c.value = v;
-  c.error = s;
-  c.lo = lo;
-  c.hi = hi;
-  c.converged = converged;
-  return c;
-}
-// A claim whose error is not converged, with these replica values.
-Claim unconverged(std::vector<double> replicas, double lo, double hi) {
-  Claim c = claim(0.0, 1.0, lo, hi, false);
-  c.replicas = std::move(replicas);
-  return c;
-}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -99,18 +88,7 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
 }
 
 TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipeline][claims]") {
-  const auto rows = [](std::vector<double> values) {
-    std::vector<Claim> out;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      Claim c = claim(values[i], 0.0005, 0.0, 0.01);
-      c.group = "onerod";
-      c.scene = "scene" + std::to_string(i);
-      c.key = c.group + "-" + c.scene;
-      out.push_back(c);
-    }
-    return out;
-  };
-  auto all = rows({0.002, 0.054});
+  auto all = scene_rows({0.002, 0.054});
   Claim other = claim(0.5, 0.01, 0.4, 0.6);
   other.key = other.group = "linear";
   all.push_back(other);
