@@ -18,6 +18,15 @@ using knudsen::test::unconverged;
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The numbers file of the claims table of these claims.
+std::string table_numbers(const std::vector<Claim>& claims) {
+  LatexNumbers out;
+  claims_numbers(out, claims);
+  return out.text();
+}
+bool says(const std::string& tex, const std::string& what) {
+  return tex.find(what) != std::string::npos;
+}
 }  // namespace
 
 TEST_CASE("A claim that is not settled says how long a run would settle it", "[pipeline][claims]") {
@@ -77,14 +86,12 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   CHECK(b.at("rows").at(0).at("sign_test_values").size() == 8);
   CHECK(j.at("rule").at("sign_test_level") == kSignLevel);
   CHECK(j.at("counts").at("claims").at("confirmed") == 1);
-  LatexNumbers out;
-  claims_numbers(out, claims);
-  const std::string tex = out.text();
+  const std::string tex = table_numbers(claims);
   CAPTURE(tex);
-  CHECK(tex.find("kn@claims@loss\\endcsname{confirmed}") != std::string::npos);
-  CHECK(tex.find("kn@claims@onecroute\\endcsname{through C}") != std::string::npos);
-  CHECK(tex.find("kn@claims@onechi\\endcsname{10.0}") != std::string::npos);
-  CHECK(tex.find("(through C)") != std::string::npos);  // the list of disagreements
+  CHECK(says(tex, "kn@claims@loss\\endcsname{confirmed}"));
+  CHECK(says(tex, "kn@claims@onecroute\\endcsname{through C}"));
+  CHECK(says(tex, "kn@claims@onechi\\endcsname{10.0}"));
+  CHECK(says(tex, "(through C)"));  // the list of disagreements
 }
 
 TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipeline][claims]") {
@@ -92,14 +99,10 @@ TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipelin
   Claim other = claim(0.5, 0.01, 0.4, 0.6);
   other.key = other.group = "linear";
   all.push_back(other);
-  LatexNumbers out;
-  claims_numbers(out, all);
-  const std::string tex = out.text();
+  const std::string tex = table_numbers(all);
   CAPTURE(tex);
-  CHECK(tex.find("kn@claims@n\\endcsname{2}") != std::string::npos);
-  CHECK(tex.find("kn@claims@rows\\endcsname{3}") != std::string::npos);
-  CHECK(tex.find("kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none") !=
-        std::string::npos);
-  CHECK(tex.find("kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees") !=
-        std::string::npos);
+  CHECK(says(tex, "kn@claims@n\\endcsname{2}"));
+  CHECK(says(tex, "kn@claims@rows\\endcsname{3}"));
+  CHECK(says(tex, "kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none"));
+  CHECK(says(tex, "kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees"));
 }
