@@ -86,6 +86,14 @@ int run_md_command(int argc, char** argv) {
             to_text(cap));
     e.max_collisions = cap;
   }
+  if (p.has("after-clustering")) {
+    const double after = p.real("after-clustering");
+    require(p.has("max-duration"), "max-duration",
+            "given with --after-clustering (the budget of a replica that does not cluster, in t0)",
+            "unset");
+    require(std::isfinite(after) && after > 0, "after-clustering", "> 0 (in t0)", to_text(after));
+    e.after_clustering_t0 = after;
+  }
   if (p.has("snapshot-every")) {
     const double every = p.real("snapshot-every");
     require(std::isfinite(every) && every > 0 && duration / every <= 1e9, "snapshot-every",
@@ -158,6 +166,12 @@ int run_md_command(int argc, char** argv) {
   const std::string out = p.text("out");
   check_writable(out, "--out");
   if (p.has("csv")) check_writable(p.text("csv"), "--csv");
+  if (p.has("partial")) {
+    check_writable(p.text("partial"), "--partial");
+    require(p.has("max-duration") && p.text("partial") != out, "partial",
+            "a file other than --out, with --max-duration (written after every round)",
+            p.text("partial"));
+  }
 
   const bool quiet = p.on("quiet");
   double last = 0;
@@ -172,6 +186,44 @@ int run_md_command(int argc, char** argv) {
   // the run and end it; without one they end it at once, as they always do.
   if (!e.checkpoint.path.empty()) runs::stop_on_signals();
   const auto w0 = std::chrono::steady_clock::now();
+  // The result as it stands after `rounds` rounds, stopped for `reason`.
+  auto write_output = [&](const runs::EnsembleResult& res, const std::string& to) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    nlohmann::json j;
+    j["meta"] = provenance("md", p, argc, argv);
+    runs::write_results(j, res.records, c.system, bin, known ? &*known : nullptr);
+    auto& m = j["meta"];
+    m["seed"] = c.seed;
+    m["wall_seconds"] = wall;
+    m["collisions_per_second"] = m["collisions"].get<double>() / std::max(wall, 1e-9);
+    m["simulated_time_t0"] = res.records.front().simulated_time / t0;
+    m["averaged_time_per_replica_t0"] = res.averaged_time / t0;
+    m["stop"] = {{"reason", res.stop_reason}, {"rounds", res.rounds}};
+    if (e.max_collisions > 0) m["stop"]["max_collisions"] = e.max_collisions;
+    if (e.target_error > 0)
+      m["stop"]["target"] = {{"observable", e.observable},
+                             {"target_error", e.target_error},
+                             {"value", res.target.value},
+                             {"error", res.target.error},
+                             {"converged", res.target.converged}};
+    if (e.target_error > 0 && !res.target.converged)
+      m["stop"]["target"]["not_converged_because"] = res.target.reason;
+    if (p.has("csv") && to == out) write_file_atomically(p.text("csv"), runs::profile_csv(j));
+    write_file_atomically(to, dump_json(j));
+    return m["collisions"].get<double>();
+  };
+  // A long run can also write its result after every round, marked as running, so that what it
+  // has found is at hand before it ends (never into --out, whose presence says the run ended).
+  if (p.has("partial"))
+    e.round_done = [&](const std::vector<runs::Replica>& replicas, int rounds) {
+      runs::EnsembleResult now;
+      for (const auto& r : replicas) now.records.push_back(runs::make_record(r));
+      now.rounds = rounds;
+      now.averaged_time = replicas.front().recorder.profile.averaged_time();
+      now.stop_reason = "running: the result after round " + std::to_string(rounds);
+      write_output(now, p.text("partial"));
+    };
   runs::EnsembleResult res;
   try {
     res = runs::run_ensemble(e, progress);
@@ -188,32 +240,11 @@ int run_md_command(int argc, char** argv) {
     return runs::kInterruptedStatus;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-
-  nlohmann::json j;
-  j["meta"] = provenance("md", p, argc, argv);
-  runs::write_results(j, res.records, c.system, bin, known ? &*known : nullptr);
-  auto& m = j["meta"];
-  m["seed"] = c.seed;
-  m["wall_seconds"] = wall;
-  m["collisions_per_second"] = m["collisions"].get<double>() / std::max(wall, 1e-9);
-  m["simulated_time_t0"] = res.records.front().simulated_time / t0;
-  m["averaged_time_per_replica_t0"] = res.averaged_time / t0;
-  m["stop"] = {{"reason", res.stop_reason}, {"rounds", res.rounds}};
-  if (e.max_collisions > 0) m["stop"]["max_collisions"] = e.max_collisions;
-  if (e.target_error > 0)
-    m["stop"]["target"] = {{"observable", e.observable},
-                           {"target_error", e.target_error},
-                           {"value", res.target.value},
-                           {"error", res.target.error},
-                           {"converged", res.target.converged}};
-  if (e.target_error > 0 && !res.target.converged)
-    m["stop"]["target"]["not_converged_because"] = res.target.reason;
-  if (p.has("csv")) write_file_atomically(p.text("csv"), runs::profile_csv(j));
-  write_file_atomically(out, dump_json(j));
+  const double collisions = write_output(res, out);
   if (!quiet)
     std::fprintf(stderr, "md: %s; %.4g collisions in %.2f s (%.3g /s); wrote %s\n",
-                 res.stop_reason.c_str(), m["collisions"].get<double>(), wall,
-                 m["collisions_per_second"].get<double>(), out.c_str());
+                 res.stop_reason.c_str(), collisions, wall, collisions / std::max(wall, 1e-9),
+                 out.c_str());
   return 0;
 }
 

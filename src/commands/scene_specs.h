@@ -59,6 +59,13 @@ inline std::vector<ParamSpec> md_specs() {
        "empty trace"},
       {"out", K::Text, nullptr, "output JSON file", {}, false, false},
       {"csv", K::Text, nullptr, "also write the profile as CSV", {}, true, false},
+      {"partial",
+       K::Text,
+       nullptr,
+       "with --max-duration: write the result so far to this file after every round",
+       {},
+       true,
+       false},
       {"quiet", K::Switch, nullptr, "no progress on stderr", {}, false, false},
       {"duration-scale",
        K::Real,
@@ -111,6 +118,14 @@ inline std::vector<ParamSpec> md_specs() {
        nullptr,
        "with --max-duration: end before a round that would take the run's collisions (transient "
        "included) beyond this; the cost bounded without the bits depending on the machine",
+       {},
+       true},
+      {"after-clustering",
+       K::Real,
+       nullptr,
+       "with --max-duration: a replica ends at the first round end by which it has been in the "
+       "one-commuter state for good this long (t0), the run when every replica has; the others "
+       "run to max-duration (meta.state)",
        {},
        true},
       {"snapshot-every",

@@ -11,8 +11,9 @@
 namespace knudsen {
 namespace {
 constexpr std::string_view kMagic = "knudsen-checkpoint\n";
-// 2: replicas store their transient fingerprint; 3: and the CPU seconds spent so far
-constexpr std::uint64_t kFormat = 3;
+// 2: replicas store their transient fingerprint; 3: and the CPU seconds spent so far; 4: and
+// whether each has ended its run, and the recorder the state of the rods
+constexpr std::uint64_t kFormat = 4;
 }  // namespace
 
 std::string hex64(std::uint64_t v) {

@@ -1,8 +1,8 @@
 #pragma once
 // The observer of a production run: binned profiles in batches, the centre of mass of rods
 // 1..N-1 (the cluster, in the paper's numbering 2..N) at a fixed interval, the cluster's
-// expansions (observers/expansions.h) and the number of rods in the gas (observers/gas_count.h),
-// sampled at its own interval.
+// expansions (observers/expansions.h), the number of rods in the gas (observers/gas_count.h) and
+// the state of the rods (observers/cluster_state.h), both sampled at the gas count's interval.
 //
 // The profiles are exact time averages over every free flight, or, with a snapshot interval
 // (the paper's protocol, kept for comparison), the rods' positions and velocities sampled at
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/state_io.h"
+#include "observers/cluster_state.h"
 #include "observers/exact_profile.h"
 #include "observers/expansions.h"
 #include "observers/gas_count.h"
@@ -29,10 +30,11 @@ class Recorder {
   // Times are total simulated times; the first batch and trace sample start at `start`.
   Recorder(double length, double bin_width, double batch_length, double trace_every, double start,
            double snapshot_every = 0, ExpansionRecorder expansion_recorder = {},
-           GasCount gas_count = {})
+           GasCount gas_count = {}, ClusterState cluster_state = {})
       : profile(length, bin_width, batch_length),
         expansions(std::move(expansion_recorder)),
         gas(std::move(gas_count)),
+        state(std::move(cluster_state)),
         start_(start),
         trace_every_(trace_every),
         snapshot_every_(snapshot_every),
@@ -45,6 +47,7 @@ class Recorder {
   ExactProfile profile;
   ExpansionRecorder expansions;
   GasCount gas;
+  ClusterState state;
   std::vector<double> trace_t, trace_x_cm;
 
   double next_stop() const { return next_stop_; }
@@ -80,6 +83,7 @@ class Recorder {
     profile.save(out);
     expansions.save(out);
     gas.save(out);
+    state.save(out);
     out.f64s(trace_t);
     out.f64s(trace_x_cm);
     out.f64(next_trace_);
@@ -93,6 +97,7 @@ class Recorder {
     profile.load(in);
     expansions.load(in);
     gas.load(in);
+    state.load(in);
     trace_t = in.f64s(StateReader::npos);
     trace_x_cm = in.f64s(trace_t.size());
     next_trace_ = in.f64();
@@ -151,7 +156,10 @@ class Recorder {
       ++trace_count_;
       next_trace_ = start_ + trace_count_ * trace_every_;
     }
-    if (now >= next_gas()) gas.sample(chain);
+    if (now >= next_gas()) {
+      gas.sample(chain);
+      if (state.enabled()) state.sample(chain, gas.k());
+    }
     schedule();
   }
 

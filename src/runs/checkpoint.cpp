@@ -45,6 +45,10 @@ void Checkpointer::slice(const Replica& replica, int slot) {
   take(replica, slot);
 }
 
+void Checkpointer::refresh(const Replica& replica, int slot) {
+  if (!config_.path.empty()) take(replica, slot);
+}
+
 void Checkpointer::write_if_due(const EnsembleStage& stage) {
   if (config_.path.empty()) return;
   std::lock_guard<std::mutex> lock(mutex_);

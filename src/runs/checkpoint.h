@@ -39,6 +39,8 @@ class Checkpointer {
   EnsembleStage restore(std::vector<Replica>& replicas);
   // From a replica's thread at the end of a slice.
   void slice(const Replica& replica, int slot);
+  // From the main thread, between rounds: snapshots the replica now, whatever the interval.
+  void refresh(const Replica& replica, int slot);
   // From the main thread: writes the file when the interval has passed and a snapshot is new.
   void write_if_due(const EnsembleStage& stage);
   // A run that stops early: with every replica thread ended, snapshots each replica where it

@@ -58,6 +58,8 @@ ReplicaRecord make_record(const Replica& r) {
       x.expansions, observers::GasCount::kMerge * r.chain.system().t0(), st.batch_length,
       static_cast<int>(rec.series.window_time.size()), p.averaged_time());
   rec.gas = r.recorder.gas.record(p.averaged_time());
+  rec.state_recorded = r.recorder.state.enabled();
+  rec.state = r.recorder.state.record(p.averaged_time() / r.chain.system().t0());
   if (r.index == 0) {
     rec.trace_t = r.recorder.trace_t;
     rec.trace_x_cm = r.recorder.trace_x_cm;
@@ -196,6 +198,13 @@ TargetEstimate target_estimate(const std::vector<Replica>& replicas,
 
 namespace {
 
+// Whether the replica clustered for good at least `after_t0` before where it stands.
+bool clustered_before(const Replica& r, double after_t0) {
+  const auto s =
+      r.recorder.state.record(r.recorder.profile.averaged_time() / r.chain.system().t0());
+  return s.clustered && s.time - s.clustering >= after_t0;
+}
+
 // Runs job(i) for i = 0..n-1 on `threads` threads; the calling thread calls poll() every
 // second meanwhile. The first exception of a job is rethrown here.
 template <class Job>
@@ -266,11 +275,30 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
     double averaging = stage.averaging;
     for (;;) {
       parallel_for(
-          R, cfg.threads, [&](int i) { replicas[i].advance_to(averaging, report); }, poll);
+          R, cfg.threads,
+          [&](int i) {
+            if (!replicas[i].finished) replicas[i].advance_to(averaging, report);
+          },
+          poll);
       ++res.rounds;
       if (!(cfg.max_duration > 0)) {
         res.stop_reason = "duration reached";
         break;
+      }
+      if (cfg.after_clustering_t0 > 0) {
+        int finished = 0;
+        for (int i = 0; i < R; ++i) {
+          Replica& r = replicas[i];
+          if (!r.finished && clustered_before(r, cfg.after_clustering_t0)) {
+            r.finished = true;
+            checkpoints.refresh(r, i);  // a checkpoint must not hold it as still running
+          }
+          finished += r.finished;
+        }
+        if (finished == R) {
+          res.stop_reason = "every replica clustered and averaged after-clustering beyond it";
+          break;
+        }
       }
       const bool target = cfg.target_error > 0;
       if (target) {
@@ -300,6 +328,7 @@ EnsembleResult run_ensemble(const EnsembleConfig& cfg, const EnsembleProgress& p
           break;
         }
       }
+      if (cfg.round_done) cfg.round_done(replicas, res.rounds);
       averaging = next;
       stage = {res.rounds, averaging};
     }

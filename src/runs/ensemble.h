@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "observers/cluster_state.h"
 #include "observers/exact_profile.h"
 #include "observers/expansions.h"
 #include "observers/gas_count.h"
@@ -49,6 +50,10 @@ struct ReplicaRecord {
   ExpansionDigest expansions;
   // The rods in the gas (observers/gas_count.h), times in t0; empty in results of builds before.
   observers::GasRecord gas;
+  // The state of the rods (observers/cluster_state.h), times in t0; absent (state_recorded
+  // false) in results of builds before.
+  bool state_recorded = false;
+  observers::StateRecord state;
 };
 
 ReplicaRecord make_record(const Replica& replica);
@@ -92,7 +97,14 @@ struct EnsembleConfig {
   // rather than CPU seconds bounds the cost and keeps the bits independent of the machine.
   double max_duration = 0;
   double max_collisions = 0;
+  // > 0 (t0, with max_duration): a replica ends its run at the first round end by which it has
+  // clustered for good (observers/cluster_state.h) at least this long before, and the run ends
+  // once every replica has: the clustering time and this much averaging beyond it are then in
+  // hand. The others run on to max_duration, where their clustering times are censored.
+  double after_clustering_t0 = 0;
   CheckpointConfig checkpoint;
+  // Called after every round that the run continues beyond (e.g. to write the result so far).
+  std::function<void(const std::vector<Replica>&, int rounds)> round_done;
 };
 
 struct EnsembleResult {

@@ -10,6 +10,7 @@
 #include "common/output.h"
 #include "observers/exact_profile.h"
 #include "observers/gas_count.h"
+#include "runs/first_passage.h"
 #include "runs/gas_statistics.h"
 #include "runs/observables.h"
 
@@ -188,6 +189,116 @@ observers::GasRecord gas_from_json(const nlohmann::json& j, const std::string& s
   for (std::size_t i = 0; i < start.size(); ++i)
     g.episodes.push_back({start[i], duration[i], k_max[i], times.at(i).get<std::vector<double>>()});
   return g;
+}
+
+// A replica's state record (observers/cluster_state.h), times in t0; a clustering or escape time
+// that was not seen is null, with the time it is known to exceed.
+nlohmann::json state_to_json(const observers::StateRecord& r) {
+  nlohmann::json time_in;
+  for (int s = 0; s < observers::kRodStates; ++s)
+    time_in[observers::rod_state_name(static_cast<observers::RodState>(s))] = r.time_in[s];
+  std::vector<double> start;
+  std::vector<int> one;
+  for (const auto& p : r.passages) {
+    start.push_back(p.start);
+    one.push_back(p.one_commuter ? 1 : 0);
+  }
+  auto passage = [](bool seen, double t) {
+    return nlohmann::json{{"seen", seen},
+                          {"t0", seen ? nlohmann::json(t) : nlohmann::json(nullptr)},
+                          {"exceeds_t0", seen ? nlohmann::json(nullptr) : nlohmann::json(t)}};
+  };
+  nlohmann::json j = {{"time_t0", r.time},
+                      {"time_in_state_t0", time_in},
+                      {"passages", {{"start_t0", start}, {"one_commuter", one}}},
+                      {"passages_dropped", r.passages_dropped},
+                      {"clustering", passage(r.clustered, r.clustering)},
+                      {"last_state", observers::rod_state_name(r.last)},
+                      {"last_delta_over_x1", r.last_delta}};
+  if (r.clustered) j["escape"] = passage(r.escaped, r.escape);
+  return j;
+}
+
+observers::StateRecord state_from_json(const nlohmann::json& j, const std::string& source) {
+  observers::StateRecord r;
+  r.time = j.at("time_t0").get<double>();
+  const auto& t = j.at("time_in_state_t0");
+  for (int s = 0; s < observers::kRodStates; ++s)
+    r.time_in[s] =
+        t.at(observers::rod_state_name(static_cast<observers::RodState>(s))).get<double>();
+  const auto start = j.at("passages").at("start_t0").get<std::vector<double>>();
+  const auto one = j.at("passages").at("one_commuter").get<std::vector<int>>();
+  if (one.size() != start.size())
+    throw UsageError(source + ": the state passages' columns have different lengths");
+  for (std::size_t i = 0; i < start.size(); ++i) r.passages.push_back({start[i], one[i] != 0});
+  r.passages_dropped = j.at("passages_dropped").get<std::uint64_t>();
+  auto passage = [&](const nlohmann::json& p, bool& seen, double& t) {
+    seen = p.at("seen").get<bool>();
+    t = (seen ? p.at("t0") : p.at("exceeds_t0")).get<double>();
+  };
+  passage(j.at("clustering"), r.clustered, r.clustering);
+  if (r.clustered) passage(j.at("escape"), r.escaped, r.escape);
+  const std::string last = j.at("last_state").get<std::string>();
+  for (int s = 0; s < observers::kRodStates; ++s)
+    if (last == observers::rod_state_name(static_cast<observers::RodState>(s)))
+      r.last = static_cast<observers::RodState>(s);
+  r.last_delta = j.at("last_delta_over_x1").get<double>();
+  return r;
+}
+
+nlohmann::json median_json(const MedianPassage& m) {
+  const auto inf = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  };
+  nlohmann::json j = {{"replicas", m.replicas}, {"seen", m.seen}, {"known", m.known}};
+  if (m.known) {
+    j["median_t0"] = m.median;
+    j["interval_95_t0"] = {m.lower, inf(m.upper)};
+  } else {
+    j["median_exceeds_t0"] = m.lower_bound;
+  }
+  return j;
+}
+
+// The states of all replicas together: time fractions and the first-passage medians.
+nlohmann::json state_summary(const std::vector<ReplicaRecord>& records, const engine::System& sys) {
+  using C = observers::ClusterState;
+  std::array<double, observers::kRodStates> time_in{};
+  double total = 0;
+  std::vector<Passage> clustering, escape;
+  for (const auto& r : records) {
+    if (!r.state_recorded) continue;
+    for (int s = 0; s < observers::kRodStates; ++s) time_in[s] += r.state.time_in[s];
+    total += r.state.time;
+    clustering.push_back({r.state.clustering, r.state.clustered});
+    if (r.state.clustered) escape.push_back({r.state.escape - r.state.clustering, r.state.escaped});
+  }
+  nlohmann::json fraction;
+  for (int s = 0; s < observers::kRodStates; ++s)
+    fraction[observers::rod_state_name(static_cast<observers::RodState>(s))] =
+        total > 0 ? nlohmann::json(time_in[s] / total) : nlohmann::json(nullptr);
+  return {{"definition",
+           "gas rods 0..k-1 by the gas count (meta.gas); delta, the mean distance of rods k..N-1 "
+           "from their packed places at the right wall, is within slack_fraction x1 (packed) or "
+           "not; one_commuter: packed, k = 1; gas_beside_cluster: packed, k >= 2; otherwise "
+           "dilute_fluid when k > N/2, dense_fluid else. Windows of window_t0 are one commuter "
+           "when at least half their samples are; a change for good: persist_t0 of windows in a "
+           "row of one commuter, or of other, dated by its first window's start. Clustering time: "
+           "the first change to one commuter; escape time: the first "
+           "change away from it after clustering, counted from the clustering time"},
+          {"slack_fraction", C::kSlack},
+          {"x1", sys.L - (sys.N - 1) * sys.d},
+          {"window_t0", C::kWindow},
+          {"persist_t0", C::kPersist},
+          {"sample_t0", observers::GasCount::kSample},
+          {"replicas", clustering.size()},
+          {"time_fraction", fraction},
+          {"clustering", median_json(median_passage(clustering))},
+          {"escape", median_json(median_passage(escape))},
+          {"median_method",
+           "Kaplan-Meier over the replicas, censored where the passage was not seen; the "
+           "median's 95% interval by Brookmeyer-Crowley with Greenwood's variance; where the "
+           "survival stays above one half the median is only bounded from below"}};
 }
 
 // The gas counts of all replicas together (each replica's own are in its record).
@@ -373,6 +484,7 @@ nlohmann::json record_to_json(const ReplicaRecord& r) {
     j["fingerprint"] = {{"transient_end", hex64(r.fingerprint_transient)},
                         {"end", hex64(r.fingerprint_end)}};
   if (!r.gas.time_at_k.empty()) j["gas"] = gas_to_json(r.gas);  // absent when merged from old
+  if (r.state_recorded) j["state"] = state_to_json(r.state);
   return j;
 }
 
@@ -450,6 +562,8 @@ ReplicaRecord record_from_json(const nlohmann::json& j, const std::string& sourc
         digest_from_json(x.contains("digest") ? x.at("digest") : x, r, time_unit, source);
     // Results of builds before the gas was counted lack it.
     if (j.contains("gas")) r.gas = gas_from_json(j.at("gas"), source);
+    r.state_recorded = j.contains("state");
+    if (r.state_recorded) r.state = state_from_json(j.at("state"), source);
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(source + ": not a knudsen md result (" + e.what() + ")");
@@ -512,6 +626,7 @@ void write_results(nlohmann::json& j, const std::vector<ReplicaRecord>& records,
   m["observables"] = observables_json(records, sys, bin, known);
   m["expansions"] = expansions_summary(records, sys);
   m["gas"] = gas_summary(records, sys);
+  m["state"] = state_summary(records, sys);
   // Whether the rate of multi-commuter states is known beyond this run's own episodes.
   m["gas"]["reference"] =
       known ? nlohmann::json{{"source", known->source},

@@ -51,7 +51,8 @@ Replica::Replica(const MdConfig& c, int i)
       recorder(c.system.L, c.bin, c.duration / observers::ExactProfile::kMaxBatches,
                (c.observe & observers::kTrace) ? c.trace_every : 0, c.transient, c.snapshot_every,
                observers::ExpansionRecorder(c.system.N, c.system.L, c.system.d, c.system.T0),
-               observers::GasCount(c.system.N, c.system.L, c.system.d, c.system.T0)),
+               observers::GasCount(c.system.N, c.system.L, c.system.d, c.system.T0),
+               observers::ClusterState(c.system.N, c.system.L, c.system.d)),
       transient_(c.transient),
       snapshot_at_(c.snapshot_at),
       observe_(c.observe) {
@@ -123,6 +124,7 @@ void Replica::advance_to(double averaging, const Progress& progress) {
 void Replica::save(StateWriter& out) const {
   out.u64(static_cast<std::uint64_t>(index));
   out.u64(transient_done);
+  out.u64(finished);
   out.u64(fingerprint_transient);
   out.f64(cpu_seconds);
   out.f64(cpu_seconds_transient);
@@ -141,6 +143,7 @@ void Replica::load(StateReader& in) {
   if (in.u64() != static_cast<std::uint64_t>(index))
     throw CorruptState("the replicas are stored in another order");
   transient_done = in.u64() != 0;
+  finished = in.u64() != 0;
   fingerprint_transient = in.u64();
   cpu_seconds = in.f64();
   cpu_seconds_transient = in.f64();

@@ -64,6 +64,9 @@ class Replica {
   std::uint64_t fingerprint_transient = 0;
 
   bool transient_done = false;  // run_transient() returns at once when set (a resumed replica)
+  // Set by the ensemble when the replica has ended its run before the others (its answer in
+  // hand): it advances no further, also when the run is resumed.
+  bool finished = false;
 
   // Checkpoints: everything above but the seeds, bit-exact, and the CPU seconds spent up to the
   // last slice; load() needs a replica constructed from the same config and index.

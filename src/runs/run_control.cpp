@@ -3,9 +3,9 @@
 namespace knudsen::runs {
 
 const std::vector<std::string>& run_control_params() {
-  static const std::vector<std::string> names = {"out",     "csv",        "quiet",
-                                                 "threads", "checkpoint", "checkpoint-every",
-                                                 "resume",  "scene",      "rare-reference"};
+  static const std::vector<std::string> names = {
+      "out",    "csv",   "quiet",          "threads", "checkpoint", "checkpoint-every",
+      "resume", "scene", "rare-reference", "partial"};
   return names;
 }
 

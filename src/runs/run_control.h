@@ -9,7 +9,7 @@
 
 namespace knudsen::runs {
 
-// out, csv, quiet, threads, checkpoint, checkpoint-every, resume, scene.
+// out, csv, quiet, threads, checkpoint, checkpoint-every, resume, scene, rare-reference, partial.
 const std::vector<std::string>& run_control_params();
 // first-replica, replicas: which replicas a shard of a run holds.
 const std::vector<std::string>& shard_params();
