@@ -182,6 +182,7 @@ distclean: clean
 # The figures, the data behind them and the report.
 -include paper/pipeline.mk
 -include paper/sweep.mk
+-include paper/first-passage.mk
 
 # The pipeline through SCHEDULER=slurm on a one-node SLURM started for the test and stopped after
 # it (tools/slurm-test.sh): the quick MD data against the local run, and a shard stopped by
