@@ -18,7 +18,19 @@ PAPER_START_KNUDSEN ?= $(PAPER_START_TREE)/build/knudsen
 PAPER_START_FLAGS := --init homogeneous --transient 0 --duration 12207.03125 --max-duration 5e7 \
   --after-clustering 1e6 --replicas 4 --bin 10 --trace-every 1000
 
-.PHONY: paper-start
+# Run control, which a checkpoint does not hold (a resumed run may change it): the threads of each
+# scene's run (up to its 4 replicas) and a launcher, e.g. PAPER_START_LAUNCH="srun --ntasks=1
+# --cpus-per-task=4" inside a SLURM allocation.
+PAPER_START_THREADS ?= 1
+PAPER_START_LAUNCH ?=
+
+# Everything the runs' results depend on besides their scenes, rewritten only when it changes.
+PAPER_START_KEY := $(PAPER_START_DIR)/key.txt
+paper_start_key := $(PAPER_START_COMMIT) $(PAPER_START_FLAGS)
+$(shell mkdir -p $(PAPER_START_DIR) && { echo '$(paper_start_key)' | cmp -s - $(PAPER_START_KEY) \
+  || echo '$(paper_start_key)' > $(PAPER_START_KEY); })
+
+.PHONY: paper-start paper-start-plan
 paper-start: $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%.json)
 
 $(PAPER_START_TREE)/build/knudsen:
@@ -26,8 +38,28 @@ $(PAPER_START_TREE)/build/knudsen:
 	cmake -S $(PAPER_START_TREE)/src -B $(PAPER_START_TREE)/build -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(PAPER_START_TREE)/build -j $(JOBS) --target knudsen
 
-$(PAPER_START_DIR)/%.json: paper/scenes/%.json paper/first-passage.mk | $(PAPER_START_KNUDSEN)
-	nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_FLAGS) --threads 1 \
+$(PAPER_START_DIR)/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_START_KNUDSEN)
+	$(PAPER_START_LAUNCH) nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_FLAGS) \
+	  --threads $(PAPER_START_THREADS) \
 	  --checkpoint $(PAPER_START_DIR)/$*.ckpt --checkpoint-every 600 \
 	  --partial $(PAPER_START_DIR)/$*-partial.json \
 	  $(if $(wildcard $(PAPER_START_DIR)/$*.ckpt),--resume $(PAPER_START_DIR)/$*.ckpt) --out $@
+
+# The report's section "From the paper's start": the runs' clustering times as they stand (a run
+# still going is read from its result after its last completed round and marked as running).
+PAPER_START_NUMBERS := paper/generated/paper-start-numbers.tex
+paper_start_comma := ,
+paper_start_space := $(paper_start_comma:,=) $(paper_start_comma:,=)
+$(PAPER_START_NUMBERS): $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json)) $(KNUDSEN)
+	mkdir -p paper/generated data
+	$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
+	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_SCENES))) \
+	  --out data/paper-start.json --numbers $@
+$(REPORT): $(PAPER_START_NUMBERS)
+
+# What is left of the runs, in CPU hours, and the wall time on CORES cores (default 64).
+paper-start-plan: $(KNUDSEN)
+	@mkdir -p data
+	@$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
+	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_SCENES))) \
+	  --out data/paper-start.json --cores $(or $(CORES),64)

@@ -2,11 +2,12 @@
 # tools/or-failed.sh OUT [--from IN]... -- COMMAND...
 #
 # A sweep's run that cannot be made is a result, not a broken pipeline: a point with N(1 - e^2)
-# well above 1 collapses (the engine's watchdog stops it with exit status 2), a model may have no
-# solution at a point. Runs COMMAND; if it exits with status 2 (knudsen's "the parameters are at
-# fault"), writes OUT as {"failed": "<its last line on stderr>"} and succeeds, so the map says
+# well above 1 collapses, and the engine's watchdog stops it with exit status 2 and the line
+# "knudsen md: error: inelastic collapse at t = ..." (src/engine/collapse_watch.cpp). Runs
+# COMMAND; if it exits so, writes OUT as {"failed": "<that line>"} and succeeds, so the map says
 # what happened at that point. If an IN is such a record, COMMAND is not run and OUT records it.
-# Any other failure is passed on (a bug stops make).
+# Any other failure is passed on: a usage error (also status 2, with another message: a
+# mistyped parameter, a missing file) or a bug stops make, and leaves no OUT.
 set -uo pipefail
 [ $# -ge 3 ] || { echo "or-failed: usage: tools/or-failed.sh OUT [--from IN]... -- COMMAND..." >&2; exit 2; }
 out=$1
@@ -30,9 +31,11 @@ trap 'rm -f "$err"' EXIT
 "$@" 2> >(tee "$err" >&2)
 status=$?
 wait
-if [ "$status" -eq 2 ]; then
-  record "$(grep -v '^$' "$err" | tail -1 | tr -d '\r')"
-  echo "or-failed: $out records the failure: $(tail -1 "$err")" >&2
+last=$(grep -v '^$' "$err" | tail -1 | tr -d '\r')
+if [ "$status" -eq 2 ] && [[ $last =~ ^knudsen\ [a-z-]+:\ error:\ inelastic\ collapse\ at\ t\ = ]]; then
+  record "$last"
+  echo "or-failed: $out records the failure: $last" >&2
   exit 0
 fi
+[ "$status" -eq 2 ] && echo "or-failed: not a failure of the point (no inelastic collapse), so not recorded: $last" >&2
 exit "$status"

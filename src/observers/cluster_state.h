@@ -47,7 +47,12 @@
 
 namespace knudsen::observers {
 
-enum class RodState : int { kOneCommuter = 0, kGasBesideCluster = 1, kDenseFluid = 2, kDiluteFluid = 3 };
+enum class RodState : int {
+  kOneCommuter = 0,
+  kGasBesideCluster = 1,
+  kDenseFluid = 2,
+  kDiluteFluid = 3
+};
 constexpr int kRodStates = 4;
 const char* rod_state_name(RodState s);  // one_commuter, gas_beside_cluster, dense_fluid, ...
 
@@ -58,9 +63,9 @@ struct StatePassage {
 };
 
 struct StateRecord {
-  double time = 0;                          // t0 observed
+  double time = 0;                           // t0 observed
   std::array<double, kRodStates> time_in{};  // t0 in each state
-  std::vector<StatePassage> passages;       // the first kMaxPassages changes for good, in order
+  std::vector<StatePassage> passages;        // the first kMaxPassages changes for good, in order
   std::uint64_t passages_dropped = 0;
   // Clustering: tau_c, or (when none was confirmed) the time it is known to exceed.
   bool clustered = false;
@@ -123,10 +128,10 @@ class ClusterState {
   std::array<double, kRodStates> time_in_{};
   RodState state_ = RodState::kOneCommuter;
   double last_delta_ = 0;
-  int window_one_ = 0;         // one-commuter samples in the current window
-  std::int64_t windows_ = 0;   // windows completed
-  bool stretch_one_ = false;   // whether the current run of windows is one commuter
-  double stretch_start_ = 0;   // t0: the start of its first window
+  int window_one_ = 0;        // one-commuter samples in the current window
+  std::int64_t windows_ = 0;  // windows completed
+  bool stretch_one_ = false;  // whether the current run of windows is one commuter
+  double stretch_start_ = 0;  // t0: the start of its first window
   int stretch_windows_ = 0;
   std::vector<StatePassage> passages_;
   std::uint64_t dropped_ = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "common/error.h"
@@ -92,12 +93,38 @@ nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records, doub
   return out;
 }
 
-std::string state_of(const MdResult& m, double k1) {
-  double cold = 0;
-  for (std::size_t i = 0; i < m.x.size(); ++i)
-    if (std::isfinite(m.T[i]) && m.T[i] < kColdT) cold += m.n[i] * m.bin;
-  if (cold < 0.5 * static_cast<double>(m.sys.N - 1)) return "fluidized";
-  return k1 >= kOneCommuterShare ? "one commuter" : "several commuters";
+// A start's state and the share of the time the paper's picture holds, one rod in the gas
+// beside a cluster: a fluidized run has no cluster, and its gas count (gaps above a tenth of the
+// free length) says nothing, so its share is 0.
+void judge_start(nlohmann::json& j, int N) {
+  const double k1 = number_at(j, "/gas/k1/value");
+  j["state"] = state_of(number_at(j, "/dilute_excess/value"), std::isfinite(k1) ? k1 : 0, N);
+  j["one_commuter_share"] = j["state"] == "fluidized" ? 0.0 : k1;
+}
+
+// Whether the starts of a point agree, its status and its state.
+void decide_point(nlohmann::json& pj, std::size_t starts) {
+  std::vector<const nlohmann::json*> made;
+  for (const auto& [k, st] : pj["starts"].items())
+    if (!st.contains("failed")) made.push_back(&st);
+  const nlohmann::json& ref = *made.front();
+  bool agree = true, resolved = true;
+  for (const auto* op : made) {
+    const auto& o = *op;
+    resolved = resolved && o["relaxation"]["resolved"].get<bool>();
+    if (o["state"] != ref["state"]) agree = false;
+    const double a = number_at(o, "/gas/k1/value"), b = number_at(ref, "/gas/k1/value");
+    const double ea = number_at(o, "/gas/k1/error"), eb = number_at(ref, "/gas/k1/error");
+    const double tol = std::max(
+        kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0, std::isfinite(eb) ? eb : 0));
+    if (!(std::abs(a - b) <= tol)) agree = false;
+  }
+  pj["agree"] = made.size() == starts && agree;
+  pj["status"] = made.size() < starts ? "a start failed"
+                 : agree              ? (resolved ? "relaxed" : "agree, relaxation unresolved")
+                 : resolved           ? "two coexisting states"
+                                      : "not relaxed";
+  pj["state"] = agree ? ref["state"] : nlohmann::json("undecided");
 }
 
 nlohmann::json start_json(const std::string& stem, const std::string& start) {
@@ -171,12 +198,6 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
        estimate_json(dist.closed > 0 ? dist.mean_duration : kNaN,
                      dist.closed > 0 ? dist.mean_duration / std::sqrt(dist.closed) : kNaN,
                      dist.closed >= kMinEpisodes, "fewer than 10 closed episodes")}};
-  const double k1 = k.at("k1").value("value", kNaN);
-  j["state"] = state_of(m, std::isfinite(k1) ? k1 : 0);
-  // The share of the time the paper's picture holds: one rod in the gas beside a cluster. A
-  // fluidized run has no cluster, and its gas count (gaps above a tenth of the free length) says
-  // nothing: its share is 0.
-  j["one_commuter_share"] = j["state"] == "fluidized" ? 0.0 : k1;
   const double nK = commuter_centre_density(m.sys);
   const Estimate n = md_summary(m, "dilute_n"), T = md_summary(m, "plateau_T");
   const runs::OneCommuter one = runs::one_commuter(records, m.sys, m.bin * m.sys.d);
@@ -190,6 +211,7 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   const double a = footnote27_temperature(m.sys);
   j["footnote27"] = {{"a", a}, {"half_one_plus_a2", (1 + a * a) / 2}};
   j["spread_S"] = estimate_json(md_summary(m, "spread_S"));
+  judge_start(j, m.sys.N);
   return j;
 }
 
@@ -241,6 +263,11 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
 }
 
 }  // namespace
+
+std::string state_of(double dilute_excess, double k1, int N) {
+  if (dilute_excess > 2 * observers::ClusterState::kSlack * (N - 1)) return "fluidized";
+  return k1 >= kOneCommuterShare ? "one commuter" : "several commuters";
+}
 
 nlohmann::json map_boundaries(const nlohmann::json& points) {
   nlohmann::json out = nlohmann::json::array();
@@ -310,8 +337,11 @@ nlohmann::json map_boundaries(const nlohmann::json& points) {
       b["fluidization"] = f;
     }
     b["starts_disagree"] = nlohmann::json::array();
+    // Points where every start ran and the starts disagree (not those where a start failed).
     for (const auto* p : row)
-      if (p->contains("agree") && !(*p)["agree"].get<bool>()) b["starts_disagree"].push_back(ne(p));
+      if (p->contains("agree") && !(*p)["agree"].get<bool>() &&
+          p->value("status", "") != "a start failed")
+        b["starts_disagree"].push_back(ne(p));
     out.push_back(b);
   }
   return out;
@@ -322,9 +352,14 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
   map["sweep"] = s.name;
   map["base"] = s.base;
   map["criteria"] = {
-      {"state", "fluidized: fewer than half the rods where T < " + std::to_string(kColdT) +
-                    " T0; else one commuter if the time fraction with k = 1 is at least " +
-                    std::to_string(kOneCommuterShare) + "; else several commuters"},
+      {"state",
+       "fluidized: the dilute window's density exceeds one rod over the free length, 1/(L/d - "
+       "N), by more than 2 slack (N - 1) rods (slack = " +
+           latex_exact(observers::ClusterState::kSlack) +
+           " of x1, the one-commuter state's slack read from the configuration: rods spread "
+           "over the free length that put the cluster's mean distance from its packed places "
+           "beyond it); else one commuter if the time fraction with k = 1 is at least " +
+           latex_exact(kOneCommuterShare) + "; else several commuters"},
       {"agree", "the starts give the same state and k = 1 fractions within 3 combined errors or " +
                     std::to_string(kStartsDiffer)},
       {"miss",
@@ -338,7 +373,16 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
     if (std::count(taken.begin(), taken.end(), p.name)) {
       for (const auto& q : published.at("points"))
         if (q.at("name") == p.name) map["points"].push_back(q);
-      map["points"].back()["source"] = "release";
+      auto& q = map["points"].back();
+      q["source"] = "release";
+      // Judged again by this map's criteria, from the digests the published map holds.
+      bool any = false;
+      for (auto& [k, st] : q["starts"].items())
+        if (!st.contains("failed")) {
+          judge_start(st, p.N);
+          any = true;
+        }
+      if (any) decide_point(q, s.starts.size());
       continue;
     }
     nlohmann::json pj = {{"name", p.name},
@@ -364,23 +408,8 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
       map["points"].push_back(pj);
       continue;
     }
+    decide_point(pj, s.starts.size());
     const nlohmann::json& ref = made.front();
-    bool agree = true, resolved = true;
-    for (const auto& o : made) {
-      resolved = resolved && o["relaxation"]["resolved"].get<bool>();
-      if (o["state"] != ref["state"]) agree = false;
-      const double a = number_at(o, "/gas/k1/value"), b = number_at(ref, "/gas/k1/value");
-      const double ea = number_at(o, "/gas/k1/error"), eb = number_at(ref, "/gas/k1/error");
-      const double tol = std::max(
-          kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0, std::isfinite(eb) ? eb : 0));
-      if (!(std::abs(a - b) <= tol)) agree = false;
-    }
-    pj["agree"] = made.size() == s.starts.size() && agree;
-    pj["status"] = made.size() < s.starts.size() ? "a start failed"
-                   : agree    ? (resolved ? "relaxed" : "agree, relaxation unresolved")
-                   : resolved ? "two coexisting states"
-                              : "not relaxed";
-    pj["state"] = agree ? ref["state"] : nlohmann::json("undecided");
     const std::string first = runs + "/" + p.name + "-" + ref["start"].get<std::string>() + ".json";
     pj["models_against"] = ref["start"];
     pj["models"] = models_json(runs, p.name, first);
@@ -456,12 +485,25 @@ std::string boundary_table(const nlohmann::json& map) {
 
 void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumbers& out) {
   int points = 0, one = 0, several = 0, fluid = 0, undecided = 0, failed = 0, agree = 0;
-  int collapse = 0, released = 0;
+  int collapse = 0, released = 0, one_start = 0;
   int by_target = 0, by_cap = 0;
   double cpu = 0;
+  // The averaging time a replica of a run had: over the runs stopped by max-duration, and over
+  // all runs at each N.
+  double dur_lo = kNaN, dur_hi = kNaN;
+  std::map<long long, std::pair<double, double>> by_N;
+  auto widen = [](double& lo, double& hi, double t) {
+    lo = std::isnan(lo) ? t : std::min(lo, t);
+    hi = std::isnan(hi) ? t : std::max(hi, t);
+  };
   for (const auto& p : map["points"]) {
     ++points;
     const std::string s = p["state"].get<std::string>();
+    // A point counts in a state from both starts only where both ran; where one failed (its
+    // packed start collapsed) it is counted apart.
+    const bool one_failed = p.value("status", "") == "a start failed";
+    one_start += one_failed;
+    if (one_failed) continue;
     one += s == "one commuter";
     several += s == "several commuters";
     fluid += s == "fluidized";
@@ -475,7 +517,21 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
         cpu += st["cpu_seconds_with_pilot_and_relaxation"].get<double>();
       by_target += st.value("stopped_by", "") == "target error";
       by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
+      if (!st.contains("averaged_time_per_replica_t0")) continue;
+      const double t = st["averaged_time_per_replica_t0"].get<double>();
+      if (st.value("stopped_by", "") == "max-duration") widen(dur_lo, dur_hi, t);
+      auto& r = by_N.try_emplace(p["N"].get<long long>(), kNaN, kNaN).first->second;
+      widen(r.first, r.second, t);
     }
+  }
+  out.exact(stem, "onestart", one_start);
+  out.exact(stem, "slack", observers::ClusterState::kSlack);
+  out.exact(stem, "fluidexcess", 2 * observers::ClusterState::kSlack);
+  out.number(stem, "maxdurationlo", dur_lo, 1);
+  out.number(stem, "maxdurationhi", dur_hi, 1);
+  for (const auto& [N, r] : by_N) {
+    out.number(stem, "N" + std::to_string(N) + "averaginglo", r.first, 1);
+    out.number(stem, "N" + std::to_string(N) + "averaginghi", r.second, 1);
   }
   out.exact(stem, "points", points);
   out.set(stem, "pointswords", number_word(points));

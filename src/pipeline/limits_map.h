@@ -7,20 +7,27 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "observers/cluster_state.h"
 #include "pipeline/latex_numbers.h"
 #include "pipeline/sweep.h"
 
 namespace knudsen::pipeline {
 
-// The one criterion of a point's state, from the run of one start:
-//   fluidized        fewer than half of the N - 1 rods the picture puts in the cluster lie where
-//                    T < T0/2 (no cold cluster holds them);
+// The one criterion of a point's state, from the run of one start, read from the digest of its
+// run (so that a published point is judged by it without its profiles):
+//   fluidized        the dilute window (runs/observables.h) holds more rods than the commuter
+//                    by an excess, (n / n_K - 1) rods spread over the free length, above
+//                    2 kSlack (N - 1): rods spread evenly over [0, x1] lie x1 / 2 on average from
+//                    their packed places, so that many put the N - 1 rods' mean distance from
+//                    theirs beyond kSlack x1, the slack of the one-commuter state read from the
+//                    configuration (observers/cluster_state.h). A dense homogeneous gas has no gap
+//                    wider than the gas count's threshold, so k = 1 alone cannot see it;
 //   one commuter     otherwise, if at least half the time one rod alone is in the gas (k = 1);
 //   several          otherwise;
 // "collapse" where every start was stopped by inelastic collapse, "undecided" where the starts
 // disagree.
-inline constexpr double kColdT = 0.5;
 inline constexpr double kOneCommuterShare = 0.5;
+std::string state_of(double dilute_excess, double k1, int N);
 // Two starts agree when they give the same state and their k = 1 fractions differ by at most
 // three combined errors or kStartsDiffer, whichever is larger.
 inline constexpr double kStartsDiffer = 0.05;

@@ -39,8 +39,8 @@ MedianPassage median_passage(const std::vector<Passage>& passages, double z) {
     m.lower_bound = std::max(m.lower_bound, p.time);
   }
   const auto steps = kaplan_meier(passages);
-  const auto half = std::find_if(steps.begin(), steps.end(),
-                                 [](const SurvivalStep& s) { return s.S <= 0.5; });
+  const auto half =
+      std::find_if(steps.begin(), steps.end(), [](const SurvivalStep& s) { return s.S <= 0.5; });
   if (half == steps.end()) return m;
   m.known = true;
   m.median = half->t;

@@ -22,11 +22,11 @@ struct Passage {
 };
 
 struct SurvivalStep {
-  double t = 0;       // an event time
-  int at_risk = 0;    // n_i
-  int events = 0;     // d_i
-  double S = 1;       // S just after t
-  double se = 0;      // Greenwood's standard error of S (0 where S = 0)
+  double t = 0;     // an event time
+  int at_risk = 0;  // n_i
+  int events = 0;   // d_i
+  double S = 1;     // S just after t
+  double se = 0;    // Greenwood's standard error of S (0 where S = 0)
 };
 
 std::vector<SurvivalStep> kaplan_meier(const std::vector<Passage>& passages);

@@ -65,6 +65,7 @@ nlohmann::json results(const std::string& path) {
           {"trace", j.at("trace")},
           {"collisions", j.at("meta").at("collisions")},
           {"gas", j.at("meta").at("gas")},
+          {"state", j.at("meta").value("state", nlohmann::json())},
           {"replica_gas", gas}};
 }
 
@@ -173,4 +174,62 @@ TEST_CASE("Without a checkpoint, SIGTERM ends a run at once, as it always did", 
   REQUIRE(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGTERM);
   CHECK_FALSE(file_exists(out));
+}
+
+TEST_CASE(
+    "A run that ends its replicas once they have clustered, stopped by SIGTERM and resumed, gives "
+    "the uninterrupted run's bits and stops where it does",
+    "[cli][checkpoint][kill][state]") {
+  const std::string ref = scratch("cl_ref.json"), out = scratch("cl_out.json");
+  const std::string ckpt = scratch("cl.ckpt"), partial = scratch("cl_partial.json");
+  // N = 20, e = 0.99 from the homogeneous start clusters within 2e4 t0; each replica then stops
+  // at the first round end 3e4 t0 later, at different rounds.
+  const std::vector<std::string> base = {"md",          "--N",
+                                         "20",          "--e",
+                                         "0.99",        "--init",
+                                         "homogeneous", "--duration",
+                                         "1000",        "--max-duration",
+                                         "1024000",     "--after-clustering",
+                                         "30000",       "--replicas",
+                                         "4",           "--seed",
+                                         "1",           "--bin",
+                                         "10",          "--quiet",
+                                         "--out"};
+  std::vector<std::string> plain = base;
+  plain.push_back(ref);
+  const auto start = std::chrono::steady_clock::now();
+  REQUIRE(WEXITSTATUS(run_signalled(plain, 600, SIGKILL)) == 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json expected = results(ref);
+  const nlohmann::json r = read_json(ref);
+  CHECK(r.at("meta").at("stop").at("reason") ==
+        "every replica clustered and averaged after-clustering beyond it");
+  for (const auto& rep : r.at("replicas")) {
+    const auto& c = rep.at("state").at("clustering");
+    CAPTURE(rep.at("index"), c.dump());
+    REQUIRE(c.at("seen").get<bool>());
+    // It ran at least 3e4 t0 past clustering, and stopped at the first round end that did: the
+    // round before would have been short of it.
+    const double t = rep.at("averaged_time").get<double>() / 1000, tc = c.at("t0").get<double>();
+    CHECK(t - tc >= 30000);
+    CHECK(t / 2 - tc < 30000);
+  }
+  std::vector<std::string> args = base;
+  args.insert(args.end(),
+              {out, "--checkpoint", ckpt, "--checkpoint-every", "0", "--partial", partial});
+  int stops = 0;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    std::vector<std::string> a = args;
+    if (file_exists(ckpt)) a.insert(a.end(), {"--resume", ckpt});
+    const int status = run_signalled(a, attempt < 3 ? 0.3 * seconds : 600, SIGTERM);
+    REQUIRE(WIFEXITED(status));
+    if (WEXITSTATUS(status) == 0) break;
+    CHECK(WEXITSTATUS(status) == 75);
+    ++stops;
+  }
+  CAPTURE(seconds, stops);
+  CHECK(stops >= 1);
+  CHECK(results(out) == expected);
+  for (const auto& f : {ref, out, ckpt, partial}) std::remove(f.c_str());
 }

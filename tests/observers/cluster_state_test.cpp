@@ -82,7 +82,9 @@ TEST_CASE("Each state is read from a configuration built to be in it", "[observe
     const auto [s, delta] = state_of(at_rest({10, 25, 40, 55, 70, 85}));
     CHECK(s == RodState::kDiluteFluid);
   }
-  SECTION("the cluster expanded evenly to a mean deficit within the slack is packed, beyond it is not") {
+  SECTION(
+      "the cluster expanded evenly to a mean deficit within the slack is packed, beyond it is "
+      "not") {
     // Rods 1..5 with equal gaps g between them (and to the wall): their mean deficit is
     // g (1 + 2 + 3 + 4 + 5) / 5 = 3 g; the slack is 0.05 x1 = 4.75, so g = 1.5 is packed and
     // g = 1.7 not. Both gaps are far below the 9.5 that separates.
@@ -107,12 +109,15 @@ constexpr int kW = S::kWindowSamples, kK = S::kPersistWindows;
 void add(S& s, RodState state, int samples) {
   for (int j = 0; j < samples; ++j) s.add_sample(state);
 }
-void windows(S& s, RodState state, int n) { add(s, state, n * kW); }
-double end_of(const S& s) { return s.samples() * G::kSample; }
+void windows(S& s, RodState state, int n) {
+  add(s, state, n * kW);
+}
+double end_of(const S& s) {
+  return s.samples() * G::kSample;
+}
 }  // namespace
 
-TEST_CASE("A window is one commuter when at least half of its samples are",
-          "[observers][state]") {
+TEST_CASE("A window is one commuter when at least half of its samples are", "[observers][state]") {
   for (int one : {kW / 2, kW / 2 - 1}) {
     S s(kN, kL, kD);
     for (int w = 0; w < kK; ++w) {

@@ -64,3 +64,23 @@ TEST_CASE("Fluidization is bracketed from both starts", "[pipeline][limits]") {
   CHECK(b[1]["fluidization"].is_null());
   CHECK(b[1]["half_one_commuter"].empty());
 }
+
+TEST_CASE("A start's state is read from its dilute window and its gas count",
+          "[pipeline][limits][state]") {
+  SECTION("a dense homogeneous gas with no wide gap is fluidized, however long k = 1 holds") {
+    // The published homogeneous start of N = 567, N epsilon = 0.1: n = 0.36 in the window, 156
+    // times one rod over the free length, and k = 1 all the time.
+    CHECK(state_of(155.0, 1.0, 567) == "fluidized");
+  }
+  SECTION("the limit is 2 slack (N - 1) excess rods") {
+    const double limit = 2 * knudsen::observers::ClusterState::kSlack * 186;
+    CHECK(state_of(limit * (1 + 1e-9), 1.0, 187) == "fluidized");
+    CHECK(state_of(limit * (1 - 1e-9), 1.0, 187) == "one commuter");
+  }
+  SECTION("hot rods beside a packed cluster are several commuters, the packed picture one") {
+    // N = 187, e = 0.9999 from the homogeneous start: 6.7 times one rod in the window, k = 1
+    // for 0.3% of the time; the release's packed start: one rod, k = 1 for 99.6%.
+    CHECK(state_of(5.7, 0.003, 187) == "several commuters");
+    CHECK(state_of(0.0, 0.996, 187) == "one commuter");
+  }
+}

@@ -1,0 +1,227 @@
+// knudsen passage: the clustering times of md runs from the homogeneous start (meta.state,
+// observers/cluster_state.h), scene by scene, as a JSON table and the report's numbers. A run
+// still going is read from its result after the last completed round (md --partial) and marked
+// as running; its censored replicas give lower bounds only.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "common/command.h"
+#include "common/error.h"
+#include "common/json_file.h"
+#include "common/number_list.h"
+#include "common/output.h"
+#include "common/params.h"
+#include "pipeline/latex_numbers.h"
+
+namespace knudsen {
+namespace {
+
+using pipeline::latex_exact;
+using pipeline::latex_number;
+
+// One scene's run: its finished result, or else the result so far.
+nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
+  const std::string done = dir + "/" + scene + ".json", partial = dir + "/" + scene + "-partial.json";
+  const bool finished = std::filesystem::exists(done);
+  if (!finished && !std::filesystem::exists(partial)) {
+    // Started (it has a checkpoint) but no round completed yet, or not started.
+    return {{"scene", scene},
+            {"finished", false},
+            {"started", std::filesystem::exists(dir + "/" + scene + ".ckpt")}};
+  }
+  const nlohmann::json j = read_json_file(finished ? done : partial, "md result");
+  try {
+    const auto& m = j.at("meta");
+    const auto& st = m.at("state");
+    const auto& c = st.at("clustering");
+    const double t0_total = m.at("averaged_time_t0").get<double>();
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+    nlohmann::json replicas = nlohmann::json::array();
+    for (const auto& r : j.at("replicas")) {
+      const auto& s = r.at("state");
+      const double t = s.at("time_t0").get<double>();
+      shortest = std::min(shortest, t);
+      longest = std::max(longest, t);
+      replicas.push_back({{"index", r.at("index")},
+                          {"observed_t0", t},
+                          {"clustering", s.at("clustering")},
+                          {"last_state", s.at("last_state")}});
+    }
+    // What is left: a replica runs to the budget, or to after-clustering beyond its clustering
+    // time, at the CPU per t0 its run has cost so far (transient included).
+    const auto& params = m.at("params");
+    const double budget = params.at("max-duration").get<double>();
+    const double after = params.contains("after-clustering")
+                             ? params.at("after-clustering").get<double>()
+                             : budget;
+    const double rate = m.at("cpu_seconds").get<double>() / t0_total;
+    double left_t0 = 0, longest_left = 0;
+    for (auto& r : replicas) {
+      const auto& c = r["clustering"];
+      const double to = c.at("seen").get<bool>()
+                            ? std::min(budget, c.at("t0").get<double>() + after)
+                            : budget;
+      const double left = std::max(0.0, to - r["observed_t0"].get<double>());
+      r["left_t0"] = left;
+      left_t0 += left;
+      longest_left = std::max(longest_left, left);
+    }
+    const auto& f = st.at("time_fraction");
+    return {{"scene", scene},
+            {"finished", finished},
+            {"stop", m.at("stop").at("reason")},
+            {"version", m.at("version")},
+            {"N", m.at("params").at("N")},
+            {"e", m.at("params").at("e")},
+            {"init", m.at("params").at("init")},
+            {"replicas", st.at("replicas")},
+            {"clustering", c},
+            {"observed_t0", {{"shortest", shortest}, {"longest", longest}, {"total", t0_total}}},
+            {"time_fraction", f},
+            {"cpu_seconds", m.at("cpu_seconds")},
+            {"cpu_seconds_per_t0", m.at("cpu_seconds").get<double>() / t0_total},
+            {"per_replica", replicas},
+            {"plan",
+             {{"budget_t0", budget},
+              {"after_clustering_t0", after},
+              {"left_t0", left_t0},
+              {"cpu_hours_left", left_t0 * rate / 3600},
+              {"longest_replica_cpu_hours_left", longest_left * rate / 3600},
+              {"method",
+               "each replica to the budget, or to after-clustering beyond its clustering time, "
+               "at the CPU per t0 of the run so far"}}}};
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError((finished ? done : partial) +
+                     ": not an md result with the state of its rods (" + e.what() + ")");
+  }
+}
+
+// tau_c as the report gives it: the median with its interval, or the bound it exceeds.
+std::string tau_text(const nlohmann::json& c) {
+  if (c.at("known").get<bool>()) {
+    const auto& i = c.at("interval_95_t0");
+    return "$" + latex_number(c.at("median_t0").get<double>(), 2) + "$ [$" +
+           latex_number(i.at(0).get<double>(), 2) + "$, " +
+           (i.at(1).is_null() ? std::string("open") : "$" + latex_number(i.at(1).get<double>(), 2) + "$") +
+           "]";
+  }
+  return "$>" + latex_number(c.at("median_exceeds_t0").get<double>(), 2) + "$";
+}
+
+int run_passage(const Params& p, int argc, char** argv) {
+  const std::string allowed = "a comma-separated list of scene names";
+  std::vector<std::string> scenes;
+  {
+    std::stringstream in(p.text("scenes"));
+    for (std::string s; std::getline(in, s, ',');) {
+      require(!s.empty(), "scenes", allowed, "\"" + p.text("scenes") + "\"");
+      scenes.push_back(s);
+    }
+  }
+  require(!scenes.empty(), "scenes", allowed, "\"\"");
+  require(p.integer("cores") >= 1 && p.integer("cores") <= 1000000, "cores", "in [1, 1e6]",
+          std::to_string(p.integer("cores")));
+  const std::string out = p.text("out");
+  check_writable(out, "--out");
+  if (p.has("numbers")) check_writable(p.text("numbers"), "--numbers");
+  nlohmann::json j;
+  j["meta"] = provenance("passage", p, argc, argv);
+  j["scenes"] = nlohmann::json::array();
+  require(std::filesystem::is_directory(p.text("dir")), "dir", "a directory of md runs",
+          p.text("dir"));
+  bool any = false;
+  for (const auto& s : scenes) {
+    j["scenes"].push_back(scene_row(p.text("dir"), s));
+    any = any || j["scenes"].back().contains("clustering");
+  }
+  require(any, "scenes", "names of which at least one has a result (SCENE.json or "
+          "SCENE-partial.json) in --dir", p.text("scenes"));
+  write_file_atomically(out, dump_json(j));
+  // The plan, as make plan prints one: what is left, and the wall time on `cores` cores with each
+  // replica on a core of its own (md --threads on resume).
+  double total = 0, longest = 0;
+  std::printf("%-14s %8s %10s %12s %16s\n", "scene", "done", "t0 left", "CPU h left",
+              "longest replica");
+  for (const auto& r : j["scenes"]) {
+    if (!r.contains("plan")) {
+      std::printf("%-14s %8s %10s %12s %16s\n", r["scene"].get<std::string>().c_str(), "-",
+                  "unknown", "unknown", "unknown");
+      continue;
+    }
+    const auto& pl = r["plan"];
+    total += pl["cpu_hours_left"].get<double>();
+    longest = std::max(longest, pl["longest_replica_cpu_hours_left"].get<double>());
+    std::printf("%-14s %8s %10.3g %12.3g %16.3g\n", r["scene"].get<std::string>().c_str(),
+                r["finished"].get<bool>() ? "yes" : "no", pl["left_t0"].get<double>(),
+                pl["cpu_hours_left"].get<double>(),
+                pl["longest_replica_cpu_hours_left"].get<double>());
+  }
+  const double cores = static_cast<double>(p.integer("cores"));
+  std::printf("total: %.3g CPU hours left; on %g cores at least %.3g h of wall time (the longest "
+              "replica, or the total over the cores)\n",
+              total, cores, std::max(longest, total / cores));
+  if (p.has("numbers")) {
+    pipeline::LatexNumbers n;
+    const std::string stem = "paperstart";
+    std::string table;
+    int finished = 0;
+    for (const auto& r : j["scenes"]) {
+      const std::string k = pipeline::latex_key(r["scene"].get<std::string>());
+      if (!r.contains("clustering")) {
+        table += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) +
+                 "} & \\multicolumn{11}{l}{" +
+                 (r["started"].get<bool>() ? "started; no round completed yet" : "not started") +
+                 "} \\\\\n";
+        n.set(stem, k + "tau", "\\text{n/a}");
+        continue;
+      }
+      const auto& f = r["time_fraction"];
+      auto pct = [&](const char* key) {
+        return f[key].is_null() ? std::string("\\text{n/a}") : latex_number(100 * f[key].get<double>(), 2);
+      };
+      const double fluid = (f["dense_fluid"].is_null() ? 0.0 : f["dense_fluid"].get<double>()) +
+                           (f["dilute_fluid"].is_null() ? 0.0 : f["dilute_fluid"].get<double>());
+      n.set(stem, k + "tau", tau_text(r["clustering"]));
+      n.exact(stem, k + "seen", r["clustering"]["seen"].get<double>());
+      n.exact(stem, k + "replicas", r["replicas"].get<double>());
+      n.number(stem, k + "shortest", r["observed_t0"]["shortest"].get<double>(), 2);
+      n.number(stem, k + "cpupert0", r["cpu_seconds_per_t0"].get<double>(), 2);
+      finished += r["finished"].get<bool>();
+      table += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
+               latex_exact(r["N"].get<double>()) + "$ & $" + latex_exact(r["e"].get<double>()) +
+               "$ & $" + latex_exact(r["clustering"]["seen"].get<double>()) + "/" +
+               latex_exact(r["replicas"].get<double>()) + "$ & " + tau_text(r["clustering"]) +
+               " & $" + latex_number(r["observed_t0"]["shortest"].get<double>(), 2) + "$ & $" +
+               pct("one_commuter") + "$ & $" + pct("gas_beside_cluster") + "$ & $" +
+               latex_number(100 * fluid, 2) + "$ & $" +
+               latex_number(r["cpu_seconds"].get<double>(), 2) + "$ & $" +
+               latex_number(r["cpu_seconds_per_t0"].get<double>(), 2) + "$ & " +
+               (r["finished"].get<bool>() ? "done" : "running") + " \\\\\n";
+    }
+    n.set(stem, "table", table);
+    n.exact(stem, "scenes", static_cast<double>(scenes.size()));
+    n.exact(stem, "finished", finished);
+    write_file_atomically(p.text("numbers"), n.text());
+  }
+  return 0;
+}
+
+using K = ParamKind;
+const std::vector<ParamSpec> specs = {
+    {"dir", K::Text, nullptr, "the runs' directory (results/paper-start)", {}, false, false},
+    {"scenes", K::Text, nullptr, "the scenes, comma-separated: DIR/SCENE.json or SCENE-partial.json",
+     {}, false, false},
+    {"out", K::Text, nullptr, "the table (JSON)", {}, false, false},
+    {"numbers", K::Text, nullptr, "the report's numbers (LaTeX)", {}, true, false},
+    {"cores", K::Integer, 64, "cores of the plan's wall time", {}, false, false}};
+
+const CommandRegistration reg{"passage",
+                              "the clustering times of runs from the homogeneous start, per scene",
+                              specs, &run_passage};
+
+}  // namespace
+}  // namespace knudsen
