@@ -25,7 +25,8 @@ using pipeline::latex_number;
 
 // One scene's run: its finished result, or else the result so far.
 nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
-  const std::string done = dir + "/" + scene + ".json", partial = dir + "/" + scene + "-partial.json";
+  const std::string done = dir + "/" + scene + ".json",
+                    partial = dir + "/" + scene + "-partial.json";
   const bool finished = std::filesystem::exists(done);
   if (!finished && !std::filesystem::exists(partial)) {
     // Started (it has a checkpoint) but no round completed yet, or not started.
@@ -55,16 +56,14 @@ nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
     // time, at the CPU per t0 its run has cost so far (transient included).
     const auto& params = m.at("params");
     const double budget = params.at("max-duration").get<double>();
-    const double after = params.contains("after-clustering")
-                             ? params.at("after-clustering").get<double>()
-                             : budget;
+    const double after =
+        params.contains("after-clustering") ? params.at("after-clustering").get<double>() : budget;
     const double rate = m.at("cpu_seconds").get<double>() / t0_total;
     double left_t0 = 0, longest_left = 0;
     for (auto& r : replicas) {
       const auto& c = r["clustering"];
-      const double to = c.at("seen").get<bool>()
-                            ? std::min(budget, c.at("t0").get<double>() + after)
-                            : budget;
+      const double to =
+          c.at("seen").get<bool>() ? std::min(budget, c.at("t0").get<double>() + after) : budget;
       const double left = std::max(0.0, to - r["observed_t0"].get<double>());
       r["left_t0"] = left;
       left_t0 += left;
@@ -80,6 +79,7 @@ nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
             {"init", m.at("params").at("init")},
             {"replicas", st.at("replicas")},
             {"clustering", c},
+            {"escape", st.at("escape")},
             {"observed_t0", {{"shortest", shortest}, {"longest", longest}, {"total", t0_total}}},
             {"time_fraction", f},
             {"cpu_seconds", m.at("cpu_seconds")},
@@ -106,7 +106,8 @@ std::string tau_text(const nlohmann::json& c) {
     const auto& i = c.at("interval_95_t0");
     return "$" + latex_number(c.at("median_t0").get<double>(), 2) + "$ [$" +
            latex_number(i.at(0).get<double>(), 2) + "$, " +
-           (i.at(1).is_null() ? std::string("open") : "$" + latex_number(i.at(1).get<double>(), 2) + "$") +
+           (i.at(1).is_null() ? std::string("open")
+                              : "$" + latex_number(i.at(1).get<double>(), 2) + "$") +
            "]";
   }
   return "$>" + latex_number(c.at("median_exceeds_t0").get<double>(), 2) + "$";
@@ -138,8 +139,10 @@ int run_passage(const Params& p, int argc, char** argv) {
     j["scenes"].push_back(scene_row(p.text("dir"), s));
     any = any || j["scenes"].back().contains("clustering");
   }
-  require(any, "scenes", "names of which at least one has a result (SCENE.json or "
-          "SCENE-partial.json) in --dir", p.text("scenes"));
+  require(any, "scenes",
+          "names of which at least one has a result (SCENE.json or "
+          "SCENE-partial.json) in --dir",
+          p.text("scenes"));
   write_file_atomically(out, dump_json(j));
   // The plan, as make plan prints one: what is left, and the wall time on `cores` cores with each
   // replica on a core of its own (md --threads on resume).
@@ -161,9 +164,10 @@ int run_passage(const Params& p, int argc, char** argv) {
                 pl["longest_replica_cpu_hours_left"].get<double>());
   }
   const double cores = static_cast<double>(p.integer("cores"));
-  std::printf("total: %.3g CPU hours left; on %g cores at least %.3g h of wall time (the longest "
-              "replica, or the total over the cores)\n",
-              total, cores, std::max(longest, total / cores));
+  std::printf(
+      "total: %.3g CPU hours left; on %g cores at least %.3g h of wall time (the longest "
+      "replica, or the total over the cores)\n",
+      total, cores, std::max(longest, total / cores));
   if (p.has("numbers")) {
     pipeline::LatexNumbers n;
     const std::string stem = "paperstart";
@@ -173,7 +177,7 @@ int run_passage(const Params& p, int argc, char** argv) {
       const std::string k = pipeline::latex_key(r["scene"].get<std::string>());
       if (!r.contains("clustering")) {
         table += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) +
-                 "} & \\multicolumn{11}{l}{" +
+                 "} & \\multicolumn{12}{l}{" +
                  (r["started"].get<bool>() ? "started; no round completed yet" : "not started") +
                  "} \\\\\n";
         n.set(stem, k + "tau", "\\text{n/a}");
@@ -181,7 +185,8 @@ int run_passage(const Params& p, int argc, char** argv) {
       }
       const auto& f = r["time_fraction"];
       auto pct = [&](const char* key) {
-        return f[key].is_null() ? std::string("\\text{n/a}") : latex_number(100 * f[key].get<double>(), 2);
+        return f[key].is_null() ? std::string("\\text{n/a}")
+                                : latex_number(100 * f[key].get<double>(), 2);
       };
       const double fluid = (f["dense_fluid"].is_null() ? 0.0 : f["dense_fluid"].get<double>()) +
                            (f["dilute_fluid"].is_null() ? 0.0 : f["dilute_fluid"].get<double>());
@@ -191,16 +196,17 @@ int run_passage(const Params& p, int argc, char** argv) {
       n.number(stem, k + "shortest", r["observed_t0"]["shortest"].get<double>(), 2);
       n.number(stem, k + "cpupert0", r["cpu_seconds_per_t0"].get<double>(), 2);
       finished += r["finished"].get<bool>();
-      table += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
-               latex_exact(r["N"].get<double>()) + "$ & $" + latex_exact(r["e"].get<double>()) +
-               "$ & $" + latex_exact(r["clustering"]["seen"].get<double>()) + "/" +
-               latex_exact(r["replicas"].get<double>()) + "$ & " + tau_text(r["clustering"]) +
-               " & $" + latex_number(r["observed_t0"]["shortest"].get<double>(), 2) + "$ & $" +
-               pct("one_commuter") + "$ & $" + pct("gas_beside_cluster") + "$ & $" +
-               latex_number(100 * fluid, 2) + "$ & $" +
-               latex_number(r["cpu_seconds"].get<double>(), 2) + "$ & $" +
-               latex_number(r["cpu_seconds_per_t0"].get<double>(), 2) + "$ & " +
-               (r["finished"].get<bool>() ? "done" : "running") + " \\\\\n";
+      table +=
+          "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
+          latex_exact(r["N"].get<double>()) + "$ & $" + latex_exact(r["e"].get<double>()) +
+          "$ & $" + latex_exact(r["clustering"]["seen"].get<double>()) + "/" +
+          latex_exact(r["replicas"].get<double>()) + "$ & " + tau_text(r["clustering"]) + " & " +
+          (r["escape"]["replicas"].get<int>() > 0 ? tau_text(r["escape"]) : std::string("--")) +
+          " & $" + latex_number(r["observed_t0"]["shortest"].get<double>(), 2) + "$ & $" +
+          pct("one_commuter") + "$ & $" + pct("gas_beside_cluster") + "$ & $" +
+          latex_number(100 * fluid, 2) + "$ & $" + latex_number(r["cpu_seconds"].get<double>(), 2) +
+          "$ & $" + latex_number(r["cpu_seconds_per_t0"].get<double>(), 2) + "$ & " +
+          (r["finished"].get<bool>() ? "done" : "running") + " \\\\\n";
     }
     n.set(stem, "table", table);
     n.exact(stem, "scenes", static_cast<double>(scenes.size()));
@@ -213,8 +219,13 @@ int run_passage(const Params& p, int argc, char** argv) {
 using K = ParamKind;
 const std::vector<ParamSpec> specs = {
     {"dir", K::Text, nullptr, "the runs' directory (results/paper-start)", {}, false, false},
-    {"scenes", K::Text, nullptr, "the scenes, comma-separated: DIR/SCENE.json or SCENE-partial.json",
-     {}, false, false},
+    {"scenes",
+     K::Text,
+     nullptr,
+     "the scenes, comma-separated: DIR/SCENE.json or SCENE-partial.json",
+     {},
+     false,
+     false},
     {"out", K::Text, nullptr, "the table (JSON)", {}, false, false},
     {"numbers", K::Text, nullptr, "the report's numbers (LaTeX)", {}, true, false},
     {"cores", K::Integer, 64, "cores of the plan's wall time", {}, false, false}};

@@ -11,8 +11,8 @@ using namespace knudsen::test;
 namespace {
 // Runs the wrapper around `knudsen ARGS` writing OUT; its exit status.
 int or_failed(const std::string& out, const std::string& args) {
-  const std::string cmd = std::string(KNUDSEN_SOURCE_DIR) + "/tools/or-failed.sh " + out +
-                          " -- " + KNUDSEN_BINARY + " " + args + " 2>/dev/null >/dev/null";
+  const std::string cmd = std::string(KNUDSEN_SOURCE_DIR) + "/tools/or-failed.sh " + out + " -- " +
+                          KNUDSEN_BINARY + " " + args + " 2>/dev/null >/dev/null";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
@@ -27,8 +27,7 @@ TEST_CASE("Only the engine's inelastic collapse is recorded as a failed point",
     REQUIRE(file_exists(out));
     const auto j = read_json(out);
     CAPTURE(j.dump());
-    CHECK(j.at("failed").get<std::string>().find("inelastic collapse at t =") !=
-          std::string::npos);
+    CHECK(j.at("failed").get<std::string>().find("inelastic collapse at t =") != std::string::npos);
     CHECK_FALSE(file_exists(x));
   }
   SECTION("a mistyped parameter, also exit status 2, is passed on and leaves no record") {
