@@ -56,8 +56,9 @@ nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
     // time, at the CPU per t0 its run has cost so far (transient included).
     const auto& params = m.at("params");
     const double budget = params.at("max-duration").get<double>();
-    const double after =
-        params.contains("after-clustering") ? params.at("after-clustering").get<double>() : budget;
+    const double after = params.value("after-clustering", nlohmann::json()).is_number()
+                             ? params.at("after-clustering").get<double>()
+                             : budget;
     const double rate = m.at("cpu_seconds").get<double>() / t0_total;
     double left_t0 = 0, longest_left = 0;
     for (auto& r : replicas) {
