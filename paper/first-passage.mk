@@ -45,17 +45,33 @@ $(PAPER_START_DIR)/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_STAR
 	  --partial $(PAPER_START_DIR)/$*-partial.json \
 	  $(if $(wildcard $(PAPER_START_DIR)/$*.ckpt),--resume $(PAPER_START_DIR)/$*.ckpt) --out $@
 
+# The reference from the packed start (the release's start) at two of the scenes, with the same
+# observer and rounds, over 1.5625e6 t0 a replica: what the state and its escapes look like in
+# the steady state the release measured. A few CPU minutes.
+PAPER_START_PACKED := fig4-e0.9995 fig5-N187
+PAPER_START_PACKED_FLAGS := --init cluster --transient 0 --duration 12207.03125 --max-duration 1562500 \
+  --replicas 4 --bin 10 --trace-every 1000
+$(PAPER_START_DIR)/packed/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_START_KNUDSEN)
+	@mkdir -p $(@D)
+	nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_PACKED_FLAGS) --quiet --out $@
+paper-start: $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)
+
 # The report's section "From the paper's start": the runs' clustering times as they stand (a run
 # still going is read from its result after its last completed round and marked as running).
 PAPER_START_NUMBERS := paper/generated/paper-start-numbers.tex
+PAPER_START_PACKED_NUMBERS := paper/generated/packed-start-numbers.tex
 paper_start_comma := ,
 paper_start_space := $(paper_start_comma:,=) $(paper_start_comma:,=)
-$(PAPER_START_NUMBERS): $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json)) $(KNUDSEN)
+$(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS) &: \
+    $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json) $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)) $(KNUDSEN)
 	mkdir -p paper/generated data
 	$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
 	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_SCENES))) \
-	  --out data/paper-start.json --numbers $@
-$(REPORT): $(PAPER_START_NUMBERS)
+	  --out data/paper-start.json --numbers $(PAPER_START_NUMBERS)
+	$(KNUDSEN) passage --dir $(PAPER_START_DIR)/packed \
+	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_PACKED))) \
+	  --stem packedstart --out data/paper-start-packed.json --numbers $(PAPER_START_PACKED_NUMBERS)
+$(REPORT): $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS)
 
 # What is left of the runs, in CPU hours, and the wall time on CORES cores (default 64).
 paper-start-plan: $(KNUDSEN)

@@ -171,7 +171,9 @@ int run_passage(const Params& p, int argc, char** argv) {
       total, cores, std::max(longest, total / cores));
   if (p.has("numbers")) {
     pipeline::LatexNumbers n;
-    const std::string stem = "paperstart";
+    const std::string stem = p.text("stem");
+    require(!stem.empty() && pipeline::latex_key(stem) == stem, "stem",
+            "letters and digits (the first argument of \\kn)", "\"" + stem + "\"");
     std::string table;
     int finished = 0;
     for (const auto& r : j["scenes"]) {
@@ -187,11 +189,14 @@ int run_passage(const Params& p, int argc, char** argv) {
       const auto& f = r["time_fraction"];
       auto pct = [&](const char* key) {
         return f[key].is_null() ? std::string("\\text{n/a}")
-                                : latex_number(100 * f[key].get<double>(), 2);
+                                : latex_number(100 * f[key].get<double>(), 3);
       };
       const double fluid = (f["dense_fluid"].is_null() ? 0.0 : f["dense_fluid"].get<double>()) +
                            (f["dilute_fluid"].is_null() ? 0.0 : f["dilute_fluid"].get<double>());
       n.set(stem, k + "tau", tau_text(r["clustering"]));
+      n.set(stem, k + "escape",
+            r["escape"]["replicas"].get<int>() > 0 ? tau_text(r["escape"]) : "\\text{n/a}");
+      n.set(stem, k + "one", pct("one_commuter"));
       n.exact(stem, k + "seen", r["clustering"]["seen"].get<double>());
       n.exact(stem, k + "replicas", r["replicas"].get<double>());
       n.number(stem, k + "shortest", r["observed_t0"]["shortest"].get<double>(), 2);
@@ -205,7 +210,7 @@ int run_passage(const Params& p, int argc, char** argv) {
           (r["escape"]["replicas"].get<int>() > 0 ? tau_text(r["escape"]) : std::string("--")) +
           " & $" + latex_number(r["observed_t0"]["shortest"].get<double>(), 2) + "$ & $" +
           pct("one_commuter") + "$ & $" + pct("gas_beside_cluster") + "$ & $" +
-          latex_number(100 * fluid, 2) + "$ & $" + latex_number(r["cpu_seconds"].get<double>(), 2) +
+          latex_number(100 * fluid, 3) + "$ & $" + latex_number(r["cpu_seconds"].get<double>(), 2) +
           "$ & $" + latex_number(r["cpu_seconds_per_t0"].get<double>(), 2) + "$ & " +
           (r["finished"].get<bool>() ? "done" : "running") + " \\\\\n";
     }
@@ -229,7 +234,8 @@ const std::vector<ParamSpec> specs = {
      false},
     {"out", K::Text, nullptr, "the table (JSON)", {}, false, false},
     {"numbers", K::Text, nullptr, "the report's numbers (LaTeX)", {}, true, false},
-    {"cores", K::Integer, 64, "cores of the plan's wall time", {}, false, false}};
+    {"cores", K::Integer, 64, "cores of the plan's wall time", {}, false, false},
+    {"stem", K::Text, "paperstart", "the numbers' stem, \\kn{STEM}{...}", {}, false, false}};
 
 const CommandRegistration reg{"passage",
                               "the clustering times of runs from the homogeneous start, per scene",
