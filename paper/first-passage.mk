@@ -18,6 +18,13 @@ PAPER_START_KNUDSEN ?= $(PAPER_START_TREE)/build/knudsen
 PAPER_START_FLAGS := --init homogeneous --transient 0 --duration 12207.03125 --max-duration 5e7 \
   --after-clustering 1e6 --replicas 4 --bin 10 --trace-every 1000
 
+# The reference from the packed start (the release's start) at two of the scenes, with the same
+# observer and rounds, over 1.5625e6 t0 a replica: what the state and its escapes look like in
+# the steady state the release measured. A few CPU minutes.
+PAPER_START_PACKED := fig4-e0.9995 fig5-N187
+PAPER_START_PACKED_FLAGS := --init cluster --transient 0 --duration 12207.03125 --max-duration 1562500 \
+  --replicas 4 --bin 10 --trace-every 1000
+
 # Run control, which a checkpoint does not hold (a resumed run may change it): the threads of each
 # scene's run (up to its 4 replicas) and a launcher, e.g. PAPER_START_LAUNCH="srun --ntasks=1
 # --cpus-per-task=4" inside a SLURM allocation.
@@ -26,13 +33,17 @@ PAPER_START_LAUNCH ?=
 
 # Everything the runs' results depend on besides their scenes, rewritten only when it changes.
 PAPER_START_KEY := $(PAPER_START_DIR)/key.txt
-paper_start_key := $(PAPER_START_COMMIT) $(PAPER_START_FLAGS)
-$(shell mkdir -p $(PAPER_START_DIR) && { echo '$(paper_start_key)' | cmp -s - $(PAPER_START_KEY) \
-  || echo '$(paper_start_key)' > $(PAPER_START_KEY); })
+PAPER_START_PACKED_KEY := $(PAPER_START_DIR)/packed/key.txt
+paper_start_key = mkdir -p $(dir $(1)) && { echo '$(2)' | cmp -s - $(1) || echo '$(2)' > $(1); }
+$(shell $(call paper_start_key,$(PAPER_START_KEY),$(PAPER_START_COMMIT) $(PAPER_START_FLAGS)))
+$(shell $(call paper_start_key,$(PAPER_START_PACKED_KEY),$(PAPER_START_COMMIT) $(PAPER_START_PACKED_FLAGS)))
 
 .PHONY: paper-start paper-start-plan
 paper-start: $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%.json)
 
+# The rules that run MD are read only for these goals, so that the report, which reads the
+# results, never starts or builds anything for them.
+ifneq ($(filter paper-start $(PAPER_START_DIR)/%,$(MAKECMDGOALS)),)
 $(PAPER_START_TREE)/build/knudsen:
 	test -d $(PAPER_START_TREE)/src || git worktree add --detach $(PAPER_START_TREE)/src $(PAPER_START_COMMIT)
 	cmake -S $(PAPER_START_TREE)/src -B $(PAPER_START_TREE)/build -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -45,16 +56,11 @@ $(PAPER_START_DIR)/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_STAR
 	  --partial $(PAPER_START_DIR)/$*-partial.json \
 	  $(if $(wildcard $(PAPER_START_DIR)/$*.ckpt),--resume $(PAPER_START_DIR)/$*.ckpt) --out $@
 
-# The reference from the packed start (the release's start) at two of the scenes, with the same
-# observer and rounds, over 1.5625e6 t0 a replica: what the state and its escapes look like in
-# the steady state the release measured. A few CPU minutes.
-PAPER_START_PACKED := fig4-e0.9995 fig5-N187
-PAPER_START_PACKED_FLAGS := --init cluster --transient 0 --duration 12207.03125 --max-duration 1562500 \
-  --replicas 4 --bin 10 --trace-every 1000
-$(PAPER_START_DIR)/packed/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_START_KNUDSEN)
+$(PAPER_START_DIR)/packed/%.json: paper/scenes/%.json $(PAPER_START_PACKED_KEY) | $(PAPER_START_KNUDSEN)
 	@mkdir -p $(@D)
 	nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_PACKED_FLAGS) --quiet --out $@
 paper-start: $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)
+endif
 
 # The report's section "From the paper's start": the runs' clustering times as they stand (a run
 # still going is read from its result after its last completed round and marked as running).
