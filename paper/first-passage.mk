@@ -68,14 +68,15 @@ PAPER_START_NUMBERS := paper/generated/paper-start-numbers.tex
 PAPER_START_PACKED_NUMBERS := paper/generated/packed-start-numbers.tex
 paper_start_comma := ,
 paper_start_space := $(paper_start_comma:,=) $(paper_start_comma:,=)
+paper_start_join = $(subst $(paper_start_space),$(paper_start_comma),$(strip $(1)))
 $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS) &: \
     $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json) $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)) $(KNUDSEN)
 	mkdir -p paper/generated data
 	$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
-	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_SCENES))) \
+	  --scenes $(call paper_start_join,$(PAPER_START_SCENES)) \
 	  --out data/paper-start.json --numbers $(PAPER_START_NUMBERS)
 	$(KNUDSEN) passage --dir $(PAPER_START_DIR)/packed \
-	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_PACKED))) \
+	  --scenes $(call paper_start_join,$(PAPER_START_PACKED)) \
 	  --stem packedstart --out data/paper-start-packed.json --numbers $(PAPER_START_PACKED_NUMBERS)
 $(REPORT): $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS)
 
@@ -83,5 +84,5 @@ $(REPORT): $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS)
 paper-start-plan: $(KNUDSEN)
 	@mkdir -p data
 	@$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
-	  --scenes $(subst $(paper_start_space),$(paper_start_comma),$(strip $(PAPER_START_SCENES))) \
+	  --scenes $(call paper_start_join,$(PAPER_START_SCENES)) \
 	  --out data/paper-start.json --cores $(or $(CORES),64)
