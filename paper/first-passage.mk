@@ -69,11 +69,14 @@ PAPER_START_PACKED_NUMBERS := paper/generated/packed-start-numbers.tex
 paper_start_comma := ,
 paper_start_space := $(paper_start_comma:,=) $(paper_start_comma:,=)
 paper_start_join = $(subst $(paper_start_space),$(paper_start_comma),$(strip $(1)))
+# The state after clustering is compared with the release's run of the same scene (from the
+# packed start, 5e7 t0), where it has the replicas for errors.
 $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS) &: \
-    $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json) $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)) $(KNUDSEN)
+    $(wildcard $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%*.json) $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)) \
+    $(PAPER_START_SCENES:%=data/release/%-paper.json) $(KNUDSEN)
 	mkdir -p paper/generated data
 	$(KNUDSEN) passage --dir $(PAPER_START_DIR) \
-	  --scenes $(call paper_start_join,$(PAPER_START_SCENES)) \
+	  --scenes $(call paper_start_join,$(PAPER_START_SCENES)) --reference 'data/release/%-paper.json' \
 	  --out data/paper-start.json --numbers $(PAPER_START_NUMBERS)
 	$(KNUDSEN) passage --dir $(PAPER_START_DIR)/packed \
 	  --scenes $(call paper_start_join,$(PAPER_START_PACKED)) \

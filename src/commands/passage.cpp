@@ -16,12 +16,43 @@
 #include "common/output.h"
 #include "common/params.h"
 #include "pipeline/latex_numbers.h"
+#include "runs/first_passage.h"
+#include "runs/gas_statistics.h"
+#include "runs/md_result.h"
 
 namespace knudsen {
 namespace {
 
 using pipeline::latex_exact;
 using pipeline::latex_number;
+
+nlohmann::json summary_json(const runs::Summary& s) {
+  nlohmann::json j = {{"value", s.value}, {"error", s.error}, {"converged", s.converged}};
+  if (!s.converged) j["not_converged_because"] = s.reason();
+  return j;
+}
+
+// A run's state after clustering (runs::after_clustering), or, for a reference run from the
+// packed start (`whole`), over its whole averaging with the same definitions.
+nlohmann::json state_after(const nlohmann::json& j, const std::string& path, bool whole) {
+  const auto md = runs::md_result_from_json(j, path, runs::MdContent::Records);
+  const double bin = j.at("meta").at("params").at("bin").get<double>();
+  if (whole) {
+    const auto h = runs::high_fraction(runs::gas_statistics(md.records));
+    nlohmann::json out = {{"high_fraction", {{"value", h.value}, {"error", h.error}}}};
+    for (const char* name : {"dilute_n", "plateau_T", "spread_S"})
+      out[name] = summary_json(runs::observable_summary(md.records, md.sys, bin, name));
+    return out;
+  }
+  const auto a = runs::after_clustering(md.records, md.sys, bin);
+  if (a.replicas == 0) return {{"replicas", 0}};
+  return {{"replicas", a.replicas},
+          {"time_t0", a.time_t0},
+          {"dilute_n", summary_json(a.dilute_n)},
+          {"plateau_T", summary_json(a.plateau_T)},
+          {"spread_S", summary_json(a.spread_S)},
+          {"high_fraction_bracket", {a.high_lo, a.high_hi}}};
+}
 
 // One scene's run: its finished result, or else the result so far.
 nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
@@ -86,6 +117,7 @@ nlohmann::json scene_row(const std::string& dir, const std::string& scene) {
             {"cpu_seconds", m.at("cpu_seconds")},
             {"cpu_seconds_per_t0", m.at("cpu_seconds").get<double>() / t0_total},
             {"per_replica", replicas},
+            {"after_clustering", state_after(j, finished ? done : partial, false)},
             {"plan",
              {{"budget_t0", budget},
               {"after_clustering_t0", after},
@@ -138,7 +170,27 @@ int run_passage(const Params& p, int argc, char** argv) {
   bool any = false;
   for (const auto& s : scenes) {
     j["scenes"].push_back(scene_row(p.text("dir"), s));
-    any = any || j["scenes"].back().contains("clustering");
+    auto& row = j["scenes"].back();
+    any = any || row.contains("clustering");
+    // The reference run of the scene (the release's, from the packed start), where one is given
+    // and the scene has clustered replicas to compare with it.
+    if (!p.has("reference") || !row.contains("after_clustering") ||
+        row["after_clustering"]["replicas"] == 0)
+      continue;
+    std::string ref = p.text("reference");
+    const auto at = ref.find('%');
+    require(at != std::string::npos, "reference", "a path with % for the scene's name",
+            p.text("reference"));
+    ref.replace(at, 1, s);
+    if (!std::filesystem::exists(ref)) throw MissingFile("parameter reference: no " + ref);
+    const nlohmann::json rj = read_json_file(ref, "md result");
+    // A reference needs the replicas' scatter for its errors (runs/summaries.h).
+    if (rj.at("replicas").size() < 2) {
+      row["reference_left_out"] = ref + ": fewer than two replicas";
+      continue;
+    }
+    row["reference"] = state_after(rj, ref, true);
+    row["reference"]["path"] = ref;
   }
   require(any, "scenes",
           "names of which at least one has a result (SCENE.json or "
@@ -214,6 +266,33 @@ int run_passage(const Params& p, int argc, char** argv) {
           "$ & $" + latex_number(r["cpu_seconds_per_t0"].get<double>(), 2) + "$ & " +
           (r["finished"].get<bool>() ? "done" : "running") + " \\\\\n";
     }
+    // After clustering against the reference: each quantity, the reference's, and their
+    // difference in combined errors.
+    std::string after;
+    for (const auto& r : j["scenes"]) {
+      if (!r.contains("reference")) continue;
+      const auto& a = r["after_clustering"];
+      const auto& ref = r["reference"];
+      after += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
+               latex_exact(a["replicas"].get<double>()) + "$ & $" +
+               latex_number(a["time_t0"].get<double>(), 2) + "$";
+      for (const char* q : {"dilute_n", "plateau_T", "spread_S"}) {
+        const double va = a[q]["value"].get<double>(), ea = a[q]["error"].get<double>();
+        const double vr = ref[q]["value"].get<double>(), er = ref[q]["error"].get<double>();
+        const double z = (va - vr) / std::hypot(ea, er);
+        after += " & $" + pipeline::latex_pm(va, ea) + "$ & $" + pipeline::latex_pm(vr, er) +
+                 "$ & $" + (std::isfinite(z) ? latex_number(z, 2) : std::string("\\text{n/a}")) +
+                 "$";
+      }
+      const auto& h = a["high_fraction_bracket"];
+      after += " & $" + latex_number(100 * h[0].get<double>(), 2) + "$--$" +
+               latex_number(100 * h[1].get<double>(), 2) + "$ & $" +
+               pipeline::latex_pm(100 * ref["high_fraction"]["value"].get<double>(),
+                                  100 * ref["high_fraction"]["error"].get<double>()) +
+               "$";
+      after += " \\\\\n";
+    }
+    n.set(stem, "aftertable", after.empty() ? "\\multicolumn{14}{l}{none yet} \\\\\n" : after);
     n.set(stem, "table", table);
     n.exact(stem, "scenes", static_cast<double>(scenes.size()));
     n.exact(stem, "finished", finished);
@@ -235,7 +314,15 @@ const std::vector<ParamSpec> specs = {
     {"out", K::Text, nullptr, "the table (JSON)", {}, false, false},
     {"numbers", K::Text, nullptr, "the report's numbers (LaTeX)", {}, true, false},
     {"cores", K::Integer, 64, "cores of the plan's wall time", {}, false, false},
-    {"stem", K::Text, "paperstart", "the numbers' stem, \\kn{STEM}{...}", {}, false, false}};
+    {"stem", K::Text, "paperstart", "the numbers' stem, \\kn{STEM}{...}", {}, false, false},
+    {"reference",
+     K::Text,
+     nullptr,
+     "md results to compare the state after clustering with, % standing for the scene's name "
+     "(e.g. data/%-paper.json, the release's)",
+     {},
+     true,
+     false}};
 
 const CommandRegistration reg{"passage",
                               "the clustering times of runs from the homogeneous start, per scene",

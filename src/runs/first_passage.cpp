@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "observers/gas_count.h"
+#include "runs/ensemble.h"
+
 namespace knudsen::runs {
 
 std::vector<SurvivalStep> kaplan_meier(const std::vector<Passage>& passages) {
@@ -57,6 +60,39 @@ MedianPassage median_passage(const std::vector<Passage>& passages, double z) {
   }
   if (!any) m.lower = m.upper = m.median;  // S jumps across 1/2 with no error: all passed at once
   return m;
+}
+
+AfterClustering after_clustering(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                                 double bin) {
+  AfterClustering a;
+  std::vector<ReplicaRecord> kept;
+  BatchMasks masks;
+  double lo = 0, hi = 0, after_all = 0;
+  const double t0 = s.t0();
+  for (const auto& r : records) {
+    if (!r.state_recorded || !r.state.clustered || !(r.batch_length > 0)) continue;
+    const int B = static_cast<int>(r.series.window_time.size());
+    const double tc = r.state.clustering;
+    const int first = static_cast<int>(std::ceil(tc * t0 / r.batch_length - 1e-9));
+    if (first >= B || r.gas.time_at_k.empty()) continue;
+    kept.push_back(r);
+    masks.emplace_back(static_cast<std::size_t>(B), 0);
+    std::fill(masks.back().begin() + first, masks.back().end(), 1);
+    const double after = r.gas.time - tc;
+    const double high = r.gas.time - r.gas.time_at_k[observers::GasCount::bin(1)];
+    lo += std::max(0.0, high - tc);
+    hi += std::min(high, after);
+    after_all += after;
+    a.time_t0 += (B - first) * r.batch_length / t0;
+  }
+  a.replicas = static_cast<int>(kept.size());
+  if (kept.empty()) return a;
+  a.dilute_n = summarise(replica_values(kept, s, bin, "dilute_n", masks));
+  a.plateau_T = summarise(replica_values(kept, s, bin, "plateau_T", masks));
+  a.spread_S = summarise(replica_values(kept, s, bin, "spread_S", masks));
+  a.high_lo = lo / after_all;
+  a.high_hi = hi / after_all;
+  return a;
 }
 
 }  // namespace knudsen::runs

@@ -14,6 +14,9 @@
 // observation, the median is only known to exceed that time.
 #include <vector>
 
+#include "engine/system.h"
+#include "runs/summaries.h"
+
 namespace knudsen::runs {
 
 struct Passage {
@@ -41,5 +44,23 @@ struct MedianPassage {
 };
 
 MedianPassage median_passage(const std::vector<Passage>& passages, double z = 1.96);
+
+// The state a run reached from the homogeneous start, measured after each replica's clustering
+// time alone: the dilute window's density and temperature and S (the summaries of
+// runs/summaries.h over the batches that start at or after tau_c, so with the same errors and
+// convergence rules as the run's own), and the fraction of that time with k >= 2. The gas count
+// keeps its times at each k for the whole run only, so that fraction is bracketed: of a
+// replica's time at k >= 2, at most tau_c lies before tau_c, so the time after it lies in
+// [max(0, H - tau_c), min(H, T - tau_c)] (H its time at k >= 2, T its run); the bracket is pooled
+// over the replicas. Replicas that did not cluster, or clustered within their last batch, are
+// left out.
+struct AfterClustering {
+  int replicas = 0;
+  double time_t0 = 0;  // summed over those replicas
+  Summary dilute_n, plateau_T, spread_S;
+  double high_lo = 0, high_hi = 0;  // the bracket of the fraction with k >= 2
+};
+AfterClustering after_clustering(const std::vector<ReplicaRecord>& records, const engine::System& s,
+                                 double bin);
 
 }  // namespace knudsen::runs

@@ -5,6 +5,10 @@
 #include <vector>
 
 #include "approx.h"
+#include "observers/cluster_state.h"
+#include "runs/ensemble.h"
+#include "runs/gas_statistics.h"
+#include "runs/summaries.h"
 
 using namespace knudsen;
 using knudsen::test::approx;
@@ -72,4 +76,53 @@ TEST_CASE("Where most replicas have not passed, the median is only bounded from 
     CHECK(n.lower_bound == 8);
     CHECK(runs::kaplan_meier({{5, false}, {8, false}}).empty());
   }
+}
+
+TEST_CASE("A run that clustered at once has, after clustering, its own whole-run summaries",
+          "[runs][first-passage]") {
+  // The packed start at N = 187, e = 0.9999 is one commuter from its first window (tau_c = 0),
+  // so the batches after tau_c are all of them, and the bracket of the k >= 2 share closes on
+  // the run's own share.
+  runs::EnsembleConfig e;
+  e.md.system = {187, 1000.0, 1.0, 0.9999, 1.0};
+  const double t0 = e.md.system.t0();
+  e.md.duration = 2 * observers::ClusterState::kPersist * t0;
+  e.md.seed = 3;
+  e.md.bin = 10;
+  e.replicas = 2;
+  const auto res = runs::run_ensemble(e);
+  for (const auto& r : res.records) {
+    REQUIRE(r.state.clustered);
+    REQUIRE(r.state.clustering == 0);
+  }
+  const auto a = runs::after_clustering(res.records, e.md.system, e.md.bin);
+  CHECK(a.replicas == 2);
+  CHECK(a.time_t0 == approx(2 * 2 * observers::ClusterState::kPersist));
+  for (const char* name : {"dilute_n", "plateau_T", "spread_S"}) {
+    const auto whole = runs::observable_summary(res.records, e.md.system, e.md.bin, name);
+    const auto& after = std::string(name) == "dilute_n"    ? a.dilute_n
+                        : std::string(name) == "plateau_T" ? a.plateau_T
+                                                           : a.spread_S;
+    CAPTURE(name, whole.value, after.value, whole.error, after.error);
+    CHECK(after.value == approx(whole.value, 1e-9));
+  }
+  const auto h = runs::high_fraction(runs::gas_statistics(res.records));
+  CHECK(a.high_lo == approx(h.value).margin(1e-15));
+  CHECK(a.high_hi == approx(h.value).margin(1e-15));
+}
+
+TEST_CASE("Replicas that did not cluster are left out of the state after clustering",
+          "[runs][first-passage]") {
+  // N = 20 at e = 0.9999 from the homogeneous start stays a gas beside a cluster for far longer
+  // than 2e4 t0 (the runs from the paper's start: about 2e7 t0).
+  runs::EnsembleConfig e;
+  e.md.system = {20, 1000.0, 1.0, 0.9999, 1.0};
+  e.md.init = "homogeneous";
+  e.md.duration = 2 * observers::ClusterState::kPersist * e.md.system.t0();
+  e.md.seed = 3;
+  e.md.bin = 10;
+  e.replicas = 2;
+  const auto res = runs::run_ensemble(e);
+  for (const auto& r : res.records) CHECK_FALSE(r.state.clustered);
+  CHECK(runs::after_clustering(res.records, e.md.system, e.md.bin).replicas == 0);
 }
