@@ -252,6 +252,7 @@ int run_passage(const Params& p, int argc, char** argv) {
       n.exact(stem, k + "seen", r["clustering"]["seen"].get<double>());
       n.exact(stem, k + "replicas", r["replicas"].get<double>());
       n.number(stem, k + "shortest", r["observed_t0"]["shortest"].get<double>(), 2);
+      n.number(stem, k + "longest", r["observed_t0"]["longest"].get<double>(), 2);
       n.number(stem, k + "cpupert0", r["cpu_seconds_per_t0"].get<double>(), 2);
       finished += r["finished"].get<bool>();
       table +=
