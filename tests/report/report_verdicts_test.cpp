@@ -1,5 +1,5 @@
 // One source for every verdict word: the report's prose takes each verdict from the claims
-// table's macros (\kn{claims}{<key>}, src/pipeline/claims.h), so a sentence cannot say
+// table's macros (\kn{claims}{<key>}, src/analysis/claims.h), so a sentence cannot say
 // "confirmed" where the table says "not settled". Only the paragraph that defines the rule, between
 // the comments "% verdict-words-defined" and "% end-verdict-words-defined", spells them out.
 #include <catch2/catch.hpp>
