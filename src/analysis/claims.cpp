@@ -267,7 +267,8 @@ Claim x_cm_bound_claim(const MdResult& trace, const std::string& stem) {
              {max_x_cm(trace) - x_cm_bound(trace.sys), 0.0, true},
              {-kInf, 1e-9 * L, ToleranceSource::PaperNumber,
               "\"the maximal value of x_CM = L - d(N - 1)/2 corresponding to a close-packed "
-              "cluster\" (Fig. 3): a strict bound, to the round-off 1e-9 L/d of the trace"},
+              "cluster\" (Fig. 3): a strict bound, to the round-off 1e-9 L/d of the trace",
+              ""},
              3);
 }
 
@@ -294,7 +295,8 @@ Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std
       {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
       {0.0, kInf, ToleranceSource::PaperNumber,
        "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference "
-       "(the paper's \"much\" gives no number, so the direction is tested)"},
+       "(the paper's \"much\" gives no number, so the direction is tested)",
+       ""},
       3);
 }
 
@@ -304,7 +306,8 @@ namespace {
 Band visible_change(double lo, double hi, const std::string& figure) {
   return {lo, hi, ToleranceSource::PaperFigure,
           "a relative change of " + std::to_string(static_cast<int>(100 * kVisible)) +
-              " %, the least a reader of " + figure + " sees"};
+              " %, the least a reader of " + figure + " sees",
+          ""};
 }
 
 // The relative change b/a - 1 with the error of the replicas' paired changes (their standard
@@ -409,7 +412,8 @@ Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
              {dil.value / peak, dil.err / peak, exact || all_bins_converged(m), averaged_t0(m)},
              {-kInf, 0.01, ToleranceSource::PaperFigure,
               "\"no energy exchange at all\" in the dilute region (Fig. 6): below a hundredth of "
-              "the peak, under a line's width on the figure's linear axis"},
+              "the peak, under a line's width on the figure's linear axis",
+              ""},
              2);
 }
 
@@ -462,7 +466,8 @@ Claim linear_claim(const MdResult& md, const ModelData& h, const ModelData& fit,
           {0.4, 0.6, ToleranceSource::PaperFigure,
            "\"an almost linear decrease over the entire diluted interval\" (Fig. 4(d), 5(b)): the "
            "straight line from 1 to 0 gives 0.5 halfway, within 0.1 of the axis, what the figure "
-           "resolves of a curve's bend"},
+           "resolves of a curve's bend",
+           ""},
           3);
   linear.replicas = through_c(
       h, fit, [&](const models::ExactSolution& sol) { return sol.at_position(0.5 * xh).T; });
@@ -523,7 +528,8 @@ Claim vanishing_claim(const ModelData& h, const ModelData& fit, const std::strin
                  "\"the heat flux vanishes already at some location before the right wall ... "
                  "The temperature becomes zero here\": a statement about a numerical integration, "
                  "judged in double precision, where zero is T below 2^-53, at least one diameter "
-                 "before the wall"},
+                 "before the wall",
+                 ""},
                 4);
   c.replicas = through_c(h, fit, before_wall);
   c.through_c = true;
@@ -615,7 +621,8 @@ Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
       {-kInf, 0.0, ToleranceSource::PhysicalScale,
        "the MD density's own standard errors: a C is allowed on a scene when the model's density "
        "at it, averaged over the MD bins, lies within them (reduced chi-square at most 1 + 3 "
-       "sqrt(2/bins)); one C serves both scenes when the two intervals meet"},
+       "sqrt(2/bins)); one C serves both scenes when the two intervals meet",
+       ""},
       3);
   if (std::isnan(a.lo) || std::isnan(b.lo))
     c.unsettled =

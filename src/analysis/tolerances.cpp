@@ -84,7 +84,8 @@ Band energy_loss_band(const System& s) {
 Band one_rod_band() {
   return {0.0, 0.01, ToleranceSource::PaperNumber,
           "\"our system always shows a coexistence of 1 traveling particle and N - 1 cluster "
-          "particles as a steady state\" (Sec. II): \"always\" read as at least 99 % of the time"};
+          "particles as a steady state\" (Sec. II): \"always\" read as at least 99 % of the time",
+          ""};
 }
 
 }  // namespace knudsen::pipeline
