@@ -45,7 +45,7 @@ add_custom_target(knudsen_version
   BYPRODUCTS ${KNUDSEN_GENERATED}/common/version.h)
 
 file(GLOB_RECURSE KNUDSEN_CORE_SOURCES CONFIGURE_DEPENDS
-     src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp src/runs/*.cpp src/analysis/*.cpp src/report/*.cpp src/pipeline/*.cpp)
+     src/common/*.cpp src/engine/*.cpp src/observers/*.cpp src/models/*.cpp src/runs/*.cpp src/analysis/*.cpp src/report/*.cpp)
 add_library(knudsen_core STATIC ${KNUDSEN_CORE_SOURCES})
 # Precompiled headers: nlohmann/json alone takes 5 s of every translation unit that includes it,
 # and most do; the tests add Catch2 (3 s). About a third of a fresh build.

@@ -1,18 +1,19 @@
-// knudsen sweep: a sweep file expanded into its points (pipeline/sweep.h), for paper/sweep.mk;
-// knudsen map: the map of a sweep's runs (pipeline/limits_map.h), its tables and the report's
-// numbers.
-#include "pipeline/sweep.h"
+// knudsen sweep: a sweep file expanded into its points (runs/sweep.h), for paper/sweep.mk;
+// knudsen map: the map of a sweep's runs (analysis/limits_map.h), its tables and the report's
+// numbers (report/limits_numbers.h).
+#include "runs/sweep.h"
 
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/limits_map.h"
 #include "common/command.h"
 #include "common/error.h"
 #include "common/json_file.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "pipeline/limits_map.h"
 #include "report/latex_numbers.h"
+#include "report/limits_numbers.h"
 
 namespace knudsen {
 namespace {
@@ -24,10 +25,10 @@ nlohmann::json published_map(const Params& p) {
 }
 
 int run_sweep(const Params& p, int, char**) {
-  const pipeline::Sweep s = pipeline::read_sweep(p.text("sweep"), p.text("scenes"));
+  const runs::Sweep s = runs::read_sweep(p.text("sweep"), p.text("scenes"));
   const nlohmann::json published = published_map(p);
-  pipeline::write_expansion(s, p.text("dir"), published);
-  const auto taken = pipeline::published_points(s, published);
+  runs::write_expansion(s, p.text("dir"), published);
+  const auto taken = runs::published_points(s, published);
   if (!taken.empty())
     std::printf("sweep %s: %zu of its points taken from %s, %zu to run\n", s.name.c_str(),
                 taken.size(), p.text("published").c_str(), s.points.size() - taken.size());
@@ -38,7 +39,7 @@ int run_sweep(const Params& p, int, char**) {
 }
 
 int run_map(const Params& p, int argc, char** argv) {
-  const pipeline::Sweep s = pipeline::read_sweep(p.text("sweep"), p.text("scenes"));
+  const runs::Sweep s = runs::read_sweep(p.text("sweep"), p.text("scenes"));
   const std::string out = p.text("out");
   check_writable(out, "--out");
   nlohmann::json map = pipeline::limits_map(s, p.text("dir"), published_map(p));

@@ -1,5 +1,5 @@
 // The boundaries of a map, located from its points and both of their starts.
-#include "pipeline/limits_map.h"
+#include "analysis/limits_map.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

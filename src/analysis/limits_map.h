@@ -1,15 +1,18 @@
 #pragma once
-// The map of a sweep (pipeline/sweep.h): what every point measured from each start, whether the
+// The map of a sweep (runs/sweep.h): what every point measured from each start, whether the
 // starts agree, the point's state, how far the models miss it, and the boundaries located from
-// the points (report, "Beyond the paper"; docs/sweeps.md). Every error is the run's own: the
-// summaries' (runs/summaries.h) for the window quantities, the replicas' scatter over
-// sqrt(replicas) for the time fractions (as runs::high_fraction), Poisson for episode counts.
+// the points (docs/sweeps.md); report/limits_numbers.h writes it for the report's "Beyond the
+// paper". The map is a JSON value because a published map is read back and judged again point by
+// point (limits_map's `published`). Every error is the run's own: the summaries'
+// (runs/summaries.h) for the window quantities, the replicas' standard error
+// (runs/standard_error.h) for the time fractions, Poisson for episode counts.
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
-#include "observers/cluster_state.h"
-#include "pipeline/sweep.h"
-#include "report/latex_numbers.h"
+#include "runs/sweep.h"
 
 namespace knudsen::pipeline {
 
@@ -37,7 +40,7 @@ inline constexpr double kStartsDiffer = 0.05;
 // {"failed": message} (tools/or-failed.sh) is a run that could not be made, said so in the map
 // (state "collapse" where the engine's watchdog stopped every start). A point whose key is the
 // one `published` (a map, or null) holds is taken from it as it stands (source "release").
-nlohmann::json limits_map(const Sweep& s, const std::string& dir,
+nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
                           const nlohmann::json& published = nullptr);
 
 // The boundaries along each N of the map's points, in N epsilon: where the k = 1 fraction (of
@@ -46,11 +49,22 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir,
 // fluidized point and the next one, which is not. Points without a run are skipped.
 nlohmann::json map_boundaries(const nlohmann::json& points);
 
-// The map's table for gnuplot, one row a point (columns in its header), and the boundaries.
-std::string map_table(const nlohmann::json& map);
-std::string boundary_table(const nlohmann::json& map);
-
-// The report's sentences' numbers, under the stem `stem`.
-void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumbers& out);
+// The map's points counted by state, by how their runs stopped and what they cost. A point where
+// a start failed (its packed start collapsed) is counted in `one_start` alone, since its state
+// is that of one start.
+struct MapTally {
+  int points = 0, one_start = 0;
+  int one_commuter = 0, several = 0, fluidized = 0, undecided = 0, failed = 0, collapse = 0;
+  int from_release = 0, agree = 0;
+  int by_target = 0, by_cap = 0;  // starts stopped by their target error, by the collision cap
+  double cpu_seconds = 0;         // pilots and relaxations included
+  // The averaging time a replica had (t0), lowest and highest: over the runs stopped by
+  // max-duration, and over all runs at each N (NaN where there is none).
+  std::pair<double, double> max_duration{std::numeric_limits<double>::quiet_NaN(),
+                                         std::numeric_limits<double>::quiet_NaN()};
+  std::map<long long, std::pair<double, double>> averaging_by_N;
+  int left_out = 0;
+};
+MapTally map_tally(const nlohmann::json& map);
 
 }  // namespace knudsen::pipeline

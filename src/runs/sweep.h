@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace knudsen::pipeline {
+namespace knudsen::runs {
 
 struct SweepPoint {
   std::string name;  // N187-Ne0.037, N20-e0.99, ...-L2000: the axes' values
@@ -65,4 +65,4 @@ std::vector<std::string> published_points(const Sweep& s, const nlohmann::json& 
 void write_expansion(const Sweep& s, const std::string& dir,
                      const nlohmann::json& published = nullptr);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::runs

@@ -1,19 +1,20 @@
-#include "pipeline/limits_map.h"
+#include "analysis/limits_map.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <map>
-#include <sstream>
 
 #include "analysis/measures.h"
 #include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
+#include "common/output.h"
+#include "observers/cluster_state.h"
 #include "runs/gas_statistics.h"
 #include "runs/md_result.h"
+#include "runs/standard_error.h"
 #include "runs/summaries.h"
 
 namespace knudsen::pipeline {
@@ -21,12 +22,16 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+// A constant of a criterion in the map's words: its shortest decimal form.
+std::string constant_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
 }
 
 nlohmann::json estimate_json(double value, double error, bool converged, const std::string& why) {
-  nlohmann::json j = {{"value", num(value)}, {"error", num(error)}, {"converged", converged}};
+  nlohmann::json j = {
+      {"value", number_or_null(value)}, {"error", number_or_null(error)}, {"converged", converged}};
   if (!converged && !why.empty()) j["not_converged_because"] = why;
   return j;
 }
@@ -42,7 +47,7 @@ std::string failure_of(const std::string& path) {
 }
 
 // The time fractions at k = 1, k = 2 and k >= 3, pooled over replicas, each with the replicas'
-// scatter over sqrt(R) and the concentration test.
+// standard error and the concentration test.
 // The time at k >= 2 is made of episodes, rare and long (runs/gas_statistics.h): fewer than
 // kMinEpisodes of them and the replicas' scatter does not know the fractions' error.
 constexpr double kMinEpisodes = 10;
@@ -74,16 +79,14 @@ nlohmann::json k_fractions(const std::vector<runs::ReplicaRecord>& records, doub
   const char* names[3] = {"k1", "k2", "k3plus"};
   for (int q = 0; q < 3; ++q) {
     const auto& v = per[q];
-    const double R = static_cast<double>(v.size());
-    double mean = 0, ss = 0;
-    for (const auto& x : v) mean += x.value / R;
-    for (const auto& x : v) ss += (x.value - mean) * (x.value - mean);
+    std::vector<double> values;
+    for (const auto& x : v) values.push_back(x.value);
     runs::Summary s;
     s.value = time > 0 ? pooled[q] / time : kNaN;
-    s.error = R >= 2 ? std::sqrt(ss / (R - 1) / R) : kNaN;
-    s.converged = R >= 2;
-    if (R < 2) s.reasons.push_back("fewer than two replicas");
-    if (R >= 2) runs::require_no_concentration(s, v);
+    s.error = runs::standard_error(values);
+    s.converged = v.size() >= 2;
+    if (v.size() < 2) s.reasons.push_back("fewer than two replicas");
+    if (v.size() >= 2) runs::require_no_concentration(s, v);
     if (episodes < kMinEpisodes)
       s.refuse(std::to_string(static_cast<long long>(episodes)) +
                " multi-commuter episodes, fewer than " +
@@ -249,7 +252,7 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
     }
     const ModelData d = load_model(path);
     nlohmann::json o = miss(m, d);
-    if (std::string(mo.key) != "hybrid") o["spread_S"] = num(model_spread(d));
+    if (std::string(mo.key) != "hybrid") o["spread_S"] = number_or_null(model_spread(d));
     if (std::string(mo.key) == "hydro_fit") {
       o["C"] = estimate_json(fitted_C(d));
       // A fit that ran to its bracket's bound found no C: no value to map.
@@ -347,7 +350,8 @@ nlohmann::json map_boundaries(const nlohmann::json& points) {
   return out;
 }
 
-nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann::json& published) {
+nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
+                          const nlohmann::json& published) {
   nlohmann::json map;
   map["sweep"] = s.name;
   map["base"] = s.base;
@@ -355,11 +359,11 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
       {"state",
        "fluidized: the dilute window's density exceeds one rod over the free length, 1/(L/d - "
        "N), by more than 2 slack (N - 1) rods (slack = " +
-           latex_exact(observers::ClusterState::kSlack) +
+           constant_text(observers::ClusterState::kSlack) +
            " of x1, the one-commuter state's slack read from the configuration: rods spread "
            "over the free length that put the cluster's mean distance from its packed places "
            "beyond it); else one commuter if the time fraction with k = 1 is at least " +
-           latex_exact(kOneCommuterShare) + "; else several commuters"},
+           constant_text(kOneCommuterShare) + "; else several commuters"},
       {"agree", "the starts give the same state and k = 1 fractions within 3 combined errors or " +
                     std::to_string(kStartsDiffer)},
       {"miss",
@@ -368,7 +372,7 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
   map["left_out"] = s.left_out;
   map["points"] = nlohmann::json::array();
   const std::string runs = dir + "/runs";
-  const auto taken = published_points(s, published);
+  const auto taken = runs::published_points(s, published);
   for (const auto& p : s.points) {
     if (std::count(taken.begin(), taken.end(), p.name)) {
       for (const auto& q : published.at("points"))
@@ -386,7 +390,7 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
       continue;
     }
     nlohmann::json pj = {{"name", p.name},
-                         {"key", point_key(s, p)},
+                         {"key", runs::point_key(s, p)},
                          {"source", "run"},
                          {"N", p.N},
                          {"e", p.e},
@@ -420,189 +424,39 @@ nlohmann::json limits_map(const Sweep& s, const std::string& dir, const nlohmann
   return map;
 }
 
-namespace {
-double code_of_state(const nlohmann::json& s) {
-  if (s == "one commuter") return 1;
-  if (s == "several commuters") return 2;
-  if (s == "fluidized") return 3;
-  if (s == "undecided") return 4;
-  if (s == "collapse") return 5;
-  return 0;
-}
-std::string cell(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-}  // namespace
-
-std::string map_table(const nlohmann::json& map) {
-  std::ostringstream o;
-  o << "# N N_epsilon state(1 one commuter, 2 several, 3 fluidized, 4 undecided, 5 collapse, 0 "
-       "failed) agree"
-       " k1 k1_err excess excess_err miss_n_hydro miss_T_hydro miss_n_hybrid miss_T_hybrid C"
-       " C_err k2 k3plus\n";
-  for (const auto& p : map["points"]) {
-    const std::string st =
-        p.contains("models_against") ? p["models_against"].get<std::string>() : std::string();
-    const nlohmann::json run = st.empty() ? nlohmann::json::object() : p["starts"][st];
-    const nlohmann::json models = p.value("models", nlohmann::json::object());
-    // The one-commuter share of the other start (the second the sweep names), where it ran.
-    double other = kNaN;
-    if (p.contains("starts"))
-      for (const auto& [k, v] : p["starts"].items())
-        if (k != st && v.contains("one_commuter_share"))
-          other = v["one_commuter_share"].get<double>();
-    o << p["N"].get<long long>() << " " << cell(p["N_epsilon"].get<double>()) << " "
-      << code_of_state(p["state"]) << " " << (p.value("agree", false) ? 1 : 0) << " "
-      << cell(number_at(run, "/one_commuter_share")) << " " << cell(number_at(run, "/gas/k1/error"))
-      << " " << cell(number_at(run, "/dilute_excess/value")) << " "
-      << cell(number_at(run, "/dilute_excess/error")) << " "
-      << cell(number_at(models, "/hydro_fit/density")) << " "
-      << cell(number_at(models, "/hydro_fit/temperature")) << " "
-      << cell(number_at(models, "/hybrid/density")) << " "
-      << cell(number_at(models, "/hybrid/temperature")) << " "
-      << cell(number_at(models, "/hydro_fit/C/value")) << " "
-      << cell(number_at(models, "/hydro_fit/C/error")) << " "
-      << cell(number_at(run, "/gas/k2/value")) << " " << cell(number_at(run, "/gas/k3plus/value"))
-      << " " << cell(other) << "\n";
-  }
-  return o.str();
-}
-
-std::string boundary_table(const nlohmann::json& map) {
-  std::ostringstream o;
-  o << "# N N_epsilon_half lo hi start(1 cluster, 2 homogeneous): the one-commuter share through "
-       "1/2, one row per crossing\n";
-  for (const auto& b : map["boundaries"])
-    for (const auto& c : b["half_one_commuter"])
-      o << b["N"].get<long long>() << " " << cell(c["N_epsilon"].get<double>()) << " "
-        << cell(c["lo"].get<double>()) << " " << cell(c["hi"].get<double>()) << " "
-        << (c["start"] == "cluster" ? 1 : 2) << "\n";
-  return o.str();
-}
-
-void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumbers& out) {
-  int points = 0, one = 0, several = 0, fluid = 0, undecided = 0, failed = 0, agree = 0;
-  int collapse = 0, released = 0, one_start = 0;
-  int by_target = 0, by_cap = 0;
-  double cpu = 0;
-  // The averaging time a replica of a run had: over the runs stopped by max-duration, and over
-  // all runs at each N.
-  double dur_lo = kNaN, dur_hi = kNaN;
-  std::map<long long, std::pair<double, double>> by_N;
-  auto widen = [](double& lo, double& hi, double t) {
-    lo = std::isnan(lo) ? t : std::min(lo, t);
-    hi = std::isnan(hi) ? t : std::max(hi, t);
+MapTally map_tally(const nlohmann::json& map) {
+  MapTally t;
+  auto widen = [](std::pair<double, double>& r, double v) {
+    r.first = std::isnan(r.first) ? v : std::min(r.first, v);
+    r.second = std::isnan(r.second) ? v : std::max(r.second, v);
   };
   for (const auto& p : map["points"]) {
-    ++points;
+    ++t.points;
     const std::string s = p["state"].get<std::string>();
-    // A point counts in a state from both starts only where both ran; where one failed (its
-    // packed start collapsed) it is counted apart.
     const bool one_failed = p.value("status", "") == "a start failed";
-    one_start += one_failed;
+    t.one_start += one_failed;
     if (one_failed) continue;
-    one += s == "one commuter";
-    several += s == "several commuters";
-    fluid += s == "fluidized";
-    undecided += s == "undecided";
-    failed += s == "failed";
-    collapse += s == "collapse";
-    released += p.value("source", "") == "release";
-    agree += p.value("agree", false);
+    t.one_commuter += s == "one commuter";
+    t.several += s == "several commuters";
+    t.fluidized += s == "fluidized";
+    t.undecided += s == "undecided";
+    t.failed += s == "failed";
+    t.collapse += s == "collapse";
+    t.from_release += p.value("source", "") == "release";
+    t.agree += p.value("agree", false);
     for (const auto& [k, st] : p["starts"].items()) {
       if (st.contains("cpu_seconds_with_pilot_and_relaxation"))
-        cpu += st["cpu_seconds_with_pilot_and_relaxation"].get<double>();
-      by_target += st.value("stopped_by", "") == "target error";
-      by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
+        t.cpu_seconds += st["cpu_seconds_with_pilot_and_relaxation"].get<double>();
+      t.by_target += st.value("stopped_by", "") == "target error";
+      t.by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
       if (!st.contains("averaged_time_per_replica_t0")) continue;
-      const double t = st["averaged_time_per_replica_t0"].get<double>();
-      if (st.value("stopped_by", "") == "max-duration") widen(dur_lo, dur_hi, t);
-      auto& r = by_N.try_emplace(p["N"].get<long long>(), kNaN, kNaN).first->second;
-      widen(r.first, r.second, t);
+      const double a = st["averaged_time_per_replica_t0"].get<double>();
+      if (st.value("stopped_by", "") == "max-duration") widen(t.max_duration, a);
+      widen(t.averaging_by_N.try_emplace(p["N"].get<long long>(), kNaN, kNaN).first->second, a);
     }
   }
-  out.exact(stem, "onestart", one_start);
-  out.exact(stem, "slack", observers::ClusterState::kSlack);
-  out.exact(stem, "fluidexcess", 2 * observers::ClusterState::kSlack);
-  out.number(stem, "maxdurationlo", dur_lo, 1);
-  out.number(stem, "maxdurationhi", dur_hi, 1);
-  for (const auto& [N, r] : by_N) {
-    out.number(stem, "N" + std::to_string(N) + "averaginglo", r.first, 1);
-    out.number(stem, "N" + std::to_string(N) + "averaginghi", r.second, 1);
-  }
-  out.exact(stem, "points", points);
-  out.set(stem, "pointswords", number_word(points));
-  out.exact(stem, "onecommuter", one);
-  out.exact(stem, "several", several);
-  out.exact(stem, "fluidized", fluid);
-  out.exact(stem, "undecided", undecided);
-  out.exact(stem, "failed", failed);
-  out.exact(stem, "collapse", collapse);
-  out.exact(stem, "fromrelease", released);
-  out.exact(stem, "agree", agree);
-  out.exact(stem, "bytarget", by_target);
-  out.exact(stem, "bycap", by_cap);
-  out.number(stem, "cpuhours", cpu / 3600, 2);
-  out.exact(stem, "leftout", static_cast<double>(map["left_out"].size()));
-  // Per N: the crossings of one half and the fluidization bracket, as sentences' fragments.
-  std::vector<std::string> halves, fluids, disagree;
-  for (const auto& b : map["boundaries"]) {
-    const std::string N = "$N = " + std::to_string(b["N"].get<long long>()) + "$";
-    for (const auto& c : b["half_one_commuter"])
-      halves.push_back(N + " from the " + (c["start"] == "cluster" ? "packed" : "homogeneous") +
-                       " start, $N\\varepsilon \\approx " +
-                       latex_number(c["N_epsilon"].get<double>(), 2) + "$ (" +
-                       (c["falling"].get<bool>() ? "falling" : "rising") + " between " +
-                       latex_exact(c["lo"].get<double>(), 3) + " and " +
-                       latex_exact(c["hi"].get<double>(), 3) + ")");
-    if (!b["fluidization"].is_null()) {
-      const auto& f = b["fluidization"];
-      std::string t = N + ": a start ends fluidized up to $N\\varepsilon = " +
-                      latex_exact(f["N_epsilon_fluid"].get<double>(), 3) + "$";
-      if (f.contains("N_epsilon_clustered"))
-        t += ", both clustered from $" + latex_exact(f["N_epsilon_clustered"].get<double>(), 3) +
-             "$ on, so $" + latex_number(f["epsilon_fluid"].get<double>(), 2) +
-             " < \\varepsilon_{\\mathrm{crit}} \\le " +
-             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$";
-      else
-        t += ", and no point above has both starts clustered";
-      fluids.push_back(t);
-    }
-    std::vector<std::string> at;
-    for (const auto& v : b["starts_disagree"])
-      at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
-    if (!at.empty()) disagree.push_back(N + " at $N\\varepsilon =$ " + latex_join(at));
-  }
-  // Per point (key: the point's name in letters and digits, e.g. N187Ne01 for N187-Ne0.1): its
-  // state and status, and from the start the models use: the one-commuter share and the
-  // percentage of time with more rods in the gas, the dilute excess, T in the one-commuter
-  // state, the models' misses and the fitted C.
-  for (const auto& p : map["points"]) {
-    const std::string k = latex_key(p["name"].get<std::string>());
-    out.set(stem, k + "state", latex_text(p["state"].get<std::string>()));
-    out.set(stem, k + "status", latex_text(p.value("status", "")));
-    if (!p.contains("models_against")) continue;
-    const auto& run = p["starts"][p["models_against"].get<std::string>()];
-    const double f1 = number_at(run, "/gas/k1/value"), e1 = number_at(run, "/gas/k1/error");
-    out.pm(stem, k + "share", number_at(run, "/one_commuter_share"), e1);
-    out.pm(stem, k + "multipct", 100 * (1 - f1), 100 * e1);
-    out.pm(stem, k + "excess", number_at(run, "/dilute_excess/value"),
-           number_at(run, "/dilute_excess/error"));
-    out.number(stem, k + "Tone", number_at(run, "/plateau_T_k1/value"), 3);
-    out.number(stem, k + "missnhydro", number_at(p, "/models/hydro_fit/density"), 2);
-    out.number(stem, k + "missThydro", number_at(p, "/models/hydro_fit/temperature"), 2);
-    out.number(stem, k + "missnhybrid", number_at(p, "/models/hybrid/density"), 2);
-    out.number(stem, k + "missThybrid", number_at(p, "/models/hybrid/temperature"), 2);
-    out.number(stem, k + "C", number_at(p, "/models/hydro_fit/C/value"), 2);
-  }
-  out.set(stem, "disagreeat", disagree.empty() ? "none" : latex_join(disagree));
-  out.set(stem, "halves", halves.empty() ? "none" : latex_join(halves));
-  out.set(stem, "fluidization", fluids.empty() ? "none" : latex_join(fluids));
-  out.exact(stem, "halvescount", static_cast<double>(halves.size()));
-  out.exact(stem, "fluidcount", static_cast<double>(fluids.size()));
+  t.left_out = static_cast<int>(map["left_out"].size());
+  return t;
 }
 
 }  // namespace knudsen::pipeline

@@ -1,6 +1,6 @@
 // Sweeps expand into point scenes; a point's files change only where its physics or runs do, so
 // that editing a sweep re-runs exactly the points it changed.
-#include "pipeline/sweep.h"
+#include "runs/sweep.h"
 
 #include <unistd.h>
 
@@ -14,7 +14,7 @@
 #include "common/json_file.h"
 
 using namespace knudsen;
-using namespace knudsen::pipeline;
+using namespace knudsen::runs;
 using knudsen::test::approx;
 
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/sweep.h"
+#include "runs/sweep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "engine/system.h"
 #include "runs/observables.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::runs {
 namespace {
 
 // The shortest decimal that reads back as v (flags and comments stay legible).
@@ -294,4 +294,4 @@ void write_expansion(const Sweep& s, const std::string& dir, const nlohmann::jso
   write_if_changed(dir + "/left-out.txt", left);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::runs
