@@ -1,8 +1,10 @@
-// The boundaries of a map, located from its points and both of their starts.
+// The map of a sweep: a start's state, the boundaries located from its points and both of
+// their starts, and its tally.
 #include "analysis/limits_map.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <utility>
 
 #include "../approx.h"
 
@@ -83,4 +85,35 @@ TEST_CASE("A start's state is read from its dilute window and its gas count",
     CHECK(state_of(5.7, 0.003, 187) == "several commuters");
     CHECK(state_of(0.0, 0.996, 187) == "one commuter");
   }
+}
+
+TEST_CASE("The map's tally counts a point with a failed start apart from the states",
+          "[pipeline][limits]") {
+  nlohmann::json ok = point(20, 0.1, 0.9, "one commuter", 0.9, "one commuter");
+  ok["state"] = "one commuter";
+  ok["status"] = "relaxed";
+  ok["source"] = "release";
+  ok["starts"]["cluster"]["stopped_by"] = "max-duration";
+  ok["starts"]["cluster"]["averaged_time_per_replica_t0"] = 2e4;
+  ok["starts"]["homogeneous"]["stopped_by"] = "target error";
+  ok["starts"]["homogeneous"]["averaged_time_per_replica_t0"] = 5e3;
+  ok["starts"]["homogeneous"]["cpu_seconds_with_pilot_and_relaxation"] = 7.0;
+  nlohmann::json half = point(20, 1, 0.3, "several commuters", 0.3, "several commuters");
+  half["state"] = "several commuters";
+  half["status"] = "a start failed";
+  const nlohmann::json map = {{"points", {ok, half}}, {"left_out", {"N2-Ne10"}}};
+  const MapTally t = map_tally(map);
+  CHECK(t.points == 2);
+  CHECK(t.one_start == 1);
+  CHECK(t.one_commuter == 1);
+  CHECK(t.several == 0);
+  CHECK(t.from_release == 1);
+  CHECK(t.agree == 1);
+  CHECK(t.by_target == 1);
+  CHECK(t.by_cap == 0);
+  CHECK(t.cpu_seconds == 7.0);
+  CHECK(t.max_duration == std::make_pair(2e4, 2e4));
+  REQUIRE(t.averaging_by_N.count(20) == 1);
+  CHECK(t.averaging_by_N.at(20) == std::make_pair(5e3, 2e4));
+  CHECK(t.left_out == 1);
 }
