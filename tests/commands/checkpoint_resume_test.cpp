@@ -56,6 +56,14 @@ bool run_or_kill(const std::vector<std::string>& args, double delay) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+// Runs args to the end (killed after 600 s), requires exit status 0, and returns its wall
+// seconds: the uninterrupted reference that the interrupted runs are timed against.
+double timed_reference(const std::vector<std::string>& args) {
+  const auto start = std::chrono::steady_clock::now();
+  REQUIRE(run_or_kill(args, 600));
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 nlohmann::json results(const std::string& path) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -82,10 +90,7 @@ TEST_CASE("A run killed at random moments and resumed each time gives the uninte
                                          "100000", "--seed",      "5",    "--quiet"};
   std::vector<std::string> plain = base;
   plain.insert(plain.end(), {"--out", ref});
-  const auto start = std::chrono::steady_clock::now();
-  REQUIRE(run_or_kill(plain, 600));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = timed_reference(plain);
   const nlohmann::json expected = results(ref);
 
   std::mt19937_64 rng(20240611);
@@ -136,10 +141,7 @@ TEST_CASE(
       "7",          "--bin", "10",         "--quiet", "--out"};
   std::vector<std::string> plain = base;
   plain.push_back(ref);
-  const auto start = std::chrono::steady_clock::now();
-  REQUIRE(WEXITSTATUS(run_signalled(plain, 600, SIGKILL)) == 0);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = timed_reference(plain);
   std::vector<std::string> args = base;
   args.insert(args.end(), {out, "--checkpoint", ckpt, "--checkpoint-every", "600"});
 
@@ -197,10 +199,7 @@ TEST_CASE(
                                          "--out"};
   std::vector<std::string> plain = base;
   plain.push_back(ref);
-  const auto start = std::chrono::steady_clock::now();
-  REQUIRE(WEXITSTATUS(run_signalled(plain, 600, SIGKILL)) == 0);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = timed_reference(plain);
   const nlohmann::json expected = results(ref);
   const nlohmann::json r = read_json(ref);
   CHECK(r.at("meta").at("stop").at("reason") ==
