@@ -99,7 +99,7 @@ int run_expansions(const Params& p, int argc, char** argv) {
   j["meta"]["source"] = in;
   j["meta"]["definition"] =
       "survival functions P(X >= x) over every replica's listed expansions (every stride-th, "
-      "runs/expansion_digest.h; count and open are of all): depth (fraction of x1, open "
+      "observers/expansion_digest.h; count and open are of all): depth (fraction of x1, open "
       "expansions included), duration and start-to-start waiting time (t0; open expansions and "
       "the time before a replica's first left out); shares: of the averaging time, of the dilute "
       "window's occupation and of S, held by the batches overlapping an expansion deeper than "
@@ -117,7 +117,7 @@ int run_expansions(const Params& p, int argc, char** argv) {
   for (double w : st.waiting.x) poisson.push_back(std::exp(-w / st.mean_waiting));
   j["waiting"]["poisson"] = poisson;
   j["shares"] = nlohmann::json::array();
-  for (double depth : {observers::ExpansionRecorder::kThreshold, runs::kDeepDepth}) {
+  for (double depth : {observers::ExpansionRecorder::kThreshold, observers::kDeepDepth}) {
     const auto c = runs::carried_share(m.records, depth);
     j["shares"].push_back({{"depth", depth},
                            {"expansions", c.expansions},

@@ -28,7 +28,8 @@ int ExpansionRecorder::speed_bin(double u) {
   return std::clamp(k, 1, kSpeedBins - 1);
 }
 
-ExpansionRecorder::ExpansionRecorder(int N, double L, double d, double T0)
+ExpansionRecorder::ExpansionRecorder(int N, double L, double d, double T0, double merge,
+                                     double slot)
     : depth_time(kDepthBins),
       launches(kSpeedBins),
       arrivals(kSpeedBins),
@@ -39,7 +40,8 @@ ExpansionRecorder::ExpansionRecorder(int N, double L, double d, double T0)
       half_d_(0.5 * d),
       inv_x1_(1.0 / (L - (N - 1) * d)),
       wall_x_(0.5 * d),
-      inv_sqrt_T0_(1.0 / std::sqrt(T0)) {}
+      inv_sqrt_T0_(1.0 / std::sqrt(T0)),
+      digest_(merge, slot) {}
 
 void ExpansionRecorder::add_depth_time(double D_a, double D_b, double dt) {
   int ka = depth_bin(D_a), kb = depth_bin(D_b);
@@ -75,18 +77,19 @@ void ExpansionRecorder::edge_segment(double e_a, double e_b, double dt) {
     x.trigger_time = trip_start_;
     x.depth = D_b;
     x.area = 0.5 * (D_b + (f > 0 ? kThreshold : D_a)) * (1 - f) * dt;
-    expansions.push_back(x);
+    pending_.push_back(x);
     open_ = true;
     return;
   }
   if (!open_) return;
-  Expansion& x = expansions.back();
+  Expansion& x = pending_.back();
   x.depth = std::max(x.depth, std::max(D_a, D_b));
   if (D_b < 0.5 * kThreshold) {
     const double f = crossing(0.5 * kThreshold);
     x.area += 0.5 * (D_a + 0.5 * kThreshold) * f * dt;
     x.duration = t_a + f * dt - x.start;
     open_ = false;
+    settle();
   } else {
     x.area += 0.5 * (D_a + D_b) * dt;
   }
@@ -109,6 +112,7 @@ void ExpansionRecorder::commuter_segment(double x_a, double x_b, double dt, doub
   if (on_trip_ && v != trip_speed_) finish_trip();
   if (on_trip_) {  // the same flight, cut by an observer's stop
     trip_x_ = x_b;
+    settle();
     return;
   }
   // A flight starting at the hot wall, to the right: a launch. (Only a launch leaves the wall;
@@ -121,11 +125,27 @@ void ExpansionRecorder::commuter_segment(double x_a, double x_b, double dt, doub
     launches[speed_bin(v * inv_sqrt_T0_)] += 1;
     // The flight is reported only when it ends, after expansions that began during it: they
     // were triggered by this launch, the latest before them.
-    for (auto it = expansions.rbegin(); it != expansions.rend() && it->start >= t_a; ++it) {
+    for (auto it = pending_.rbegin(); it != pending_.rend() && it->start >= t_a; ++it) {
       it->trigger_speed = v * inv_sqrt_T0_;
       it->trigger_time = t_a;
     }
   }
+  settle();
+}
+
+void ExpansionRecorder::settle() {
+  // A later launch sets the trigger of the expansions that began at or after its start, which
+  // is not before the commuter's clock: those that began before it are final.
+  std::size_t done = 0;
+  const std::size_t closed = pending_.size() - (open_ ? 1 : 0);
+  while (done < closed && pending_[done].start < commuter_clock_) digest_.add(pending_[done++], 0);
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
+}
+
+ExpansionDigest ExpansionRecorder::digest(double averaged, double batch_length, int batches) const {
+  ExpansionDigestBuilder all = digest_;
+  for (const auto& x : pending_) all.add(x, averaged);
+  return all.digest(batch_length, batches);
 }
 
 void ExpansionRecorder::save(StateWriter& out) const {
@@ -133,10 +153,11 @@ void ExpansionRecorder::save(StateWriter& out) const {
   for (const auto* v : {&depth_time, &launches, &arrivals, &arrival_sum, &arrival_max})
     out.f64s(*v);
   std::vector<double> flat;
-  for (const auto& x : expansions)
+  for (const auto& x : pending_)
     flat.insert(flat.end(),
                 {x.start, x.duration, x.depth, x.area, x.trigger_speed, x.trigger_time});
   out.f64s(flat);
+  digest_.save(out);
   for (double v : {edge_clock_, commuter_clock_, trip_speed_, trip_start_, trip_x_}) out.f64(v);
   out.u64(open_);
   out.u64(on_trip_);
@@ -149,10 +170,10 @@ void ExpansionRecorder::load(StateReader& in) {
   for (auto* v : {&launches, &arrivals, &arrival_sum, &arrival_max}) *v = in.f64s(v->size());
   const std::vector<double> flat = in.f64s(StateReader::npos);
   if (flat.size() % 6 != 0) throw CorruptState("a stored expansion is incomplete");
-  expansions.clear();
+  pending_.clear();
   for (std::size_t i = 0; i < flat.size(); i += 6)
-    expansions.push_back(
-        {flat[i], flat[i + 1], flat[i + 2], flat[i + 3], flat[i + 4], flat[i + 5]});
+    pending_.push_back({flat[i], flat[i + 1], flat[i + 2], flat[i + 3], flat[i + 4], flat[i + 5]});
+  digest_.load(in);
   edge_clock_ = in.f64();
   commuter_clock_ = in.f64();
   trip_speed_ = in.f64();
@@ -160,7 +181,7 @@ void ExpansionRecorder::load(StateReader& in) {
   trip_x_ = in.f64();
   open_ = in.u64() != 0;
   on_trip_ = in.u64() != 0;
-  if (open_ && expansions.empty()) throw CorruptState("an open expansion that was never begun");
+  if (open_ && pending_.empty()) throw CorruptState("an open expansion that was never begun");
 }
 
 }  // namespace knudsen::observers

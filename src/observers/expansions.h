@@ -21,20 +21,13 @@
 #include <vector>
 
 #include "common/state_io.h"
+#include "observers/expansion_digest.h"
 
 namespace knudsen::observers {
 
-struct Expansion {
-  double start = 0;     // time since the start of averaging (time units)
-  double duration = 0;  // until D fell below kThreshold / 2 (NaN: still open at the end)
-  double depth = 0;     // largest D during it
-  double area = 0;      // integral of D dt over it (time units)
-  double trigger_speed = 0, trigger_time = 0;  // the launch before it (speed in sqrt(T0))
-};
-
 class ExpansionRecorder {
  public:
-  static constexpr double kThreshold = 0.1;  // D that starts an expansion (10% of x1)
+  static constexpr double kThreshold = kExpansionThreshold;  // D that starts one (10% of x1)
   // Depth bins: [0, 1e-5), then 10 per decade up to 1; launch-speed bins: 10 per decade from
   // 1e-4 to 10 sqrt(T0), plus one bin for slower ones.
   static constexpr int kDepthBins = 51, kSpeedBins = 51;
@@ -44,8 +37,10 @@ class ExpansionRecorder {
   static int speed_bin(double u);
 
   ExpansionRecorder() = default;
-  // The packed boundary x1 = L - (N - 1) d and d; N < 2 records nothing.
-  ExpansionRecorder(int N, double L, double d, double T0);
+  // The packed boundary x1 = L - (N - 1) d and d; N < 2 records nothing. `merge` and `slot` are
+  // the digest's (observers/expansion_digest.h), in time units: the deep episodes' merge time
+  // and the profile's first batch length.
+  ExpansionRecorder(int N, double L, double d, double T0, double merge, double slot);
 
   // The rods whose flights it follows: the commuter (0) and the cluster's edge (1).
   static bool follows(int i) { return i < 2; }
@@ -59,8 +54,9 @@ class ExpansionRecorder {
   // flights that arrived (the last may not have), the sum and the largest of their arrival
   // depths.
   std::vector<double> depth_time, launches, arrivals, arrival_sum, arrival_max;
-  std::vector<Expansion> expansions;
-  double elapsed() const { return edge_clock_; }
+  // The expansions' digest after `averaged` time units of averaging (at or after the last flight
+  // followed), with the batch marks of `batches` batches of `batch_length`.
+  ExpansionDigest digest(double averaged, double batch_length, int batches) const;
   bool in_expansion() const { return open_; }
 
   void save(StateWriter& out) const;
@@ -71,6 +67,7 @@ class ExpansionRecorder {
   void commuter_segment(double x_a, double x_b, double dt, double v);
   void add_depth_time(double D_a, double D_b, double dt);
   void finish_trip();
+  void settle();
 
   bool enabled_ = false;
   double x1_ = 0, half_d_ = 0, inv_x1_ = 0, wall_x_ = 0, inv_sqrt_T0_ = 0;
@@ -79,6 +76,10 @@ class ExpansionRecorder {
   // The commuter's current rightward flight: its speed, start time and where it has got to.
   bool on_trip_ = false;
   double trip_speed_ = 0, trip_start_ = 0, trip_x_ = 0;
+  ExpansionDigestBuilder digest_;
+  // The expansions not yet in the digest: those that began at or after the commuter's clock,
+  // whose trigger its flight in progress may still set, and the open one, always the last.
+  std::vector<Expansion> pending_;
 };
 
 }  // namespace knudsen::observers

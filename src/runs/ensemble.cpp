@@ -54,9 +54,8 @@ ReplicaRecord make_record(const Replica& r) {
   rec.arrivals = x.arrivals;
   rec.arrival_sum = x.arrival_sum;
   rec.arrival_max = x.arrival_max;
-  rec.expansions = digest_expansions(
-      x.expansions, observers::GasCount::kMerge * r.chain.system().t0(), st.batch_length,
-      static_cast<int>(rec.series.window_time.size()), p.averaged_time());
+  rec.expansions =
+      x.digest(p.averaged_time(), st.batch_length, static_cast<int>(rec.series.window_time.size()));
   rec.gas = r.recorder.gas.record(p.averaged_time());
   rec.state_recorded = r.recorder.state.enabled();
   rec.state = r.recorder.state.record(p.averaged_time() / r.chain.system().t0());

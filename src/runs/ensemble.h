@@ -17,10 +17,10 @@
 
 #include "observers/cluster_state.h"
 #include "observers/exact_profile.h"
+#include "observers/expansion_digest.h"
 #include "observers/expansions.h"
 #include "observers/gas_count.h"
 #include "runs/checkpoint.h"
-#include "runs/expansion_digest.h"
 #include "runs/replica.h"
 #include "runs/summaries.h"
 
@@ -47,7 +47,7 @@ struct ReplicaRecord {
   ObservableSeries series;                    // per batch (runs/observables.h)
   // The cluster's expansions (observers/expansions.h): histograms and the bounded digest.
   std::vector<double> depth_time, launches, arrivals, arrival_sum, arrival_max;
-  ExpansionDigest expansions;
+  observers::ExpansionDigest expansions;
   // The rods in the gas (observers/gas_count.h), times in t0; empty in results of builds before.
   observers::GasRecord gas;
   // The state of the rods (observers/cluster_state.h), times in t0; absent (state_recorded

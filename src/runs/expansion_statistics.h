@@ -2,7 +2,7 @@
 // The distributions of a run's recorded expansions (observers/expansions.h) over all its
 // replicas, and how much of the dilute window's density and of S the expansions carry. The
 // distributions are those of each replica's listed sample (every stride-th expansion,
-// runs/expansion_digest.h); the counts are of all.
+// observers/expansion_digest.h); the counts are of all.
 //   depth     each expansion's largest depth D (those still open at the end included: their
 //             depth so far is a lower bound);
 //   duration  each closed expansion's duration (the open ones are left out, and counted);

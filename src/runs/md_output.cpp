@@ -76,8 +76,8 @@ std::vector<observers::Expansion> expansions_from_json(const nlohmann::json& j,
   return xs;
 }
 
-nlohmann::json digest_to_json(const ExpansionDigest& g) {
-  std::vector<double> marks(std::begin(kDepthMarks), std::end(kDepthMarks));
+nlohmann::json digest_to_json(const observers::ExpansionDigest& g) {
+  std::vector<double> marks(std::begin(observers::kDepthMarks), std::end(observers::kDepthMarks));
   nlohmann::json listed = expansions_to_json(g.listed);
   listed["waiting"] = numbers_or_null(g.listed_waiting);
   std::vector<double> start, end, deepest;
@@ -106,13 +106,13 @@ nlohmann::json digest_to_json(const ExpansionDigest& g) {
 
 // A replica's expansions: the digest, or (results of builds before digests) the full list,
 // digested here as the run would have done.
-ExpansionDigest digest_from_json(const nlohmann::json& x, const ReplicaRecord& r, double t0,
-                                 const std::string& source) {
+observers::ExpansionDigest digest_from_json(const nlohmann::json& x, const ReplicaRecord& r,
+                                            double t0, const std::string& source) {
   if (x.contains("list"))
-    return digest_expansions(expansions_from_json(x.at("list"), source),
-                             observers::GasCount::kMerge * t0, r.batch_length,
-                             static_cast<int>(r.series.window_time.size()), r.averaged_time);
-  ExpansionDigest g;
+    return observers::digest_expansions(
+        expansions_from_json(x.at("list"), source), observers::GasCount::kMerge * t0,
+        r.batch_length, static_cast<int>(r.series.window_time.size()), r.averaged_time);
+  observers::ExpansionDigest g;
   const auto fail = [&](const std::string& what) {
     return UsageError(source + ": replica " + std::to_string(r.index) + ": " + what);
   };
@@ -120,7 +120,7 @@ ExpansionDigest digest_from_json(const nlohmann::json& x, const ReplicaRecord& r
   g.open = x.at("open").get<int>();
   g.stride = x.at("stride").get<std::uint64_t>();
   if (x.at("deeper").at("depth").get<std::vector<double>>() !=
-      std::vector<double>(std::begin(kDepthMarks), std::end(kDepthMarks)))
+      std::vector<double>(std::begin(observers::kDepthMarks), std::end(observers::kDepthMarks)))
     throw fail("the expansion digest has other depth marks than this build's");
   g.deeper = x.at("deeper").at("count").get<std::vector<std::uint64_t>>();
   g.listed = expansions_from_json(x.at("listed"), source);
@@ -397,7 +397,7 @@ nlohmann::json expansions_summary(const std::vector<ReplicaRecord>& records,
           {"arrival_depth_sum", arrival_sum},
           {"arrival_depth_max", arrival_max},
           {"deep",
-           {{"depth", kDeepDepth},
+           {{"depth", observers::kDeepDepth},
             {"count", deep.deep},
             {"independent_episodes", deep.deep_episodes},
             {"merge_t0", observers::GasCount::kMerge},

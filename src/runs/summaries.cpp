@@ -377,12 +377,12 @@ DeepExpansions deep_expansions(const std::vector<ReplicaRecord>& records, double
     if (batches == kAllBatches) d.gas_episodes += static_cast<int>(r.gas.episodes_dropped);
     for (std::size_t k = 0; k < r.depth_time.size(); ++k) {
       total += r.depth_time[k];
-      if (X::depth_bin_lo(static_cast<int>(k)) >= kDeepDepth * (1 - 1e-12))
+      if (X::depth_bin_lo(static_cast<int>(k)) >= observers::kDeepDepth * (1 - 1e-12))
         deep_time += r.depth_time[k];
     }
   }
   d.time_fraction = total > 0 ? deep_time / total : 0;
-  if (d.deepest >= kReachDepth && d.deep_episodes < kDeep)
+  if (d.deepest >= observers::kReachDepth && d.deep_episodes < kDeep)
     d.needed_for_deep = kDeep * d.averaged_time / std::max(d.deep_episodes, 1);
   d.gas_coverage = episode_coverage(records, t0, batches);
   d.gas_effective = effective_episodes(records, t0, batches);

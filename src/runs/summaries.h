@@ -39,7 +39,7 @@
 
 #include "engine/system.h"
 #include "observers/exact_profile.h"
-#include "runs/expansion_digest.h"
+#include "observers/expansion_digest.h"
 
 namespace knudsen::runs {
 

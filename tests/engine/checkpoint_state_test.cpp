@@ -20,7 +20,8 @@ struct Run {
   Run(const engine::System& sys, std::uint64_t seed, double tc)
       : chain(sys, seed),
         rec(sys.L, sys.d, 50 * sys.t0() / 1024, 50 * sys.t0() / 4096, 0.0, 0.0,
-            observers::ExpansionRecorder(sys.N, sys.L, sys.d, sys.T0),
+            observers::ExpansionRecorder(sys.N, sys.L, sys.d, sys.T0, 1e3 * sys.t0(),
+                                         50 * sys.t0() / 1024),
             observers::GasCount(sys.N, sys.L, sys.d, sys.T0)) {
     chain.set_tc(tc);
   }

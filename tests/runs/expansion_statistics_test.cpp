@@ -21,7 +21,7 @@ runs::ReplicaRecord record() {
     r.series.window_time.push_back(deep ? 3 : 1);
     r.series.spread.push_back(deep ? 8 : 5);
   }
-  r.expansions = runs::digest_expansions(
+  r.expansions = observers::digest_expansions(
       {{20.0, 10.0, 0.2, 1.0, 0.5, 19.0}, {80.0, 20.0, 0.7, 5.0, 0.01, 70.0}}, 1e4, r.batch_length,
       100, r.averaged_time);
   return r;
@@ -53,7 +53,7 @@ TEST_CASE("Survival functions start at one and fall by one over the sample each 
 TEST_CASE("Waiting times run from start to start within a replica, and open ones have no duration",
           "[runs]") {
   auto a = record(), b = record();
-  b.expansions = runs::digest_expansions(
+  b.expansions = observers::digest_expansions(
       {{20.0, 10.0, 0.2, 1.0, 0.5, 19.0}, {80.0, NAN, 0.7, 5.0, 0.01, 70.0}}, 1e4, b.batch_length,
       100, b.averaged_time);  // the second still open at the end
   const auto st = runs::expansion_statistics({a, b});

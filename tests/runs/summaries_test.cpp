@@ -69,7 +69,8 @@ std::vector<runs::ReplicaRecord> with_expansions(const std::vector<double>& dept
   std::vector<observers::Expansion> xs;
   for (std::size_t i = 0; i < depths.size(); ++i)
     xs.push_back({i * apart, 10.0, depths[i], 1.0, 0.5, 0.0});
-  r.expansions = runs::digest_expansions(xs, observers::GasCount::kMerge, 0, 0, r.averaged_time);
+  r.expansions =
+      observers::digest_expansions(xs, observers::GasCount::kMerge, 0, 0, r.averaged_time);
   return {r, r};
 }
 
