@@ -21,7 +21,7 @@ help:
 	@echo "make             build $(KNUDSEN) (and its tests) in $(BUILD)/"
 	@echo "make all         every figure and paper/report.pdf: the release where it holds, the rest at default fidelity"
 	@echo "                 (FIDELITY=quick|default|paper: every scene run at that level)"
-	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, release-check, test-e2e, test-slurm, sanitize, fuzz, bad-input-check"
+	@echo "make test        format-check, unit tests, figure-data checks at FIDELITY=quick, release-check, limits-check, paper-start-check, test-e2e, test-slurm, sanitize, fuzz, bad-input-check"
 	@echo "make test-e2e    the main job in a fresh clone of HEAD: make all from the release, again, one scene edited, two makes on one run"
 	@echo "make from-release  every figure and the report at paper fidelity from results/paper/, without MD"
 	@echo "make release-check this binary against the release's state fingerprint, and the checks on its data"
@@ -197,7 +197,7 @@ test-slurm: deps-slurm build
 # tree, then the SLURM test (on the release build and check-quick's data, long made by then), so
 # that the two lanes take about as long. Every line says its lane; each stage is followed by its
 # wall and CPU time; any failure fails the test.
-TEST_LANE_RELEASE  := build unit-tests check-quick release-check limits-check test-e2e
+TEST_LANE_RELEASE  := build unit-tests check-quick release-check limits-check paper-start-check test-e2e
 TEST_LANE_SANITIZE := sanitize-build sanitize fuzz bad-input-check test-slurm
 test: FUZZ_SECONDS = 20
 test: format-check deps-test

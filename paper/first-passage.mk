@@ -11,9 +11,20 @@
 # While a run is going, <scene>-partial.json holds its result after the last completed round.
 PAPER_START_SCENES := fig1 fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N187 fig5-N567
 PAPER_START_DIR := results/paper-start
-PAPER_START_COMMIT := 53be2ecf9273
+# A checkpoint is resumed only by the binary that wrote it, so each scene names the commit whose
+# binary made (or is making) its run, built in its own tree $(PAPER_START_TREE)/<commit>/, and
+# new runs take PAPER_START_COMMIT's. The finished runs and fig5-N567's are 53be2ecf9273's;
+# fig5-N187 runs with 1d6fa816ba94, whose expansion digest is bounded (the earlier binary's list
+# of expansions grew by millions of entries while several rods were in the gas).
+PAPER_START_COMMIT := 1d6fa816ba94
+PAPER_START_COMMIT_fig1 := 53be2ecf9273
+PAPER_START_COMMIT_fig3a := 53be2ecf9273
+PAPER_START_COMMIT_fig3b := 53be2ecf9273
+PAPER_START_COMMIT_fig4-e0.999 := 53be2ecf9273
+PAPER_START_COMMIT_fig4-e0.9995 := 53be2ecf9273
+PAPER_START_COMMIT_fig5-N567 := 53be2ecf9273
+paper_start_commit = $(or $(PAPER_START_COMMIT_$(1)),$(PAPER_START_COMMIT))
 PAPER_START_TREE := build-paper-start
-PAPER_START_KNUDSEN ?= $(PAPER_START_TREE)/build/knudsen
 # The first round is 5e7 / 2^12 t0, so that the doubling rounds end exactly at the paper's 5e7.
 PAPER_START_FLAGS := --init homogeneous --transient 0 --duration 12207.03125 --max-duration 5e7 \
   --after-clustering 1e6 --replicas 4 --bin 10 --trace-every 1000
@@ -31,34 +42,38 @@ PAPER_START_PACKED_FLAGS := --init cluster --transient 0 --duration 12207.03125 
 PAPER_START_THREADS ?= 1
 PAPER_START_LAUNCH ?=
 
-# Everything the runs' results depend on besides their scenes, rewritten only when it changes.
-PAPER_START_KEY := $(PAPER_START_DIR)/key.txt
-PAPER_START_PACKED_KEY := $(PAPER_START_DIR)/packed/key.txt
+# Everything a scene's result depends on besides its scene, rewritten only when it changes.
+PAPER_START_COMMIT_packed := 53be2ecf9273
 paper_start_key = mkdir -p $(dir $(1)) && { echo '$(2)' | cmp -s - $(1) || echo '$(2)' > $(1); }
-$(shell $(call paper_start_key,$(PAPER_START_KEY),$(PAPER_START_COMMIT) $(PAPER_START_FLAGS)))
-$(shell $(call paper_start_key,$(PAPER_START_PACKED_KEY),$(PAPER_START_COMMIT) $(PAPER_START_PACKED_FLAGS)))
+$(foreach s,$(PAPER_START_SCENES),$(shell $(call paper_start_key,$(PAPER_START_DIR)/keys/$(s).txt,$(call paper_start_commit,$(s)) $(PAPER_START_FLAGS))))
+$(shell $(call paper_start_key,$(PAPER_START_DIR)/packed/key.txt,$(call paper_start_commit,packed) $(PAPER_START_PACKED_FLAGS)))
 
 .PHONY: paper-start paper-start-plan
 paper-start: $(PAPER_START_SCENES:%=$(PAPER_START_DIR)/%.json)
 
 # The rules that run MD are read only for these goals, so that the report, which reads the
-# results, never starts or builds anything for them.
-ifneq ($(filter paper-start $(PAPER_START_DIR)/%,$(MAKECMDGOALS)),)
-$(PAPER_START_TREE)/build/knudsen:
-	test -d $(PAPER_START_TREE)/src || git worktree add --detach $(PAPER_START_TREE)/src $(PAPER_START_COMMIT)
-	cmake -S $(PAPER_START_TREE)/src -B $(PAPER_START_TREE)/build -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
-	cmake --build $(PAPER_START_TREE)/build -j $(JOBS) --target knudsen
+# results, never starts or builds anything for them. A run builds the binary its key names (the
+# key's first word) before it starts.
+ifneq ($(filter paper-start $(PAPER_START_DIR)/% $(PAPER_START_TREE)/%,$(MAKECMDGOALS)),)
+$(PAPER_START_TREE)/%/build/knudsen:
+	test -d $(PAPER_START_TREE)/$*/src || git worktree add --detach $(PAPER_START_TREE)/$*/src $*
+	cmake -S $(PAPER_START_TREE)/$*/src -B $(PAPER_START_TREE)/$*/build -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(PAPER_START_TREE)/$*/build -j $(JOBS) --target knudsen
+.PRECIOUS: $(PAPER_START_TREE)/%/build/knudsen
 
-$(PAPER_START_DIR)/%.json: paper/scenes/%.json $(PAPER_START_KEY) | $(PAPER_START_KNUDSEN)
-	$(PAPER_START_LAUNCH) nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_FLAGS) \
+paper_start_binary = $(PAPER_START_TREE)/$$(cut -d' ' -f1 $(1))/build/knudsen
+$(PAPER_START_DIR)/%.json: paper/scenes/%.json $(PAPER_START_DIR)/keys/%.txt
+	$(MAKE) --no-print-directory $(call paper_start_binary,$(word 2,$^))
+	$(PAPER_START_LAUNCH) nice -n 19 $(call paper_start_binary,$(word 2,$^)) md --scene $< $(PAPER_START_FLAGS) \
 	  --threads $(PAPER_START_THREADS) \
 	  --checkpoint $(PAPER_START_DIR)/$*.ckpt --checkpoint-every 600 \
 	  --partial $(PAPER_START_DIR)/$*-partial.json \
 	  $(if $(wildcard $(PAPER_START_DIR)/$*.ckpt),--resume $(PAPER_START_DIR)/$*.ckpt) --out $@
 
-$(PAPER_START_DIR)/packed/%.json: paper/scenes/%.json $(PAPER_START_PACKED_KEY) | $(PAPER_START_KNUDSEN)
+$(PAPER_START_DIR)/packed/%.json: paper/scenes/%.json $(PAPER_START_DIR)/packed/key.txt
 	@mkdir -p $(@D)
-	nice -n 19 $(PAPER_START_KNUDSEN) md --scene $< $(PAPER_START_PACKED_FLAGS) --quiet --out $@
+	$(MAKE) --no-print-directory $(call paper_start_binary,$(word 2,$^))
+	nice -n 19 $(call paper_start_binary,$(word 2,$^)) md --scene $< $(PAPER_START_PACKED_FLAGS) --quiet --out $@
 paper-start: $(PAPER_START_PACKED:%=$(PAPER_START_DIR)/packed/%.json)
 endif
 
@@ -82,6 +97,19 @@ $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS) &: \
 	  --scenes $(call paper_start_join,$(PAPER_START_PACKED)) \
 	  --stem packedstart --out data/paper-start-packed.json --numbers $(PAPER_START_PACKED_NUMBERS)
 $(REPORT): $(PAPER_START_NUMBERS) $(PAPER_START_PACKED_NUMBERS)
+
+# The published table (results/paper-start/passage.json), made from the runs as they stand, and
+# make test's check that this binary makes the published runs and table (tools/paper-start-check.sh:
+# fig3a's replica 0 again, a few CPU seconds).
+PAPER_START_TABLE := $(PAPER_START_DIR)/passage.json
+PAPER_START_CHECK_SCENE := fig3a
+.PHONY: paper-start-publish paper-start-check
+paper-start-publish: $(KNUDSEN)
+	$(KNUDSEN) passage --dir $(PAPER_START_DIR) --scenes $(call paper_start_join,$(PAPER_START_SCENES)) \
+	  --out $(PAPER_START_TABLE)
+paper-start-check: build-pipeline
+	tools/paper-start-check.sh $(KNUDSEN) $(PAPER_START_DIR) $(call paper_start_join,$(PAPER_START_SCENES)) \
+	  $(PAPER_START_CHECK_SCENE) $(BUILD)/paper-start-check
 
 # What is left of the runs, in CPU hours, and the wall time on CORES cores (default 64).
 paper-start-plan: $(KNUDSEN)
