@@ -13,8 +13,6 @@
 #include "analysis/tolerances.h"
 #include "common/error.h"
 #include "common/json_file.h"
-#include "report/latex_numbers.h"
-#include "report/summary_names.h"
 #include "runs/gas_statistics.h"
 #include "runs/two_rods.h"
 
@@ -49,7 +47,7 @@ CheckResult compare(const Relation& rel, const Label& quantity, const std::strin
                     double value, double expected, double tol) {
   CheckResult r;
   r.quantity = quantity.text;
-  r.quantity_latex = quantity.latex;
+  r.quantity_name = quantity.name;
   r.file = file;
   r.value = value;
   r.expected = expected;
@@ -86,14 +84,14 @@ using Runner = std::function<std::vector<CheckResult>(const nlohmann::json&, con
 std::vector<CheckResult> md_mass_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   // Every batch holds exactly N rods, so the sum has no statistical error, only round-off.
-  return {within({"mass integral of n over x", "$\\int n\\,dx$ against $N$"}, m.path,
-                 md_mass(m).value, m.sys.N, 1e-9 * m.sys.N)};
+  return {within({"mass integral of n over x", Quantity::Mass}, m.path, md_mass(m).value, m.sys.N,
+                 1e-9 * m.sys.N)};
 }
 
 std::vector<CheckResult> model_mass_check(const nlohmann::json& c, const DataLocation& w) {
   const ModelData m = load_model(w.path(field(c, "model")));
-  return {within({"mass integral of n over x", "$\\int n\\,dx$ against $N$"}, m.path, model_mass(m),
-                 m.sys.N, kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
+  return {within({"mass integral of n over x", Quantity::Mass}, m.path, model_mass(m), m.sys.N,
+                 kSigmas * quadrature_error(m) + 1e-9 * m.sys.N)};
 }
 
 // The md run's transient against what its scene's measured relaxation asks for (runs/relaxation.h:
@@ -110,10 +108,11 @@ std::vector<CheckResult> transient_check(const nlohmann::json& c, const DataLoca
   CheckResult out = compare(kAtLeast,
                             {"transient (t0) against the relaxation from the " + init +
                                  " start (slowest: " + slowest + ")",
-                             "transient ($t_0$) against the relaxation from the " + init +
-                                 " start (slowest: " + summary_latex_name(slowest) + ")"},
+                             Quantity::Transient},
                             m.path, params.value("transient", NAN),
                             needed.is_number() ? needed.get<double>() : INFINITY, 0.0);
+  out.start = init;
+  out.slowest = slowest;
   if (!needed.is_number() || !std::isfinite(needed.get<double>())) {
     out.converged = false;
     out.why = file + ": the " + r.value("slowest", std::string("?")) +
@@ -160,7 +159,7 @@ double no_slack(const System&) {
 std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
   return {band_check({"dilute density n against Eq. (17) at the boundary region's resolution",
-                      "dilute $\\tilde n$ against Eq.~(17), free length to the boundary region"},
+                      Quantity::Eq17Density},
                      m.path, md_summary(m, "dilute_n"), eq17_band(boundary_region(m)))};
 }
 
@@ -170,10 +169,9 @@ std::vector<CheckResult> dilute_density_check(const nlohmann::json& c, const Dat
 // (dilute-density-lower-bound).
 std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
                                                      const DataLocation& w) {
-  return dilute_density_against(
-      c, w, kWithin,
-      {"dilute density n against 1/(L/d - N)", "dilute $\\tilde n$ against $1/(L/d-N)$"},
-      commuter_centre_density, no_slack);
+  return dilute_density_against(c, w, kWithin,
+                                {"dilute density n against 1/(L/d - N)", Quantity::CentreDensity},
+                                commuter_centre_density, no_slack);
 }
 
 // For a cluster that expands now and then, only a bound: an expansion shortens the commuter's
@@ -181,8 +179,7 @@ std::vector<CheckResult> dilute_centre_density_check(const nlohmann::json& c,
 std::vector<CheckResult> dilute_density_lower_bound_check(const nlohmann::json& c,
                                                           const DataLocation& w) {
   return dilute_density_against(
-      c, w, kAtLeast,
-      {"dilute density n at least 1/(L/d - N)", "dilute $\\tilde n$ at least $1/(L/d-N)$"},
+      c, w, kAtLeast, {"dilute density n at least 1/(L/d - N)", Quantity::CentreDensityBound},
       commuter_centre_density, no_slack);
 }
 
@@ -195,17 +192,16 @@ std::vector<CheckResult> one_commuter_density_check(const nlohmann::json& c,
   const auto records = runs::read_md_result(m.path, runs::MdContent::Records).records;
   const runs::Summary n = runs::one_commuter(records, m.sys, m.bin * m.sys.d).n;
   const Estimate e{n.value, n.error, n.converged, n.reason()};
-  return {judged(within({"dilute density n at k = 1 against 1/(L/d - N)",
-                         "dilute $\\tilde n$ at $k=1$ against $1/(L/d-N)$"},
-                        m.path, e.value, commuter_centre_density(m.sys), kSigmas * e.err),
-                 e)};
+  return {
+      judged(within({"dilute density n at k = 1 against 1/(L/d - N)", Quantity::OneCommuterDensity},
+                    m.path, e.value, commuter_centre_density(m.sys), kSigmas * e.err),
+             e)};
 }
 
 std::vector<CheckResult> dilute_temperature_check(const nlohmann::json& c, const DataLocation& w) {
   const MdResult m = load_md(w.path(field(c, "md")));
-  return {band_check(
-      {"dilute temperature T against footnote 27", "dilute $\\tilde T$ against footnote 27"},
-      m.path, md_summary(m, "plateau_T"), footnote27_band(m.sys))};
+  return {band_check({"dilute temperature T against footnote 27", Quantity::PlateauT}, m.path,
+                     md_summary(m, "plateau_T"), footnote27_band(m.sys))};
 }
 
 std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLocation& w) {
@@ -213,17 +209,15 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
   std::vector<CheckResult> out;
   const Estimate dil = window_largest_magnitude(m.x, m.E, m.E_err, dilute_window(m.sys));
   out.push_back(compare(kAtMost,
-                        {"largest |E_exch| in the dilute region",
-                         "largest $|E_{\\mathrm{exch}}|$ in the dilute region"},
-                        m.path, dil.value, 0.0, kSigmas * dil.err));
+                        {"largest |E_exch| in the dilute region", Quantity::ExchangeDilute}, m.path,
+                        dil.value, 0.0, kSigmas * dil.err));
 
   // The maximum sits at the cluster's edge: the run's summary exch_peak_x against the band of
   // its claim (tolerances.h), relative to x1.
   Estimate peak = md_summary(m, "exch_peak_x");
   peak.value -= m.sys.x1_packed();
   out.push_back(band_check({"position of the largest E_exch minus x1, against the boundary region",
-                            "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1$, "
-                            "against the boundary region"},
+                            Quantity::ExchangePeak},
                            m.path, peak, edge_band(m.sys, boundary_region(m))));
 
   // At the insulating wall the exchange has fallen well below its maximum.
@@ -231,9 +225,7 @@ std::vector<CheckResult> exchange_checks(const nlohmann::json& c, const DataLoca
       static_cast<std::size_t>(std::max_element(m.E.begin(), m.E.end()) - m.E.begin());
   const std::size_t last = m.E.size() - 1;
   out.push_back(
-      compare(kExceeds,
-              {"largest E_exch minus E_exch at the right wall",
-               "largest $E_{\\mathrm{exch}}$ minus $E_{\\mathrm{exch}}$ at the right wall"},
+      compare(kExceeds, {"largest E_exch minus E_exch at the right wall", Quantity::ExchangeWall},
               m.path, m.E[imax] - m.E[last], 0.0, kSigmas * (m.E_err[imax] + m.E_err[last])));
   return out;
 }
@@ -242,9 +234,8 @@ std::vector<CheckResult> x_cm_check(const nlohmann::json& c, const DataLocation&
   const MdResult m = load_md(w.path(field(c, "md")));
   if (m.trace_x_cm.empty()) throw UsageError(m.path + ": no x_CM trace");
   return {compare(kAtMost,
-                  {"largest x_CM of the cluster against L/d - (N-1)/2",
-                   "largest $\\tilde x_{\\mathrm{CM}}$ against $L/d-(N-1)/2$"},
-                  m.path, max_x_cm(m), x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
+                  {"largest x_CM of the cluster against L/d - (N-1)/2", Quantity::XcmBound}, m.path,
+                  max_x_cm(m), x_cm_bound(m.sys), 1e-9 * m.sys.L_over_d())};
 }
 
 std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocation& w) {
@@ -260,7 +251,7 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
     if (const std::string why = fit_at_bound(m); !why.empty()) {
       CheckResult r = compare(kWithin,
                               {"fit of C inside its bracket (before the hydro widening with e)",
-                               "fit of $C$ inside its bracket (before the widening with $e$)"},
+                               Quantity::FitInBracket},
                               m.path, m.meta.value("C", NAN), NAN, 0.0);
       r.passed = false;
       r.relation = why;
@@ -281,11 +272,12 @@ std::vector<CheckResult> widening_check(const nlohmann::json& c, const DataLocat
     std::snprintf(q, sizeof q,
                   "hydro density rise width at e = %.6g minus at e = %.6g (widening as e -> 1)",
                   ms[i].sys.e, ms[i - 1].sys.e);
-    const Label label{q, "hydro rise width at $e=" + latex_exact(ms[i].sys.e) + "$ minus at $e=" +
-                             latex_exact(ms[i - 1].sys.e) + "$ (widening as $e\\to1$)"};
     const auto [wb, sb] = width(ms[i]);
     const auto [wa, sa] = width(ms[i - 1]);
-    out.push_back(compare(kExceeds, label, ms[i].path, wb - wa, 0.0, sa + sb));
+    out.push_back(
+        compare(kExceeds, {q, Quantity::RiseWidening}, ms[i].path, wb - wa, 0.0, sa + sb));
+    out.back().e = ms[i].sys.e;
+    out.back().e_before = ms[i - 1].sys.e;
   }
   return out;
 }
@@ -302,12 +294,11 @@ std::vector<CheckResult> shooting_check(const nlohmann::json& c, const DataLocat
   // The shooting integrator's tolerance, amplified by the conditioning of the boundary-value
   // problem, bounds how far it may be from the closed form.
   const double tol = 1e4 * rtol;
-  return {within({"shooting n(0) relative to the exact solution's",
-                  "shooting $n(0)$ over the exact solution\'s"},
-                 sh.path, n0s / n0e, 1.0, tol),
-          within({"shooting T(x) against the exact solution, largest difference",
-                  "shooting $T(x)$ against the exact solution, largest difference"},
-                 sh.path, worst, 0.0, tol)};
+  return {
+      within({"shooting n(0) relative to the exact solution's", Quantity::ShootingN0}, sh.path,
+             n0s / n0e, 1.0, tol),
+      within({"shooting T(x) against the exact solution, largest difference", Quantity::ShootingT},
+             sh.path, worst, 0.0, tol)};
 }
 
 // Fig. 2: the velocities read off the engine's worldlines obey the paper's rule, Eqs. (1)-(2):
@@ -320,14 +311,12 @@ std::vector<CheckResult> collision_rule_check(const nlohmann::json& c, const Dat
   const double e = value_at(j, "/meta/params/e", path).get<double>();
   const double d = value_at(j, "/meta/params/d", path).get<double>();
   const double scale = std::abs(m.v1) + std::abs(m.v2), tol = 1e-9 * scale;
-  return {within({"momentum v1' + v2' against v1 + v2", "momentum $v_1\'+v_2\'$ against $v_1+v_2$"},
-                 path, m.v1_after + m.v2_after, m.v1 + m.v2, tol),
-          within({"relative velocity v2' - v1' against -e (v2 - v1)",
-                  "$v_2\'-v_1\'$ against $-e(v_2-v_1)$"},
+  return {within({"momentum v1' + v2' against v1 + v2", Quantity::Momentum}, path,
+                 m.v1_after + m.v2_after, m.v1 + m.v2, tol),
+          within({"relative velocity v2' - v1' against -e (v2 - v1)", Quantity::RelativeVelocity},
                  path, m.v2_after - m.v1_after, -e * (m.v2 - m.v1), tol),
-          within({"closest approach of the centres against d",
-                  "closest approach of the centres against $d$"},
-                 path, m.closest, d, 1e-9 * d)};
+          within({"closest approach of the centres against d", Quantity::ClosestApproach}, path,
+                 m.closest, d, 1e-9 * d)};
 }
 
 const std::map<std::string, Runner>& runners() {

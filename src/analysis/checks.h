@@ -6,20 +6,50 @@
 // where "md", "model", "other", "models" and "collision" (a `knudsen collision` result) name data
 // files by their stem; the file read is
 // DIR/STEM SUFFIX.json, so one plan serves every fidelity.
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace knudsen::pipeline {
 
-// What a check measures, as the command line prints it and as the report typesets it.
+// What a check measures, by name, for the report's words (report/checks_text); Unnamed: the
+// quantity's text alone (a file that cannot be read).
+enum class Quantity {
+  Unnamed,
+  Mass,                // the mass integral against N
+  Transient,           // the transient against the relaxation (start, slowest)
+  Eq17Density,         // the dilute density against Eq. (17) at the boundary region
+  CentreDensity,       // the dilute density against 1/(L/d - N)
+  CentreDensityBound,  // the dilute density at least 1/(L/d - N)
+  OneCommuterDensity,  // the dilute density at k = 1 against 1/(L/d - N)
+  PlateauT,            // the dilute temperature against footnote 27
+  ExchangeDilute,      // the largest |E_exch| in the dilute region
+  ExchangePeak,        // the position of the largest E_exch minus x1
+  ExchangeWall,        // the largest E_exch minus E_exch at the right wall
+  XcmBound,            // the largest x_CM against L/d - (N-1)/2
+  FitInBracket,        // the fit of C inside its bracket
+  RiseWidening,        // the model's rise width at e minus at e_before
+  ShootingN0,          // shooting n(0) over the exact solution's
+  ShootingT,           // shooting T(x) against the exact solution
+  Momentum,            // v1' + v2' against v1 + v2
+  RelativeVelocity,    // v2' - v1' against -e (v2 - v1)
+  ClosestApproach,     // the closest approach of the centres against d
+};
+
+// What a check measures: its words as the command line prints them, and its name.
 struct Label {
-  std::string text, latex;
+  std::string text;
+  Quantity name = Quantity::Unnamed;
 };
 
 struct CheckResult {
   std::string figure, quantity, file;
-  std::string quantity_latex;  // the same, for the report (LaTeX)
+  Quantity quantity_name = Quantity::Unnamed;  // the same, by name, for the report
+  // What the report's words name beside the quantity: the start and the slowest summary of a
+  // transient (runs/summaries.h names), the two e of a widening.
+  std::string start, slowest;
+  double e = NAN, e_before = NAN;
   double value = 0, expected = 0, tolerance = 0;
   bool passed = false;
   std::string

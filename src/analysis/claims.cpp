@@ -16,7 +16,6 @@
 #include "common/json_file.h"
 #include "models/exact_solution.h"
 #include "observers/blocking.h"
-#include "report/latex_numbers.h"
 #include "runs/gas_statistics.h"
 #include "runs/jackknife.h"
 #include "runs/summaries.h"
@@ -162,36 +161,14 @@ void attach_error_law(Claim& c, const DataLocation& where, const std::string& st
   }
 }
 
-std::string scene(const std::string& stem) {
-  return "\\texttt{" + latex_text(stem) + "}";
-}
-
-// "N = 187, e = 0.9999" of a scene, for the measured column.
-std::string system_text(const System& s) {
-  return "$N=" + std::to_string(s.N) + "$, $e=" + latex_exact(s.e) + "$";
-}
-
-// The interval [lo, hi] in the table's words, with the letter of its source.
-std::string band_text(double lo, double hi, int digits, ToleranceSource src) {
-  const char* letter = src == ToleranceSource::PaperNumber   ? "a"
-                       : src == ToleranceSource::PaperFigure ? "b"
-                                                             : "c";
-  const auto end = [&](double v) {
-    return std::isinf(v) ? std::string(v > 0 ? "\\infty" : "-\\infty") : latex_number(v, digits);
-  };
-  return "$[" + end(lo) + ", " + end(hi) + "]$ (" + letter + ")";
-}
-
 // One row of a claim: the measurement `o` of scene `stem` against the band `b`.
-Claim row(const std::string& group, const std::string& stem, std::string statement,
-          std::string measured, const Observed& o, const Band& b, int digits = 3) {
+Claim row(const std::string& group, const std::string& stem, ClaimFacts facts, const Observed& o,
+          const Band& b, int digits = 3) {
   Claim c;
   c.group = group;
   c.scene = stem;
   c.key = stem.empty() ? group : group + "-" + stem;
-  c.statement = std::move(statement);
-  c.measured = std::move(measured);
-  c.allowed = band_text(b.lo, b.hi, digits, b.source);
+  c.facts = std::move(facts);
   c.source = b.source;
   c.source_text = b.why;
   c.source_value = b.value;
@@ -213,34 +190,56 @@ double dilute_region_end(const MdResult& m) {
   return first_reaching(m.x, m.n, (1 + kVisible) * wall).value_or(m.sys.x1_packed());
 }
 
-// The dilute window (runs/observables.h) as the measured column says it.
-std::string window_text(const MdResult& m) {
-  return "$2\\le\\tilde x\\le" + latex_number(dilute_window(m.sys).hi, 3) + "$";
+// The facts of a row on one scene's dilute window, and its boundary region where it has one.
+ClaimFacts on_window(const MdResult& m, const std::string& stem) {
+  ClaimFacts f;
+  f.stems = {stem};
+  f.window_hi = dilute_window(m.sys).hi;
+  return f;
 }
 
-std::string boundary_latex(Window b) {
-  return "boundary region $[" + latex_number(b.lo, 4) + ", " + latex_number(b.hi, 4) + "]$";
+ClaimFacts with_system(ClaimFacts f, const System& s) {
+  f.N = s.N;
+  f.e = s.e;
+  return f;
+}
+
+ClaimFacts with_boundary(ClaimFacts f, Window b) {
+  f.boundary = b;
+  return f;
+}
+
+ClaimFacts on_scenes(std::vector<std::string> stems) {
+  ClaimFacts f;
+  f.stems = std::move(stems);
+  return f;
+}
+
+// A change from `rough` to `sharp`: their e and the widths it relates.
+ClaimFacts change_facts(std::vector<std::string> stems, double e_rough, double e_sharp,
+                        double wa = NAN, double wb = NAN) {
+  ClaimFacts f = on_scenes(std::move(stems));
+  f.e_rough = e_rough;
+  f.e_sharp = e_sharp;
+  f.width_rough = wa;
+  f.width_sharp = wb;
+  return f;
 }
 
 }  // namespace
 
 Claim eq17_claim(const MdResult& m, const std::string& stem, const Observed& o) {
   const Window b = boundary_region(m);
-  return row("eq17", stem, "dilute density $1/(L/d-(N-1))$, Eq.~(17), at the model's resolution",
-             "$\\tilde n$, " + window_text(m) + ", " + scene(stem) + "; " + boundary_latex(b), o,
-             eq17_band(b), 5);
+  return row("eq17", stem, with_boundary(on_window(m, stem), b), o, eq17_band(b), 5);
 }
 
 Claim plateau_claim(const MdResult& m, const std::string& stem, const Observed& o) {
-  return row("plateau", stem, "plateau $\\tilde T\\approx1-(N-1)(1-e)$ (footnote 27)",
-             "$\\tilde T$, " + window_text(m) + ", " + scene(stem) + ", " + system_text(m.sys), o,
-             footnote27_band(m.sys), 5);
+  return row("plateau", stem, with_system(on_window(m, stem), m.sys), o, footnote27_band(m.sys), 5);
 }
 
 Claim energy_loss_claim(const MdResult& m, const std::string& stem) {
   const Observed T = observed_plateau_T(m);
-  return row("loss", "", "about 5\\,\\% energy loss at $N=567$ (footnote 27)",
-             "$1-\\tilde T$, " + window_text(m) + ", " + scene(stem),
+  return row("loss", "", on_window(m, stem),
              {1 - T.value, T.error, T.converged, T.averaged_t0, T.needed_t0},
              energy_loss_band(m.sys), 3);
 }
@@ -252,9 +251,7 @@ Claim one_rod_claim(const std::vector<runs::ReplicaRecord>& records, const std::
   const bool enough = !g.episodes_per_replica.empty() &&
                       std::all_of(g.episodes_per_replica.begin(), g.episodes_per_replica.end(),
                                   [](std::uint64_t n) { return n >= runs::kDeep; });
-  Claim c = row("onerod", stem, "the steady state is one rod in the gas (Sec.~II)",
-                "fraction of the time with $k\\ge2$ rods in the gas, " + scene(stem),
-                {f.value, f.error, enough}, one_rod_band(), 3);
+  Claim c = row("onerod", stem, on_scenes({stem}), {f.value, f.error, enough}, one_rod_band(), 3);
   c.replicas = g.high_fraction_per_replica;
   return c;
 }
@@ -262,8 +259,7 @@ Claim one_rod_claim(const std::vector<runs::ReplicaRecord>& records, const std::
 Claim x_cm_bound_claim(const MdResult& trace, const std::string& stem) {
   if (trace.trace_x_cm.empty()) throw UsageError(trace.path + ": no x_CM trace");
   const double L = trace.sys.L_over_d();
-  return row("xcmbound", stem, "$x_{\\mathrm{CM}}\\le L-d(N-1)/2$ (Fig.~3)",
-             "largest $\\tilde x_{\\mathrm{CM}}-[L/d-(N-1)/2]$ over the trace, " + scene(stem),
+  return row("xcmbound", stem, on_scenes({stem}),
              {max_x_cm(trace) - x_cm_bound(trace.sys), 0.0, true},
              {-kInf, 1e-9 * L, ToleranceSource::PaperNumber,
               "\"the maximal value of x_CM = L - d(N - 1)/2 corresponding to a close-packed "
@@ -287,17 +283,13 @@ Observed distance_below_bound(const MdResult& m) {
 Claim x_cm_closer_claim(const MdResult& rough, const MdResult& smooth, const std::string& a,
                         const std::string& b) {
   const Observed da = distance_below_bound(rough), db = distance_below_bound(smooth);
-  return row(
-      "xcmcloser", "",
-      "$x_{\\mathrm{CM}}$ closer to the bound at $e=" + latex_exact(smooth.sys.e) + "$ than at $" +
-          latex_exact(rough.sys.e) + "$ (Fig.~3)",
-      "mean distance below the bound, " + scene(a) + " minus " + scene(b) + " (blocking errors)",
-      {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
-      {0.0, kInf, ToleranceSource::PaperNumber,
-       "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference "
-       "(the paper's \"much\" gives no number, so the direction is tested)",
-       ""},
-      3);
+  return row("xcmcloser", "", change_facts({a, b}, rough.sys.e, smooth.sys.e),
+             {da.value - db.value, std::hypot(da.error, db.error), da.converged && db.converged},
+             {0.0, kInf, ToleranceSource::PaperNumber,
+              "\"x_CM stays much closer to this maximal value\" (Fig. 3(b)): a positive difference "
+              "(the paper's \"much\" gives no number, so the direction is tested)",
+              ""},
+             3);
 }
 
 namespace {
@@ -331,12 +323,6 @@ std::vector<Claim> narrowing_claims(const MdResult& rough, const MdResult& sharp
                                     const std::vector<runs::ReplicaRecord>& rough_records,
                                     const std::vector<runs::ReplicaRecord>& sharp_records,
                                     const std::string& a, const std::string& b) {
-  const std::string es = "$e=" + latex_exact(sharp.sys.e) +
-                         "$ over $e=" + latex_exact(rough.sys.e) + "$, " + scene(b) + " over " +
-                         scene(a);
-  const std::string statement =
-      "MD transition narrows as $e\\to1$: ``very sharp density and temperature profiles'' "
-      "(Fig.~4(a, b))";
   const Band band = visible_change(-kInf, -kVisible, "Fig. 4(a, b)");
   std::vector<Claim> out;
   for (const bool density : {true, false}) {
@@ -352,11 +338,8 @@ std::vector<Claim> narrowing_claims(const MdResult& rough, const MdResult& sharp
     const double wb = width(sharp, density ? sharp.n : sharp.T);
     const auto changes = paired(own(rough, rough_records), own(sharp, sharp_records),
                                 [](double x, double y) { return y / x - 1; });
-    Claim c = row("narrows", density ? "density" : "temperature", statement,
-                  std::string(density ? "the density's rise, 10--90\\,\\% of it"
-                                      : "the temperature's fall, 90--10\\,\\% of it") +
-                      ": relative change of its width " + es + " (widths $" + latex_number(wa, 3) +
-                      "$ and $" + latex_number(wb, 3) + "$)",
+    Claim c = row("narrows", density ? "density" : "temperature",
+                  change_facts({b, a}, rough.sys.e, sharp.sys.e, wa, wb),
                   relative_change(wa, wb, changes), band, 3);
     c.replicas = changes;
     out.push_back(std::move(c));
@@ -382,11 +365,7 @@ Claim widening_claim(const ModelData& rough, const ModelData& sharp, const Model
     return length(rise_region(x, n, dilute_window(m.sys)));
   };
   const double wa = width(rough, rough.x, rough.n), wb = width(sharp, sharp.x, sharp.n);
-  Claim c = row("widens", "", "hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
-                "relative change of the width of the model's density rise (10--90\\,\\%) at one "
-                "$C$, $e=" +
-                    latex_exact(sharp.sys.e) + "$ over $e=" + latex_exact(rough.sys.e) +
-                    "$ (widths $" + latex_number(wa, 3) + "$ and $" + latex_number(wb, 3) + "$)",
+  Claim c = row("widens", "", change_facts({}, rough.sys.e, sharp.sys.e, wa, wb),
                 {wb / wa - 1, 0.0, true}, visible_change(kVisible, kInf, "Fig. 4(c, d)"), 3);
   // On the MD bins' centres: the same sampling as the MD's width.
   std::vector<double> bins;
@@ -407,8 +386,7 @@ Claim exchange_zero_claim(const MdResult& m, const std::string& stem) {
   // No collision at all in the window is exact for this run; otherwise the blocking errors
   // must have converged.
   const bool exact = dil.value == 0 && dil.err == 0;
-  return row("exchzero", stem, "$E_{\\mathrm{exch}}=0$ in the dilute region (Fig.~6)",
-             "largest $|E_{\\mathrm{exch}}|$ over the peak, " + window_text(m) + ", " + scene(stem),
+  return row("exchzero", stem, on_window(m, stem),
              {dil.value / peak, dil.err / peak, exact || all_bins_converged(m), averaged_t0(m)},
              {-kInf, 0.01, ToleranceSource::PaperFigure,
               "\"no energy exchange at all\" in the dilute region (Fig. 6): below a hundredth of "
@@ -421,11 +399,7 @@ Claim exchange_peak_claim(const MdResult& m, const std::string& stem) {
   Observed o = observed(m, "exch_peak_x");
   o.value -= m.sys.x1_packed();
   const Window b = boundary_region(m);
-  return row("exchpeak", stem,
-             "$E_{\\mathrm{exch}}$ peaks at the cluster edge $\\tilde x_1$ (Fig.~6)",
-             "position of the largest $E_{\\mathrm{exch}}$ minus $\\tilde x_1=L/d-(N-1)$, " +
-                 scene(stem) + "; " + boundary_latex(b),
-             o, edge_band(m.sys, b), 3);
+  return row("exchpeak", stem, with_boundary(on_scenes({stem}), b), o, edge_band(m.sys, b), 3);
 }
 
 std::vector<Claim> temperature_shape_claims(const MdResult& md,
@@ -435,15 +409,13 @@ std::vector<Claim> temperature_shape_claims(const MdResult& md,
   const Window near = dilute_window(md.sys), far{0.8 * xg, xg};
   const Estimate a = window_mean(md.x, md.T, md.T_err, near);
   const Estimate b = window_mean(md.x, md.T, md.T_err, far);
-  Claim flat = row(
-      "flat", md_stem, "MD $\\tilde T$ constant across the dilute region (Sec.~III, Figs.~4, 5)",
-      "relative change of $\\tilde T$ from " + window_text(md) + " to $[" +
-          latex_number(far.lo, 3) + ", " + latex_number(far.hi, 3) +
-          "]$, the dilute region ending where $\\tilde n$ first exceeds its wall value by " +
-          latex_number(100 * kVisible, 2) + "\\,\\%, " + scene(md_stem),
-      {b.value / a.value - 1, std::hypot(a.err / a.value, b.err / b.value) * b.value / a.value,
-       all_bins_converged(md), averaged_t0(md)},
-      visible_change(-kVisible, kVisible, "Figs. 4(b), 5(b, d)"), 3);
+  ClaimFacts facts = on_window(md, md_stem);
+  facts.far = far;
+  Claim flat =
+      row("flat", md_stem, std::move(facts),
+          {b.value / a.value - 1, std::hypot(a.err / a.value, b.err / b.value) * b.value / a.value,
+           all_bins_converged(md), averaged_t0(md)},
+          visible_change(-kVisible, kVisible, "Figs. 4(b), 5(b, d)"), 3);
   flat.replicas = per_replica(md, records, [&](const runs::ReplicaProfile& p) {
     const double t0 = window_mean(md.x, p.T, md.T_err, near).value;
     return window_mean(md.x, p.T, md.T_err, far).value / t0 - 1;
@@ -456,13 +428,7 @@ Claim linear_claim(const MdResult& md, const ModelData& h, const ModelData& fit,
   const double xh = first_reaching(md.x, md.n, 0.5).value_or(md.sys.x1_packed());
   const double mid = interpolate(h.x, h.T, 0.5 * xh);
   Claim linear =
-      row("linear", "",
-          "hydrodynamic $\\tilde T$ falls almost linearly over the dilute region (Figs.~4, 5)",
-          "model $\\tilde T$ at $\\tilde x_{1/2}/2$ ($\\tilde x_{1/2}$: where the MD $\\tilde n$ "
-          "reaches "
-          "one half), " +
-              scene(h_stem),
-          {mid, 0.0, true},
+      row("linear", "", on_scenes({h_stem}), {mid, 0.0, true},
           {0.4, 0.6, ToleranceSource::PaperFigure,
            "\"an almost linear decrease over the entire diluted interval\" (Fig. 4(d), 5(b)): the "
            "straight line from 1 to 0 gives 0.5 halfway, within 0.1 of the axis, what the figure "
@@ -497,11 +463,10 @@ Claim hybrid_density_claim(const MdResult& m, const std::vector<runs::ReplicaRec
   const Estimate h = half_crossing(m.x, m.n, m.n_err);
   const double x1 = m.sys.x1_packed();
   const Window b = boundary_region(m);
+  ClaimFacts facts = with_boundary(with_system(on_scenes({stem}), m.sys), b);
+  facts.half_md = h.value;
   Claim c =
-      row("hybrid", stem, "localised-exchange model matches the MD density (Fig.~7)",
-          "the model's step at $\\tilde x_1$ minus the MD's $\\tilde x_{1/2}$ ($" +
-              latex_number(h.value, 4) + "$), " + scene(stem) + ", " + system_text(m.sys) + "; " +
-              boundary_latex(b),
+      row("hybrid", stem, std::move(facts),
           {x1 - h.value, h.err, all_bins_converged(m), averaged_t0(m)}, step_band(b, h.value), 3);
   c.replicas = per_replica(m, records, [&](const runs::ReplicaProfile& p) {
     return x1 - half_crossing(m.x, p.n, m.n_err).value;
@@ -516,14 +481,9 @@ Claim vanishing_claim(const ModelData& h, const ModelData& fit, const std::strin
   };
   const auto sol = model_at(h, h.meta.value("C", NAN));
   const double lnTL = h.meta.value("lnT_L", NAN);
-  Claim c = row("vanish", "",
-                "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ in the paper's "
-                "numerical solution (Sec.~III)",
-                "where the closed form's $\\tilde T$ falls below the double round-off $2^{-53}$, "
-                "minus $L/d$, " +
-                    scene(stem) + " (the closed form itself: $\\log_{10}\\tilde T=" +
-                    latex_number(lnTL / std::log(10.0), 4) + "$ at the wall, never 0)",
-                {sol ? before_wall(*sol) : NAN, 0.0, true},
+  ClaimFacts facts = on_scenes({stem});
+  facts.lnT_wall = lnTL;
+  Claim c = row("vanish", "", std::move(facts), {sol ? before_wall(*sol) : NAN, 0.0, true},
                 {-kInf, -1.0, ToleranceSource::PaperNumber,
                  "\"the heat flux vanishes already at some location before the right wall ... "
                  "The temperature becomes zero here\": a statement about a numerical integration, "
@@ -592,31 +552,17 @@ Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
   // interval gives NaN: no gap to judge.
   const double gap = std::max(std::log10(b.lo / a.hi), std::log10(a.lo / b.hi));
   const auto interval = [](const CProfile& p) {
-    return std::isnan(p.lo) ? std::string("none (least $\\chi^2_{\\mathrm{red}}=") +
-                                  latex_number(p.least_chi2, 3) +
-                                  "$ at $C=" + latex_number(p.best_chi2, 2) + "$)"
-                            : "$[" + latex_number(p.lo, 3) + ", " + latex_number(p.hi, 3) + "]$";
+    return CInterval{p.lo, p.hi, p.least_chi2, p.best_chi2, p.fitted};
   };
-  // The spread of C between the fit choices on the first scene.
-  double fmin = a.fitted, fmax = a.fitted;
-  std::string fits = latex_number(a.fitted, 3);
-  for (double c : other_fits) {
-    fits += ", " + latex_number(c, 3);
-    fmin = std::min(fmin, c);
-    fmax = std::max(fmax, c);
-  }
-  fits = scene(sa) + " $" + fits + "$, " + scene(sb) + " $" + latex_number(b.fitted, 3) + "$";
-  if (std::isfinite(b_half.first))
-    fits += "; on " + scene(sb) + " the model's $\\tilde x_{1/2}$ is $" +
-            latex_number(b_half.first, 4) + "$ at its own $C$ and $" +
-            latex_number(b_half.second, 4) + "$ at that of " + scene(sa) + ", the MD's $" +
-            latex_number(b_half_md, 4) + "$";
+  ClaimFacts facts = on_scenes({sa, sb});
+  facts.c_a = interval(a);
+  facts.c_b = interval(b);
+  facts.chi2_allowed = a.chi2_allowed;
+  facts.other_fits = other_fits;
+  facts.b_half = b_half;
+  facts.b_half_md = b_half_md;
   Claim c = row(
-      "onec", "", "one constant $C$ serves every scene (Sec.~III)",
-      "gap in $\\log_{10}C$ between the scenes' intervals of $C$ at which the model's density "
-      "lies within the MD errors ($\\chi^2_{\\mathrm{red}}\\le" +
-          latex_number(a.chi2_allowed, 3) + "$): " + scene(sa) + " " + interval(a) + ", " +
-          scene(sb) + " " + interval(b) + "; the fits' $C$ (unweighted first): " + fits,
+      "onec", "", std::move(facts),
       {std::isnan(a.lo) || std::isnan(b.lo) ? NAN : gap, 0.0, !(a.at_grid_end || b.at_grid_end)},
       {-kInf, 0.0, ToleranceSource::PhysicalScale,
        "the MD density's own standard errors: a C is allowed on a scene when the model's density "
@@ -625,17 +571,9 @@ Claim one_c_claim(const CProfile& a, const CProfile& b, const std::string& sa,
        ""},
       3);
   if (std::isnan(a.lo) || std::isnan(b.lo))
-    c.unsettled =
-        "at no $C$ does the model's density lie within the MD errors, so those "
-        "errors single out no $C$ and the density does not determine it: the fit's "
-        "objective sets it, and on " +
-        scene(sa) + " the objectives tried put $C$ a factor $" + latex_number(fmax / fmin, 3) +
-        "$ apart, the two scenes' unweighted fits a factor $" +
-        latex_number(b.fitted / a.fitted, 3) + "$";
+    c.unsettled = Unsettled::NoCWithinErrors;
   else if (a.at_grid_end || b.at_grid_end)
-    c.unsettled =
-        "an interval reaches the end of the scanned $C$, so the density does not "
-        "determine $C$ there";
+    c.unsettled = Unsettled::CAtGridEnd;
   return c;
 }
 
@@ -653,12 +591,12 @@ Claim unless_c_settled(Claim c, const ModelData& fit) {
   if (!fit_at_bound(fit).empty()) {
     c.converged = false;
     c.replicas.clear();  // no C fits: the replicas' Cs say nothing either
-    c.unsettled = "the fit of $C$ ran to its bound, no $C$ fits the MD profile";
+    c.unsettled = Unsettled::FitAtBound;
   } else if (c.converged && !fitted_C(fit).converged) {
     // Why the profile's S is not converged, the convergence table says.
     c.converged = false;
-    c.unsettled = "$C$ of \\texttt{" + latex_text(stem_of(fit)) +
-                  "} is not converged, nor is the $S$ of the profile it was fitted on";
+    c.unsettled = Unsettled::CNotConverged;
+    c.facts.fit_stem = stem_of(fit);
   }
   return c;
 }
@@ -845,7 +783,7 @@ std::vector<ClaimVerdict> claim_verdicts(const std::vector<Claim>& rows) {
     auto it = std::find_if(out.begin(), out.end(),
                            [&](const ClaimVerdict& v) { return v.group == c.group; });
     if (it == out.end()) {
-      out.push_back({c.group, c.statement, Verdict::Confirmed, {}, {}, 0});
+      out.push_back({c.group, Verdict::Confirmed, {}, {}, 0});
       it = out.end() - 1;
     }
     ++it->rows;

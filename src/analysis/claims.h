@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "analysis/checks.h"
+#include "analysis/measures.h"
 #include "analysis/run_data.h"
 #include "analysis/tolerances.h"
 #include "models/exact_solution.h"
@@ -60,16 +61,52 @@ const char* verdict_name(Verdict v);
 enum class Route { Error, Replicas, ThroughC, None };
 const char* route_name(Route r);  // "error", "replicas", "through C", "none"
 
+// Why the error route cannot decide a row, said when nothing decides it (report/claims_text).
+enum class Unsettled {
+  None,
+  FitAtBound,       // the fit of C ran to its bound: no C fits the MD profile
+  CNotConverged,    // the fitted C is not converged (facts.fit_stem), nor is the S it was fitted on
+  NoCWithinErrors,  // at no C does the model's density lie within the MD errors (one C)
+  CAtGridEnd,       // an interval of C reaches the end of the scanned C (one C)
+};
+
+// The interval of C a density profile allows (CProfile) as a row's words state it.
+struct CInterval {
+  double lo = NAN, hi = NAN, least_chi2 = NAN, best_chi2 = NAN, fitted = NAN;
+};
+
+// What a row's words name beside its value (report/claims_text renders them): its scenes and
+// the numbers of the measurement's own setting. NaN: the row does not name that number.
+struct ClaimFacts {
+  std::vector<std::string> stems;  // the data stems named, in the order the words name them
+  int N = 0;                       // the row's system, where the words name it
+  double e = NAN;
+  double window_hi = NAN;                       // the dilute window 2 <= x <= window_hi
+  Window boundary{NAN, NAN};                    // the boundary region
+  double e_rough = NAN, e_sharp = NAN;          // a change from e_rough to e_sharp
+  double width_rough = NAN, width_sharp = NAN;  // the widths it relates
+  Window far{NAN, NAN};                         // the end of the dilute region (flat)
+  double half_md = NAN;                         // the MD's half-density point (hybrid)
+  double lnT_wall = NAN;                        // the closed form's ln T at the wall (vanish)
+  std::string fit_stem;                         // the fit of C whose convergence is in question
+  // one C: each scene's interval, the chi-square allowed, the first scene's other fits, the
+  // model's half-density point on the second scene at its own C and at the first's, the MD's
+  CInterval c_a, c_b;
+  double chi2_allowed = NAN;
+  std::vector<double> other_fits;
+  std::pair<double, double> b_half{NAN, NAN};
+  double b_half_md = NAN;
+};
+
 // One row of a claim: the paper's statement measured on one scene it speaks of (or on a pair of
 // scenes, or a model). The rows of one statement share its `group`; the statement's verdict
-// combines theirs (claim_verdicts).
+// combines theirs (claim_verdicts). The statement, what is measured and the allowed interval in
+// the report's words are report/claims_text's, made from `group`, `scene` and `facts`.
 struct Claim {
-  std::string key;        // group-scene (group alone for a claim of one row): the report's macros
-  std::string group;      // the claim this row belongs to
-  std::string scene;      // the row's scene, or "" for a claim of one row
-  std::string statement;  // the paper's statement (LaTeX)
-  std::string measured;   // what is measured, on which scene (LaTeX)
-  std::string allowed;    // the interval the statement allows, in words (LaTeX)
+  std::string key;    // group-scene (group alone for a claim of one row): the report's macros
+  std::string group;  // the claim this row belongs to
+  std::string scene;  // the row's scene, or "" for a claim of one row
+  ClaimFacts facts;
   ToleranceSource source = ToleranceSource::PaperNumber;  // where the interval comes from
   std::string source_text;   // the paper's words quoted, or the scale (tolerances.h)
   std::string source_value;  // the scale's value in this row's scene, "" if none
@@ -85,7 +122,7 @@ struct Claim {
   // or the model's number at each replica's C (route through C); empty: no such route.
   std::vector<double> replicas;
   bool through_c = false;
-  std::string unsettled;  // why the error route cannot decide, said when nothing decides (LaTeX)
+  Unsettled unsettled = Unsettled::None;  // why the error route cannot decide
 };
 
 // The averaging time that would settle a not-settled claim: none for a settled claim or one
@@ -192,7 +229,7 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
 // One statement of the paper judged in every scene it speaks of: confirmed when every row is,
 // disagrees when any row does (`disagreeing` names those rows' scenes), else not settled.
 struct ClaimVerdict {
-  std::string group, statement;
+  std::string group;
   Verdict verdict = Verdict::NotSettled;
   std::vector<std::string> disagreeing, unsettled;  // the rows' scenes (or keys)
   int rows = 0;

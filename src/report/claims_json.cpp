@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "report/claims_table.h"
+#include "report/claims_text.h"
 
 namespace knudsen::pipeline {
 
@@ -35,6 +36,7 @@ nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_
       if (c.group != v.group) continue;
       if (!first) first = &c;
       const Decision d = decide(c);
+      const ClaimWords w = claim_words(c);
       counts["rows"][verdict_name(d.verdict)] =
           counts["rows"][verdict_name(d.verdict)].get<int>() + 1;
       nlohmann::json values = nlohmann::json::array();
@@ -42,12 +44,12 @@ nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_
       rows.push_back(
           {{"key", c.key},
            {"scene", c.scene},
-           {"measured", c.measured},
+           {"measured", w.measured},
            {"value", rounded(c.value)},
            {"error", rounded(c.error)},
            {"converged", c.converged},
            {"allowed", {rounded(c.lo), rounded(c.hi)}},
-           {"allowed_text", c.allowed},
+           {"allowed_text", w.allowed},
            {"tolerance_source",
             c.source_text + (c.source_value.empty() ? "" : " (here " + c.source_value + ")")},
            {"verdict", verdict_name(d.verdict)},
@@ -57,13 +59,13 @@ nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_
             c.through_c ? "the model at each replica's C" : "each replica's own value"},
            {"time_to_settle", d.verdict == Verdict::NotSettled ? nlohmann::json(settling_time(c))
                                                                : nlohmann::json(nullptr)},
-           {"not_settled_because", c.unsettled.empty() || d.verdict != Verdict::NotSettled
+           {"not_settled_because", w.unsettled.empty() || d.verdict != Verdict::NotSettled
                                        ? nlohmann::json(nullptr)
-                                       : nlohmann::json(c.unsettled)}});
+                                       : nlohmann::json(w.unsettled)}});
     }
     out_claims.push_back(
         {{"key", v.group},
-         {"claim", v.statement},
+         {"claim", claim_words(*first).statement},
          {"tolerance_source",
           {{"kind", tolerance_source_name(first->source)}, {"text", first->source_text}}},
          {"verdict", verdict_name(v.verdict)},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "report/claims_text.h"
 #include "report/latex_numbers.h"
 
 namespace knudsen::pipeline {
@@ -69,11 +70,12 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
   std::string group;
   for (const auto& c : claims) {
     const Decision d = decide(c);
+    const ClaimWords w = claim_words(c);
     ++rows[static_cast<int>(d.verdict)];
     std::string why;
     if (d.verdict == Verdict::NotSettled) {
       why = settling_time(c);
-      if (!c.unsettled.empty()) why = c.unsettled + (why.empty() ? "" : "; " + why);
+      if (!w.unsettled.empty()) why = w.unsettled + (why.empty() ? "" : "; " + why);
     }
     // The statement and its verdict over every row once, on its first row.
     std::string head;
@@ -81,21 +83,21 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
       group = c.group;
       const auto& v = *std::find_if(verdicts.begin(), verdicts.end(),
                                     [&](const ClaimVerdict& x) { return x.group == c.group; });
-      head = c.statement;
+      head = w.statement;
       if (v.rows > 1) {
         head += "\\newline claim: " + verdict_word(v.verdict);
         if (!v.disagreeing.empty()) head += " (" + names(v.disagreeing) + ")";
       }
       if (!table.empty()) table += "\\midrule\n";
     }
-    table += head + " & " + c.measured + " & " + value_cell(c) + " & " + c.allowed + " & " +
+    table += head + " & " + w.measured + " & " + value_cell(c) + " & " + w.allowed + " & " +
              verdict_word(d.verdict) +
              (d.route == Route::None ? "" : std::string(" (") + route_name(d.route) + ")") +
              (why.empty() ? "" : ": " + why) + "\\\\\n";
     out.set("claims", c.key, verdict_name(d.verdict));
     out.set("claims", c.key + "route", route_name(d.route));
     // Why no route decides ("" for a row that is decided), for the report's prose.
-    out.set("claims", c.key + "why", d.verdict == Verdict::NotSettled ? c.unsettled : "");
+    out.set("claims", c.key + "why", d.verdict == Verdict::NotSettled ? w.unsettled : "");
     out.set("claims", c.key + "v",
             c.error > 0 && std::isfinite(c.error) ? latex_pm(c.value, c.error)
                                                   : latex_number(c.value, c.digits));
@@ -114,12 +116,16 @@ void claims_numbers(LatexNumbers& out, const std::vector<Claim>& claims) {
     out.set("claims", v.group, verdict_name(v.verdict));
     out.set("claims", v.group + "where", names(v.disagreeing));
     if (v.verdict != Verdict::Disagrees) continue;
-    std::string items;
-    for (const auto& c : claims)
-      if (c.group == v.group && verdict(c) == Verdict::Disagrees)
-        items += (items.empty() ? "" : "; ") + c.measured + ", " + value_cell(c) + " against " +
-                 c.allowed + " (" + route_name(decide(c).route) + ")";
-    disagree += "\\item " + v.statement + ": " + items + ".\n";
+    std::string items, statement;
+    for (const auto& c : claims) {
+      if (c.group != v.group) continue;
+      const ClaimWords w = claim_words(c);
+      if (statement.empty()) statement = w.statement;
+      if (verdict(c) == Verdict::Disagrees)
+        items += (items.empty() ? "" : "; ") + w.measured + ", " + value_cell(c) + " against " +
+                 w.allowed + " (" + route_name(decide(c).route) + ")";
+    }
+    disagree += "\\item " + statement + ": " + items + ".\n";
   }
   out.set("claims", "disagreeitems", disagree.empty() ? "\\item none." : disagree);
   out.set("claims", "table", table);

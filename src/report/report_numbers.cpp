@@ -11,6 +11,7 @@
 #include "analysis/work_precision.h"
 #include "common/error.h"
 #include "common/json_file.h"
+#include "report/checks_text.h"
 #include "runs/summaries.h"
 
 namespace knudsen::pipeline {
@@ -514,9 +515,8 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
     const std::string stem = where.stem_of(c.file);
     table += latex_text(c.figure) +
              (stem.empty() ? std::string() : "\\newline\\texttt{" + latex_text(stem) + "}") +
-             " & " + (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) +
-             " & $" + latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
-             latex_number(c.tolerance, 2) + "$ & " +
+             " & " + check_quantity_latex(c) + " & $" + latex_number(c.value, 5) + "$ & $" +
+             latex_number(c.expected, 5) + "$ & $" + latex_number(c.tolerance, 2) + "$ & " +
              (!c.converged ? "not converged"
               : c.passed   ? "pass"
                            : "\\textbf{FAIL}") +

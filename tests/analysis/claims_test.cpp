@@ -393,7 +393,7 @@ TEST_CASE("One C serves two scenes when their intervals of C meet", "[pipeline][
     b.lo = b.hi = NAN;
     const Claim none = one_c_claim(a, b, "a", "b", {3000});
     CHECK(verdict(none) == Verdict::NotSettled);
-    CHECK(none.unsettled.find("does not determine") != std::string::npos);
+    CHECK(none.unsettled == Unsettled::NoCWithinErrors);
   }
 }
 

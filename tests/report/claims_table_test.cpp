@@ -3,6 +3,7 @@
 #include "report/claims_table.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
@@ -10,6 +11,7 @@
 
 #include "analysis/claim_fixtures.h"
 #include "report/claims_json.h"
+#include "report/claims_text.h"
 
 using namespace knudsen::pipeline;
 using knudsen::test::claim;
@@ -105,4 +107,15 @@ TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipelin
   CHECK(says(tex, "kn@claims@rows\\endcsname{3}"));
   CHECK(says(tex, "kn@claims@counts\\endcsname{1 is confirmed, 1 disagrees and none"));
   CHECK(says(tex, "kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees"));
+}
+
+TEST_CASE("A row says in words why nothing decides it", "[pipeline][claims]") {
+  CProfile a, b;
+  a.lo = 500, a.hi = 700, a.fitted = 600, a.chi2_allowed = 1.1;
+  b.lo = b.hi = NAN, b.fitted = 800;
+  const ClaimWords w = claim_words(one_c_claim(a, b, "a", "b", {3000}));
+  CAPTURE(w.unsettled);
+  CHECK(says(w.unsettled, "does not determine"));
+  CHECK(says(w.unsettled, "a factor $5.00$ apart"));
+  CHECK(says(w.measured, "\\texttt{b} none"));
 }
