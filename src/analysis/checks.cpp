@@ -16,7 +16,7 @@
 #include "runs/gas_statistics.h"
 #include "runs/two_rods.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 namespace {
 
 constexpr double kSigmas = 3.0;  // tolerance in units of the data's own standard error
@@ -405,4 +405,4 @@ std::string describe(const CheckResult& r) {
   return b;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

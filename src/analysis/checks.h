@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 // What a check measures, by name, for the report's words (report/checks_text); Unnamed: the
 // quantity's text alone (a file that cannot be read).
@@ -90,4 +90,4 @@ std::vector<CheckResult> run_plan(const nlohmann::json& plan, const DataLocation
 // PUBLISHED fig4: mass [the missing file]" for one whose data a partial release lacks.
 std::string describe(const CheckResult& r);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

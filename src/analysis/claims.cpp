@@ -20,7 +20,7 @@
 #include "runs/jackknife.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 // The C each replica allows: the jackknife pseudo-values R C - (R - 1) C_(-j) of the fit.
 std::vector<double> replica_cs(const ModelData& fit) {
@@ -825,4 +825,4 @@ std::vector<OneCommuterScene> one_commuter_scenes(const DataLocation& where,
   return out;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -48,7 +48,7 @@
 #include "runs/gas_statistics.h"
 #include "runs/jackknife.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 constexpr double kClaimSigmas = 3.0;
 constexpr double kMinBeta = 0.2, kMaxBeta = 1.5, kAtEnd = 0.1;
@@ -251,4 +251,4 @@ struct OneCommuterScene {
 std::vector<OneCommuterScene> one_commuter_scenes(const DataLocation& where,
                                                   const std::vector<std::string>& md_scenes);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

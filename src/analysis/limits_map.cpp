@@ -17,7 +17,7 @@
 #include "runs/standard_error.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -459,4 +459,4 @@ MapTally map_tally(const nlohmann::json& map) {
   return t;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -14,7 +14,7 @@
 
 #include "runs/sweep.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 // The one criterion of a point's state, from the run of one start, read from the digest of its
 // run (so that a published point is judged by it without its profiles):
@@ -67,4 +67,4 @@ struct MapTally {
 };
 MapTally map_tally(const nlohmann::json& map);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

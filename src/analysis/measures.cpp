@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 double commuter_density(const System& s) {
   return 1.0 / s.x1_packed();
@@ -205,4 +205,4 @@ Estimate fitted_C(const ModelData& h) {
   return e;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

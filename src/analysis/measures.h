@@ -8,7 +8,7 @@
 #include "analysis/run_data.h"
 #include "runs/observables.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 struct Estimate {
   double value = 0, err = 0;
@@ -96,4 +96,4 @@ double x_cm_bound(const System& s);
 // Linear interpolation of (x, v) at xq (clamped to the ends); x increasing.
 double interpolate(const std::vector<double>& x, const std::vector<double>& v, double xq);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -8,7 +8,7 @@
 #include "common/error.h"
 #include "common/json_file.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 Source parse_source(const std::string& line, const std::string& path) {
   std::istringstream in(line);
@@ -51,4 +51,4 @@ std::map<std::string, Source> read_sources(const std::string& dir, const DataLoc
   return out;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -10,7 +10,7 @@
 
 #include "analysis/checks.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 struct Source {
   bool from_release = false;
@@ -26,4 +26,4 @@ Source parse_source(const std::string& line, const std::string& path);
 // (meta.version of where.path(stem)).
 std::map<std::string, Source> read_sources(const std::string& dir, const DataLocation& where);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

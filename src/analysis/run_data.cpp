@@ -7,7 +7,7 @@
 #include "common/output.h"
 #include "runs/md_output.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 namespace {
 
 std::vector<double> column(const nlohmann::json& j, const char* name, const std::string& path,
@@ -50,4 +50,4 @@ std::string fit_at_bound(const ModelData& m) {
          ": no C of the model fits that MD profile";
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -11,7 +11,7 @@
 #include "engine/system.h"
 #include "runs/md_result.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 using System = engine::System;
 using runs::MdResult;
@@ -31,4 +31,4 @@ ModelData load_model(const std::string& path);
 // to say instead of a number; empty otherwise.
 std::string fit_at_bound(const ModelData& m);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

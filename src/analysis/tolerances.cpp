@@ -6,7 +6,7 @@
 
 #include "analysis/measures.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 namespace {
 
 // printf of one or two numbers, for the words of a band's source.
@@ -88,4 +88,4 @@ Band one_rod_band() {
           ""};
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -12,7 +12,7 @@
 #include "analysis/run_data.h"
 #include "runs/observables.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 enum class ToleranceSource { PaperNumber, PaperFigure, PhysicalScale };
 // "(a) the paper's number", "(b) the paper's figure", "(c) a physical scale"
@@ -56,4 +56,4 @@ Band energy_loss_band(const System& s);
 // "Always one rod in the gas" (Sec. II) (a): the fraction of the time with two or more, below 1 %.
 Band one_rod_band();
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -26,4 +26,4 @@ double cpu_to_reach(const WorkPrecisionSeries& sn, int q, double target) {
   return NAN;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -4,7 +4,7 @@
 // another's error.
 #include <vector>
 
-namespace knudsen::pipeline {
+namespace knudsen::analysis {
 
 // One protocol's runs in order of duration: duration (t0), CPU seconds and the errors of the
 // four quantities (n and T over the profile, n and T in the dilute region).
@@ -20,4 +20,4 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y);
 // `target`; NaN if it never does.
 double cpu_to_reach(const WorkPrecisionSeries& sn, int q, double target);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::analysis

@@ -19,10 +19,10 @@ int run_check_command(const Params& p, int, char**) {
     plan["checks"] = kept;
   }
   const bool partial = p.text("missing") == "unpublished";
-  const auto results = pipeline::run_plan(plan, {p.text("data"), p.text("suffix"), partial});
+  const auto results = analysis::run_plan(plan, {p.text("data"), p.text("suffix"), partial});
   int passed = 0, failed = 0, unsettled = 0, unpublished = 0;
   for (const auto& r : results) {
-    std::printf("%s\n", pipeline::describe(r).c_str());
+    std::printf("%s\n", analysis::describe(r).c_str());
     (!r.published ? unpublished : !r.converged ? unsettled : r.passed ? passed : failed)++;
   }
   // A quantity whose error is not established is neither: it has its own count.

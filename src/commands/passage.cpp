@@ -23,8 +23,8 @@
 namespace knudsen {
 namespace {
 
-using pipeline::latex_exact;
-using pipeline::latex_number;
+using report::latex_exact;
+using report::latex_number;
 
 nlohmann::json summary_json(const runs::Summary& s) {
   nlohmann::json j = {{"value", s.value}, {"error", s.error}, {"converged", s.converged}};
@@ -222,16 +222,16 @@ int run_passage(const Params& p, int argc, char** argv) {
       "replica, or the total over the cores)\n",
       total, cores, std::max(longest, total / cores));
   if (p.has("numbers")) {
-    pipeline::LatexNumbers n;
+    report::LatexNumbers n;
     const std::string stem = p.text("stem");
-    require(!stem.empty() && pipeline::latex_key(stem) == stem, "stem",
+    require(!stem.empty() && report::latex_key(stem) == stem, "stem",
             "letters and digits (the first argument of \\kn)", "\"" + stem + "\"");
     std::string table;
     int finished = 0;
     for (const auto& r : j["scenes"]) {
-      const std::string k = pipeline::latex_key(r["scene"].get<std::string>());
+      const std::string k = report::latex_key(r["scene"].get<std::string>());
       if (!r.contains("clustering")) {
-        table += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) +
+        table += "\\texttt{" + report::latex_text(r["scene"].get<std::string>()) +
                  "} & \\multicolumn{12}{l}{" +
                  (r["started"].get<bool>() ? "started; no round completed yet" : "not started") +
                  "} \\\\\n";
@@ -256,7 +256,7 @@ int run_passage(const Params& p, int argc, char** argv) {
       n.number(stem, k + "cpupert0", r["cpu_seconds_per_t0"].get<double>(), 2);
       finished += r["finished"].get<bool>();
       table +=
-          "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
+          "\\texttt{" + report::latex_text(r["scene"].get<std::string>()) + "} & $" +
           latex_exact(r["N"].get<double>()) + "$ & $" + latex_exact(r["e"].get<double>()) +
           "$ & $" + latex_exact(r["clustering"]["seen"].get<double>()) + "/" +
           latex_exact(r["replicas"].get<double>()) + "$ & " + tau_text(r["clustering"]) + " & " +
@@ -274,22 +274,21 @@ int run_passage(const Params& p, int argc, char** argv) {
       if (!r.contains("reference")) continue;
       const auto& a = r["after_clustering"];
       const auto& ref = r["reference"];
-      after += "\\texttt{" + pipeline::latex_text(r["scene"].get<std::string>()) + "} & $" +
+      after += "\\texttt{" + report::latex_text(r["scene"].get<std::string>()) + "} & $" +
                latex_exact(a["replicas"].get<double>()) + "$ & $" +
                latex_number(a["time_t0"].get<double>(), 2) + "$";
       for (const char* q : {"dilute_n", "plateau_T", "spread_S"}) {
         const double va = a[q]["value"].get<double>(), ea = a[q]["error"].get<double>();
         const double vr = ref[q]["value"].get<double>(), er = ref[q]["error"].get<double>();
         const double z = (va - vr) / std::hypot(ea, er);
-        after += " & $" + pipeline::latex_pm(va, ea) + "$ & $" + pipeline::latex_pm(vr, er) +
-                 "$ & $" + (std::isfinite(z) ? latex_number(z, 2) : std::string("\\text{n/a}")) +
-                 "$";
+        after += " & $" + report::latex_pm(va, ea) + "$ & $" + report::latex_pm(vr, er) + "$ & $" +
+                 (std::isfinite(z) ? latex_number(z, 2) : std::string("\\text{n/a}")) + "$";
       }
       const auto& h = a["high_fraction_bracket"];
       after += " & $" + latex_number(100 * h[0].get<double>(), 2) + "$--$" +
                latex_number(100 * h[1].get<double>(), 2) + "$ & $" +
-               pipeline::latex_pm(100 * ref["high_fraction"]["value"].get<double>(),
-                                  100 * ref["high_fraction"]["error"].get<double>()) +
+               report::latex_pm(100 * ref["high_fraction"]["value"].get<double>(),
+                                100 * ref["high_fraction"]["error"].get<double>()) +
                "$";
       after += " \\\\\n";
     }

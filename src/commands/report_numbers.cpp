@@ -22,17 +22,17 @@ namespace {
 int run_report_numbers(const Params& p, int, char**) {
   check_writable(p.text("out"), "--out");
   const nlohmann::json plan = read_json_file(p.text("plan"), "plan");
-  const pipeline::DataLocation where{p.text("data"), p.text("suffix")};
-  auto r = pipeline::collect_report_numbers(plan, where);
-  pipeline::figure_numbers(r.numbers, plan, where);
-  pipeline::convergence_numbers(r.numbers, plan, where);
-  pipeline::relaxation_numbers(r.numbers, plan, where);
-  const auto claims = pipeline::measure_claims(plan, where);
-  pipeline::claims_numbers(r.numbers, claims);
-  const auto one_commuter = pipeline::one_commuter_scenes(where, r.md_scenes);
-  pipeline::one_commuter_numbers(r.numbers, one_commuter);
-  pipeline::provenance_numbers(r.numbers, pipeline::read_sources(p.text("sources"), where),
-                               p.text("fidelity"));
+  const analysis::DataLocation where{p.text("data"), p.text("suffix")};
+  auto r = report::collect_report_numbers(plan, where);
+  report::figure_numbers(r.numbers, plan, where);
+  report::convergence_numbers(r.numbers, plan, where);
+  report::relaxation_numbers(r.numbers, plan, where);
+  const auto claims = analysis::measure_claims(plan, where);
+  report::claims_numbers(r.numbers, claims);
+  const auto one_commuter = analysis::one_commuter_scenes(where, r.md_scenes);
+  report::one_commuter_numbers(r.numbers, one_commuter);
+  report::provenance_numbers(r.numbers, analysis::read_sources(p.text("sources"), where),
+                             p.text("fidelity"));
   const double shard_hours = p.real("shard-hours");
   if (!(shard_hours > 0))
     throw UsageError("--shard-hours must be > 0 (the CPU hours of one paper shard, SHARD_HOURS)");
@@ -40,11 +40,11 @@ int run_report_numbers(const Params& p, int, char**) {
   r.numbers.set("build", "suffix", p.text("suffix"));
   r.numbers.set("build", "version", version());
   write_file_atomically(p.text("out"), r.numbers.text());
-  if (p.has("widths")) write_file_atomically(p.text("widths"), pipeline::width_table(r.widths));
+  if (p.has("widths")) write_file_atomically(p.text("widths"), report::width_table(r.widths));
   if (p.has("claims"))
     write_file_atomically(
         p.text("claims"),
-        pipeline::claims_json(claims, pipeline::one_commuter_json(one_commuter)).dump(1) + "\n");
+        report::claims_json(claims, report::one_commuter_json(one_commuter)).dump(1) + "\n");
   return 0;
 }
 

@@ -42,15 +42,14 @@ int run_map(const Params& p, int argc, char** argv) {
   const runs::Sweep s = runs::read_sweep(p.text("sweep"), p.text("scenes"));
   const std::string out = p.text("out");
   check_writable(out, "--out");
-  nlohmann::json map = pipeline::limits_map(s, p.text("dir"), published_map(p));
+  nlohmann::json map = analysis::limits_map(s, p.text("dir"), published_map(p));
   map["meta"] = provenance("map", p, argc, argv);
   write_file_atomically(out, dump_json(map));
-  if (p.has("table")) write_file_atomically(p.text("table"), pipeline::map_table(map));
-  if (p.has("boundaries"))
-    write_file_atomically(p.text("boundaries"), pipeline::boundary_table(map));
+  if (p.has("table")) write_file_atomically(p.text("table"), report::map_table(map));
+  if (p.has("boundaries")) write_file_atomically(p.text("boundaries"), report::boundary_table(map));
   if (p.has("numbers")) {
-    pipeline::LatexNumbers n;
-    pipeline::map_numbers(map, pipeline::latex_key(s.name), n);
+    report::LatexNumbers n;
+    report::map_numbers(map, report::latex_key(s.name), n);
     write_file_atomically(p.text("numbers"), n.text());
   }
   return 0;

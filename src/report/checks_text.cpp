@@ -3,7 +3,9 @@
 #include "report/latex_numbers.h"
 #include "report/summary_names.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 
 std::string check_quantity_latex(const CheckResult& r) {
   switch (r.quantity_name) {
@@ -36,8 +38,8 @@ std::string check_quantity_latex(const CheckResult& r) {
     case Quantity::FitInBracket:
       return "fit of $C$ inside its bracket (before the widening with $e$)";
     case Quantity::RiseWidening:
-      return "hydro rise width at $e=" + latex_exact(r.e) + "$ minus at $e=" +
-             latex_exact(r.e_before) + "$ (widening as $e\\to1$)";
+      return "hydro rise width at $e=" + latex_exact(r.e) +
+             "$ minus at $e=" + latex_exact(r.e_before) + "$ (widening as $e\\to1$)";
     case Quantity::ShootingN0:
       return "shooting $n(0)$ over the exact solution's";
     case Quantity::ShootingT:
@@ -52,4 +54,4 @@ std::string check_quantity_latex(const CheckResult& r) {
   return latex_text(r.quantity);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

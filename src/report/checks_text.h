@@ -4,9 +4,9 @@
 
 #include "analysis/checks.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 // The quantity of `r` as the report's table of checks names it; an unnamed one as its text.
-std::string check_quantity_latex(const CheckResult& r);
+std::string check_quantity_latex(const analysis::CheckResult& r);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -8,7 +8,9 @@
 #include "report/claims_table.h"
 #include "report/claims_text.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 
 namespace {
 // Seven significant digits: what the table shows and more, and the same text on every build of
@@ -112,4 +114,4 @@ nlohmann::json one_commuter_json(const std::vector<OneCommuterScene>& scenes) {
   return j;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -7,7 +7,9 @@
 #include "report/claims_text.h"
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 
 std::string settling_time(const Claim& c) {
   const Settling s = settling(c);
@@ -182,4 +184,4 @@ void one_commuter_numbers(LatexNumbers& out, const std::vector<OneCommuterScene>
   out.set("onecommuter", "table", table);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -6,7 +6,9 @@
 #include "common/error.h"
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 
 namespace {
 
@@ -51,10 +53,10 @@ std::string widths(const ClaimFacts& f) {
 }
 
 std::string interval(const CInterval& p) {
-  return std::isnan(p.lo) ? std::string("none (least $\\chi^2_{\\mathrm{red}}=") +
-                                latex_number(p.least_chi2, 3) +
-                                "$ at $C=" + latex_number(p.best_chi2, 2) + "$)"
-                          : "$[" + latex_number(p.lo, 3) + ", " + latex_number(p.hi, 3) + "]$";
+  return std::isnan(p.lo)
+             ? std::string("none (least $\\chi^2_{\\mathrm{red}}=") +
+                   latex_number(p.least_chi2, 3) + "$ at $C=" + latex_number(p.best_chi2, 2) + "$)"
+             : "$[" + latex_number(p.lo, 3) + ", " + latex_number(p.hi, 3) + "]$";
 }
 
 // One C: the scenes' intervals of C and the fits' C.
@@ -130,12 +132,13 @@ std::pair<std::string, std::string> statement_and_measured(const Claim& c) {
                 " (blocking errors)"};
   if (g == "narrows") {
     const bool density = c.scene == "density";
-    return {"MD transition narrows as $e\\to1$: ``very sharp density and temperature profiles'' "
-            "(Fig.~4(a, b))",
-            std::string(density ? "the density's rise, 10--90\\,\\% of it"
-                                : "the temperature's fall, 90--10\\,\\% of it") +
-                ": relative change of its width $e=" + latex_exact(f.e_sharp) + "$ over $e=" +
-                latex_exact(f.e_rough) + "$, " + scene(f, 0) + " over " + scene(f, 1) + widths(f)};
+    return {
+        "MD transition narrows as $e\\to1$: ``very sharp density and temperature profiles'' "
+        "(Fig.~4(a, b))",
+        std::string(density ? "the density's rise, 10--90\\,\\% of it"
+                            : "the temperature's fall, 90--10\\,\\% of it") +
+            ": relative change of its width $e=" + latex_exact(f.e_sharp) + "$ over $e=" +
+            latex_exact(f.e_rough) + "$, " + scene(f, 0) + " over " + scene(f, 1) + widths(f)};
   }
   if (g == "widens")
     return {"hydrodynamic transition widens as $e\\to1$ (Fig.~4(c, d))",
@@ -166,12 +169,13 @@ std::pair<std::string, std::string> statement_and_measured(const Claim& c) {
                 latex_number(f.half_md, 4) + "$), " + scene(f, 0) + ", " + system_text(f) + "; " +
                 boundary_latex(f)};
   if (g == "vanish")
-    return {"$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ in the paper's "
-            "numerical solution (Sec.~III)",
-            "where the closed form's $\\tilde T$ falls below the double round-off $2^{-53}$, "
-            "minus $L/d$, " +
-                scene(f, 0) + " (the closed form itself: $\\log_{10}\\tilde T=" +
-                latex_number(f.lnT_wall / std::log(10.0), 4) + "$ at the wall, never 0)"};
+    return {
+        "$\\tilde\\Phi$, $\\tilde T$ vanish at a point $\\tilde x_1<L/d$ in the paper's "
+        "numerical solution (Sec.~III)",
+        "where the closed form's $\\tilde T$ falls below the double round-off $2^{-53}$, "
+        "minus $L/d$, " +
+            scene(f, 0) + " (the closed form itself: $\\log_{10}\\tilde T=" +
+            latex_number(f.lnT_wall / std::log(10.0), 4) + "$ at the wall, never 0)"};
   if (g == "onec") return {"one constant $C$ serves every scene (Sec.~III)", one_c_measured(f)};
   throw UsageError("claim words: no words for the claim \"" + g + "\"");
 }
@@ -184,4 +188,4 @@ ClaimWords claim_words(const Claim& c) {
           unsettled_text(c)};
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -6,7 +6,7 @@
 
 #include "analysis/claims.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 struct ClaimWords {
   std::string statement;  // the paper's statement
@@ -16,6 +16,6 @@ struct ClaimWords {
 };
 
 // A UsageError for a group it has no words for.
-ClaimWords claim_words(const Claim& c);
+ClaimWords claim_words(const analysis::Claim& c);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -13,7 +13,9 @@
 #include "observers/gas_count.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 struct Quantity {
@@ -276,4 +278,4 @@ void convergence_numbers(LatexNumbers& out, const nlohmann::json& plan, const Da
   gas_episode_numbers(out, report, where, run);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

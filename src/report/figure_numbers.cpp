@@ -10,7 +10,9 @@
 #include "common/json_file.h"
 #include "runs/two_rods.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 std::string named_stem(const nlohmann::json& plan, const char* section, const char* key) {
@@ -155,4 +157,4 @@ void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoc
   if (fits.size() >= 2) out.number("cfits", "ratio", fits[1].C / fits[0].C, 3);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

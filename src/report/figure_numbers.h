@@ -9,8 +9,9 @@
 #include "analysis/checks.h"
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
-void figure_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where);
+void figure_numbers(LatexNumbers& out, const nlohmann::json& plan,
+                    const analysis::DataLocation& where);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 namespace {
 
 std::string fixed(double v, int decimals) {
@@ -118,4 +118,4 @@ std::string LatexNumbers::text() const {
   return t;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

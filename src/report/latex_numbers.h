@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 // v with `digits` significant digits; large and small magnitudes, and integers of more digits
 // than kept from 1000 on, in scientific notation (534043 with one digit: 5\times10^{5}).
@@ -48,4 +48,4 @@ class LatexNumbers {
   std::map<std::pair<std::string, std::string>, std::string> values_;
 };
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -10,7 +10,9 @@
 #include "common/json_file.h"
 #include "observers/cluster_state.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -163,4 +165,4 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
   out.exact(stem, "fluidcount", static_cast<double>(fluids.size()));
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

@@ -6,7 +6,7 @@
 
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 // The map's table for gnuplot, one row a point (columns in its header), and the boundaries.
 std::string map_table(const nlohmann::json& map);
@@ -15,4 +15,4 @@ std::string boundary_table(const nlohmann::json& map);
 // The report's sentences' numbers, under the stem `stem`.
 void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumbers& out);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

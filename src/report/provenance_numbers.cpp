@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 
 void provenance_numbers(LatexNumbers& out, const std::map<std::string, Source>& sources,
                         const std::string& fidelity) {
@@ -45,4 +47,4 @@ void provenance_numbers(LatexNumbers& out, const std::map<std::string, Source>& 
   out.set("build", "sources", text);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

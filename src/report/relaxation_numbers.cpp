@@ -12,7 +12,9 @@
 #include "runs/relaxation.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 // One observable's tau as the table shows it: "tau [lo, hi]", beta, when resolved, the first
@@ -65,4 +67,4 @@ void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const Dat
   out.number("relax", "taus", runs::kTransientTaus, 1);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

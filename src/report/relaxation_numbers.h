@@ -12,8 +12,9 @@
 #include "analysis/checks.h"
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
-void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLocation& where);
+void relaxation_numbers(LatexNumbers& out, const nlohmann::json& plan,
+                        const analysis::DataLocation& where);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

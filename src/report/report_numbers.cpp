@@ -14,7 +14,9 @@
 #include "report/checks_text.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 double meta_number(const nlohmann::json& meta, const char* key) {
@@ -578,4 +580,4 @@ std::string width_table(const std::vector<WidthRow>& rows) {
   return t;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

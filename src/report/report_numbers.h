@@ -12,15 +12,15 @@
 #include "analysis/run_data.h"
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 struct WidthRow {
   double e = 0;
   double md = 0, md_err = 0, hydro = 0;  // md: the scene's summary spread_S and its error
   bool md_converged = false;
   int replicas = 0;
-  std::vector<double> md_replicas;       // each replica's own S
-  std::optional<ModelData> hydro_model;  // the hydro run (for the model at other Cs)
+  std::vector<double> md_replicas;                 // each replica's own S
+  std::optional<analysis::ModelData> hydro_model;  // the hydro run (for the model at other Cs)
 };
 
 struct ReportNumbers {
@@ -31,9 +31,10 @@ struct ReportNumbers {
 
 // Every data file is named by the plan (paper/checks.json): the MD scenes of its checks, and its
 // "report" (model runs, transition-width runs) and "benchmarks" sections.
-ReportNumbers collect_report_numbers(const nlohmann::json& plan, const DataLocation& where);
+ReportNumbers collect_report_numbers(const nlohmann::json& plan,
+                                     const analysis::DataLocation& where);
 
 // The table behind the transition-width figure: e, S_md, S_md_err, S_hydro, replicas, converged.
 std::string width_table(const std::vector<WidthRow>& rows);
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

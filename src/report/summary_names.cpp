@@ -2,7 +2,7 @@
 
 #include "report/latex_numbers.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 
 std::string summary_latex_name(const std::string& name) {
   if (name == "dilute_n") return "the window's $\\tilde n$";
@@ -13,4 +13,4 @@ std::string summary_latex_name(const std::string& name) {
   return latex_text(name);
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

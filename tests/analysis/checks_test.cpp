@@ -30,7 +30,7 @@ void write_run(const std::string& dir, const std::string& stem, int replicas) {
 }  // namespace
 
 TEST_CASE("A check on a quantity that is not converged is neither passed nor failed",
-          "[pipeline]") {
+          "[analysis]") {
   const std::string dir = test::scratch("checks_test");
   REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
   write_run(dir, "one", 1);
@@ -39,13 +39,13 @@ TEST_CASE("A check on a quantity that is not converged is neither passed nor fai
        {{{"figure", "t"}, {"kind", "dilute-centre-density"}, {"md", "one"}},
         {{"figure", "t"}, {"kind", "dilute-temperature"}, {"md", "one"}},
         {{"figure", "t"}, {"kind", "mass"}, {"md", "one"}}}}};
-  const auto results = pipeline::run_plan(plan, {dir, ""});
+  const auto results = analysis::run_plan(plan, {dir, ""});
   REQUIRE(results.size() == 3);
   // One replica: no scatter to compare with, so the window quantities are not converged.
   for (int i : {0, 1}) {
-    CAPTURE(pipeline::describe(results[i]));
+    CAPTURE(analysis::describe(results[i]));
     CHECK_FALSE(results[i].converged);
-    CHECK(pipeline::describe(results[i]).rfind("NOT CONVERGED", 0) == 0);
+    CHECK(analysis::describe(results[i]).rfind("NOT CONVERGED", 0) == 0);
     CHECK(results[i].why.find("one replica") != std::string::npos);
   }
   // The mass has no statistical error: it is judged as before.
@@ -55,7 +55,7 @@ TEST_CASE("A check on a quantity that is not converged is neither passed nor fai
 }
 
 TEST_CASE("A scene's transient passes, fails or is not settled by its measured relaxation",
-          "[pipeline]") {
+          "[analysis]") {
   const std::string dir = test::scratch("checks_transient_test");
   REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
   write_run(dir, "scene", 2);
@@ -70,13 +70,13 @@ TEST_CASE("A scene's transient passes, fails or is not settled by its measured r
   auto with_needed = [&](const nlohmann::json& needed) {
     std::ofstream(dir + "/scene-relaxation-cluster.json")
         << dump_json({{"transient_needed_t0", needed}, {"slowest", "spread_S"}});
-    const auto r = pipeline::run_plan(plan, {dir, ""});
+    const auto r = analysis::run_plan(plan, {dir, ""});
     REQUIRE(r.size() == 1);
     return r.front();
   };
   const auto shorter = with_needed(200.0), longer = with_needed(500.0),
              unknown = with_needed(nullptr);
-  CAPTURE(pipeline::describe(shorter), pipeline::describe(longer), pipeline::describe(unknown));
+  CAPTURE(analysis::describe(shorter), analysis::describe(longer), analysis::describe(unknown));
   CHECK((shorter.passed && shorter.converged));
   CHECK((!longer.passed && longer.converged));
   CHECK_FALSE(unknown.converged);
@@ -84,7 +84,7 @@ TEST_CASE("A scene's transient passes, fails or is not settled by its measured r
 }
 
 TEST_CASE("A missing data file fails its checks, or in a partial release leaves them unpublished",
-          "[pipeline]") {
+          "[analysis]") {
   const std::string dir = test::scratch("checks_missing_test");
   REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
   write_run(dir, "one", 2);
@@ -92,26 +92,26 @@ TEST_CASE("A missing data file fails its checks, or in a partial release leaves 
                                 {{{"figure", "t"}, {"kind", "mass"}, {"md", "one"}},
                                  {{"figure", "t"}, {"kind", "mass"}, {"md", "absent"}}}}};
   SECTION("by default the missing run's check fails") {
-    const auto results = pipeline::run_plan(plan, {dir, ""});
+    const auto results = analysis::run_plan(plan, {dir, ""});
     REQUIRE(results.size() == 2);
     CHECK(results[0].passed);
-    CAPTURE(pipeline::describe(results[1]));
+    CAPTURE(analysis::describe(results[1]));
     CHECK(results[1].published);
     CHECK(results[1].converged);
     CHECK_FALSE(results[1].passed);
   }
   SECTION("with missing files allowed it is unpublished, and the present one still judged") {
-    const auto results = pipeline::run_plan(plan, {dir, "", true});
+    const auto results = analysis::run_plan(plan, {dir, "", true});
     REQUIRE(results.size() == 2);
     CHECK(results[0].passed);
     CHECK(results[0].published);
-    CAPTURE(pipeline::describe(results[1]));
+    CAPTURE(analysis::describe(results[1]));
     CHECK_FALSE(results[1].published);
-    CHECK(pipeline::describe(results[1]).rfind("NOT PUBLISHED t: mass [md result", 0) == 0);
+    CHECK(analysis::describe(results[1]).rfind("NOT PUBLISHED t: mass [md result", 0) == 0);
   }
   SECTION("a file that exists but is damaged fails even so") {
     std::ofstream(dir + "/absent.json") << "{ not json";
-    const auto results = pipeline::run_plan(plan, {dir, "", true});
+    const auto results = analysis::run_plan(plan, {dir, "", true});
     REQUIRE(results.size() == 2);
     CHECK(results[1].published);
     CHECK_FALSE(results[1].passed);
@@ -120,29 +120,29 @@ TEST_CASE("A missing data file fails its checks, or in a partial release leaves 
   REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
 }
 
-TEST_CASE("A check and the claim on the same quantity never disagree", "[pipeline][claims]") {
+TEST_CASE("A check and the claim on the same quantity never disagree", "[analysis][claims]") {
   const std::string dir = test::scratch("checks_claims_test");
   REQUIRE(system(("mkdir -p " + dir).c_str()) == 0);
   write_run(dir, "scene", 2);
   const std::string path = dir + "/scene.json";
   nlohmann::json j = nlohmann::json::parse(std::ifstream(path));
-  const pipeline::System s{20, 1000.0, 1.0, 0.99, 1.0};
-  const pipeline::Band band = pipeline::footnote27_band(s);
+  const analysis::System s{20, 1000.0, 1.0, 0.99, 1.0};
+  const analysis::Band band = analysis::footnote27_band(s);
   // The plateau inside footnote 27's band, a little outside it (within three errors), and far
   // outside it, with a converged error: the check passes exactly when the claim does not
   // disagree.
   for (const double v : {0.5 * (band.lo + band.hi), band.hi + 0.002, band.hi + 0.05}) {
     j["meta"]["observables"]["plateau_T"] = {{"value", v}, {"error", 0.001}, {"converged", true}};
     std::ofstream(path) << dump_json(j);
-    const auto check = pipeline::run_check(
+    const auto check = analysis::run_check(
         {{"figure", "t"}, {"kind", "dilute-temperature"}, {"md", "scene"}}, {dir, ""});
-    const auto m = pipeline::load_md(path);
-    const pipeline::Claim claim =
-        pipeline::plateau_claim(m, "scene", pipeline::observed_plateau_T(m));
-    const pipeline::Verdict verdict = pipeline::verdict(claim);
-    CAPTURE(v, band.lo, band.hi, pipeline::describe(check.at(0)), pipeline::verdict_name(verdict));
+    const auto m = analysis::load_md(path);
+    const analysis::Claim claim =
+        analysis::plateau_claim(m, "scene", analysis::observed_plateau_T(m));
+    const analysis::Verdict verdict = analysis::verdict(claim);
+    CAPTURE(v, band.lo, band.hi, analysis::describe(check.at(0)), analysis::verdict_name(verdict));
     CHECK(check.at(0).converged);
-    CHECK(check.at(0).passed == (verdict != pipeline::Verdict::Disagrees));
+    CHECK(check.at(0).passed == (verdict != analysis::Verdict::Disagrees));
   }
   REQUIRE(system(("rm -rf " + dir).c_str()) == 0);
 }

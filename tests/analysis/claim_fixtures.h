@@ -9,8 +9,8 @@
 
 namespace knudsen::test {
 
-inline pipeline::Claim claim(double v, double s, double lo, double hi, bool converged = true) {
-  pipeline::Claim c;
+inline analysis::Claim claim(double v, double s, double lo, double hi, bool converged = true) {
+  analysis::Claim c;
   c.value = v;
   c.error = s;
   c.lo = lo;
@@ -20,17 +20,17 @@ inline pipeline::Claim claim(double v, double s, double lo, double hi, bool conv
 }
 
 // A claim whose error is not converged, with these replica values.
-inline pipeline::Claim unconverged(std::vector<double> replicas, double lo, double hi) {
-  pipeline::Claim c = claim(0.0, 1.0, lo, hi, false);
+inline analysis::Claim unconverged(std::vector<double> replicas, double lo, double hi) {
+  analysis::Claim c = claim(0.0, 1.0, lo, hi, false);
   c.replicas = std::move(replicas);
   return c;
 }
 
 // One claim ("onerod") judged in one scene per value, each value +- 0.0005 against [0, 0.01].
-inline std::vector<pipeline::Claim> scene_rows(const std::vector<double>& values) {
-  std::vector<pipeline::Claim> out;
+inline std::vector<analysis::Claim> scene_rows(const std::vector<double>& values) {
+  std::vector<analysis::Claim> out;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    pipeline::Claim c = claim(values[i], 0.0005, 0.0, 0.01);
+    analysis::Claim c = claim(values[i], 0.0005, 0.0, 0.01);
     c.group = "onerod";
     c.scene = "scene" + std::to_string(i);
     c.key = c.group + "-" + c.scene;

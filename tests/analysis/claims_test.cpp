@@ -15,7 +15,7 @@
 #include "analysis/measures.h"
 #include "approx.h"
 
-using namespace knudsen::pipeline;
+using namespace knudsen::analysis;
 using knudsen::test::approx;
 using knudsen::test::claim;
 using knudsen::test::scene_rows;
@@ -27,7 +27,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 TEST_CASE("A claim is confirmed only when the whole 3-sigma range lies inside its interval",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   CHECK(verdict(claim(0.05, 0.001, 0.045, 0.055)) == Verdict::Confirmed);
   CHECK(verdict(claim(0.05, 0.00166, 0.045, 0.055)) == Verdict::Confirmed);   // 3s = 0.00498
   CHECK(verdict(claim(0.05, 0.00168, 0.045, 0.055)) == Verdict::NotSettled);  // 3s = 0.00504
@@ -38,7 +38,7 @@ TEST_CASE("A claim is confirmed only when the whole 3-sigma range lies inside it
 }
 
 TEST_CASE("A claim disagrees only when the whole 3-sigma range lies outside its interval",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   CHECK(verdict(claim(1.0, 0.1, -kInf, 0.0)) == Verdict::Disagrees);    // 1 - 0.3 > 0
   CHECK(verdict(claim(0.25, 0.1, -kInf, 0.0)) == Verdict::NotSettled);  // 0.25 - 0.3 < 0
   CHECK(verdict(claim(-1.0, 0.1, 0.0, kInf)) == Verdict::Disagrees);
@@ -46,7 +46,7 @@ TEST_CASE("A claim disagrees only when the whole 3-sigma range lies outside its 
 }
 
 TEST_CASE("A measurement whose error is not converged or not finite settles nothing",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   CHECK(verdict(claim(0.05, 0.0001, 0.045, 0.055, false)) == Verdict::NotSettled);
   CHECK(verdict(claim(5.0, 0.0001, 0.045, 0.055, false)) == Verdict::NotSettled);
   CHECK(verdict(claim(NAN, 0.0, 0.0, 1.0)) == Verdict::NotSettled);
@@ -55,7 +55,7 @@ TEST_CASE("A measurement whose error is not converged or not finite settles noth
 }
 
 TEST_CASE("A run's own summary of an observable sets the claim's error and convergence",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   // The summaries md writes: {"value", "error", "converged"}; null where not finite.
   knudsen::runs::MdResult m;
   m.sys = {187, 1000.0, 1.0, 0.9999, 1.0};
@@ -71,7 +71,7 @@ TEST_CASE("A run's own summary of an observable sets the claim's error and conve
 }
 
 TEST_CASE("A claim that is not settled knows how long a run would settle it",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   // 1 +- 0.1 against [0.9, 2]: the lower end 0.1 away, inside the 3-sigma range.
   Claim c = claim(1.0, 0.1, 0.9, 2.0);
   c.averaged_t0 = 1e6;
@@ -98,7 +98,7 @@ TEST_CASE("A claim that is not settled knows how long a run would settle it",
 }
 
 TEST_CASE("A claim whose error is not converged is decided when every replica lies on one side",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   const std::vector<double> above = {2.1, 2.5, 3.0, 2.2, 9.0, 2.05, 2.7, 2.3};
   SECTION("all replicas above the interval: disagrees, by the replicas") {
     const Decision d = decide(unconverged(above, 0.0, 2.0));
@@ -156,7 +156,7 @@ double decided_fraction(std::mt19937_64& rng, int trials, double lo, double hi, 
 TEST_CASE(
     "On heavy-tailed replicas whose median sits at an end the rule decides falsely less "
     "often than its level",
-    "[pipeline][claims]") {
+    "[analysis][claims]") {
   // Any verdict is false here: the truth lies on the end. Three binomial standard errors of
   // slack on the rate.
   const std::uint64_t seed = 20261221;
@@ -183,7 +183,7 @@ TEST_CASE(
 TEST_CASE(
     "On replicas made of rare heavy-tailed events whose mean sits at an end the rule's "
     "false-decision rate is what docs/claims.md states",
-    "[pipeline][claims]") {
+    "[analysis][claims]") {
   // Each replica: the mean of its Poisson(events) rare events, each of Pareto(2.5) size (finite
   // variance, infinite skewness), plus a small normal noise; the true mean (the interval's lower
   // end) lies above the median, so "every replica below" comes too often when events are few.
@@ -208,7 +208,7 @@ TEST_CASE(
   CHECK(few > kSignLevel);  // the limitation docs/claims.md states
 }
 
-TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][claims]") {
+TEST_CASE("The rule decides when the replicas agree on a side", "[analysis][claims]") {
   const std::uint64_t seed = 11;
   const int trials = 2000;
   std::mt19937_64 rng(seed);
@@ -219,7 +219,7 @@ TEST_CASE("The rule decides when the replicas agree on a side", "[pipeline][clai
 }
 
 TEST_CASE("A claim judged in several scenes holds only where every scene confirms it",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   SECTION("every scene inside: confirmed, one claim of three rows") {
     const auto v = claim_verdicts(scene_rows({0.002, 0.004, 0.005}));
     REQUIRE(v.size() == 1);
@@ -269,7 +269,7 @@ void summary(knudsen::runs::MdResult& m, const char* name, double v, double err)
 }  // namespace
 
 TEST_CASE("Each claim's band holds the paper's statement on a profile that obeys it",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   auto m = edge_md(187, 3.0, 0.0);
   SECTION("Eq. (17): one rod over its centre's range is agreement at the model's resolution") {
     summary(m, "dilute_n", commuter_centre_density(m.sys), 1e-8);
@@ -313,7 +313,7 @@ TEST_CASE("Each claim's band holds the paper's statement on a profile that obeys
   }
 }
 
-TEST_CASE("The transition narrows when both of its halves narrow", "[pipeline][claims]") {
+TEST_CASE("The transition narrows when both of its halves narrow", "[analysis][claims]") {
   const auto wide = edge_md(187, 8.0, 0.0), sharp = edge_md(187, 3.0, 0.0);
   const auto rows = narrowing_claims(wide, sharp, {}, {}, "wide", "sharp");
   REQUIRE(rows.size() == 2);
@@ -329,8 +329,8 @@ TEST_CASE("The transition narrows when both of its halves narrow", "[pipeline][c
 namespace {
 
 // A fit of C = 600 at N = 187, e = 0.9999, with eight replicas' leave-one-out values.
-knudsen::pipeline::ModelData fitted_model(std::vector<double> loo) {
-  knudsen::pipeline::ModelData h;
+knudsen::analysis::ModelData fitted_model(std::vector<double> loo) {
+  knudsen::analysis::ModelData h;
   h.sys = {187, 1000.0, 1.0, 0.9999, 1.0};
   h.meta["params"]["model"] = "vdw";
   h.meta["C"] = 600.0;
@@ -340,7 +340,7 @@ knudsen::pipeline::ModelData fitted_model(std::vector<double> loo) {
 
 }  // namespace
 
-TEST_CASE("The route through C evaluates the model at each replica's C", "[pipeline][claims]") {
+TEST_CASE("The route through C evaluates the model at each replica's C", "[analysis][claims]") {
   const std::vector<double> loo = {590, 600, 610, 605, 595, 602, 598, 600};
   const auto h = fitted_model(loo);
   SECTION("the replicas' C are the jackknife pseudo-values") {
@@ -380,7 +380,7 @@ TEST_CASE("The route through C evaluates the model at each replica's C", "[pipel
   }
 }
 
-TEST_CASE("One C serves two scenes when their intervals of C meet", "[pipeline][claims]") {
+TEST_CASE("One C serves two scenes when their intervals of C meet", "[analysis][claims]") {
   CProfile a, b;
   a.lo = 500, a.hi = 700, a.fitted = 600, a.chi2_allowed = 1.1;
   b.lo = 650, b.hi = 900, b.fitted = 800, b.chi2_allowed = 1.1;
@@ -397,7 +397,7 @@ TEST_CASE("One C serves two scenes when their intervals of C meet", "[pipeline][
   }
 }
 
-TEST_CASE("The profile in C finds the C of a model profile", "[pipeline][claims]") {
+TEST_CASE("The profile in C finds the C of a model profile", "[analysis][claims]") {
   // MD data that are the model itself at C = 1000 (bin averages), with small errors: the
   // interval holds 1000, and the model at C = 100 lies far outside the errors.
   const auto h = fitted_model({600, 600, 600, 600, 600, 600, 600, 600});

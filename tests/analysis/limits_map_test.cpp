@@ -8,7 +8,7 @@
 
 #include "../approx.h"
 
-using namespace knudsen::pipeline;
+using namespace knudsen::analysis;
 using knudsen::test::approx;
 
 namespace {
@@ -27,7 +27,7 @@ nlohmann::json point(long long N, double ne, double share, const std::string& st
 }  // namespace
 
 TEST_CASE("The one-commuter share's half is interpolated in log N epsilon, start by start",
-          "[pipeline][limits]") {
+          "[analysis][limits]") {
   const nlohmann::json points = {point(20, 0.01, 0.9, "one commuter", 0.9, "one commuter"),
                                  point(20, 1, 0.3, "several commuters", 0.3, "several commuters"),
                                  point(20, 0.1, 0.7, "one commuter", 0.7, "one commuter")};
@@ -46,7 +46,7 @@ TEST_CASE("The one-commuter share's half is interpolated in log N epsilon, start
   CHECK(b[0]["starts_disagree"].empty());
 }
 
-TEST_CASE("Fluidization is bracketed from both starts", "[pipeline][limits]") {
+TEST_CASE("Fluidization is bracketed from both starts", "[analysis][limits]") {
   // The homogeneous start stays fluid up to 1e-2, where the packed one is not: epsilon_crit lies
   // above 1e-2 / N, and at or below the next point, where both are clustered.
   const nlohmann::json points = {point(187, 1e-4, 0.0, "fluidized", 0.0, "fluidized"),
@@ -68,7 +68,7 @@ TEST_CASE("Fluidization is bracketed from both starts", "[pipeline][limits]") {
 }
 
 TEST_CASE("A start's state is read from its dilute window and its gas count",
-          "[pipeline][limits][state]") {
+          "[analysis][limits][state]") {
   SECTION("a dense homogeneous gas with no wide gap is fluidized, however long k = 1 holds") {
     // The published homogeneous start of N = 567, N epsilon = 0.1: n = 0.36 in the window, 156
     // times one rod over the free length, and k = 1 all the time.
@@ -88,7 +88,7 @@ TEST_CASE("A start's state is read from its dilute window and its gas count",
 }
 
 TEST_CASE("The map's tally counts a point with a failed start apart from the states",
-          "[pipeline][limits]") {
+          "[analysis][limits]") {
   nlohmann::json ok = point(20, 0.1, 0.9, "one commuter", 0.9, "one commuter");
   ok["state"] = "one commuter";
   ok["status"] = "relaxed";

@@ -6,7 +6,7 @@
 #include "approx.h"
 
 using knudsen::test::approx;
-namespace pl = knudsen::pipeline;
+namespace pl = knudsen::analysis;
 
 namespace {
 
@@ -26,7 +26,7 @@ pl::MdResult packed_md(int N, double L) {
 
 }  // namespace
 
-TEST_CASE("A packed cluster with one commuter has the right mass", "[pipeline]") {
+TEST_CASE("A packed cluster with one commuter has the right mass", "[analysis]") {
   const pl::MdResult m = packed_md(187, 1000);
   SECTION("the binned density integrates to N") {
     CHECK(pl::md_mass(m).value == approx(187, 1e-12));
@@ -37,7 +37,7 @@ TEST_CASE("A packed cluster with one commuter has the right mass", "[pipeline]")
   }
 }
 
-TEST_CASE("Footnote 27's temperature is the regained speed ratio", "[pipeline]") {
+TEST_CASE("Footnote 27's temperature is the regained speed ratio", "[analysis]") {
   const pl::System s{567, 1000, 1, 0.9999, 1};
   SECTION("it is about 1 - (N-1)(1-e) for small (N-1)(1-e)") {
     CHECK(pl::footnote27_temperature(s) == approx(1 - 566 * 1e-4, 2e-3));
@@ -49,7 +49,7 @@ TEST_CASE("Footnote 27's temperature is the regained speed ratio", "[pipeline]")
 }
 
 TEST_CASE("The widths of the transition are the 10-90 % distances of its two halves",
-          "[pipeline]") {
+          "[analysis]") {
   // A logistic rise of scale a from the dilute density to 1 has a 10-90 % width of 2 a ln 9; a
   // logistic fall of the temperature from 1 to 0 the same. Fine bins keep the interpolation's
   // error below a hundredth of a diameter.

@@ -7,10 +7,10 @@
 
 #include "common/error.h"
 
-using namespace knudsen::pipeline;
+using namespace knudsen::analysis;
 
 TEST_CASE("A sources line is one of the three forms the pipeline writes",
-          "[pipeline][provenance]") {
+          "[analysis][provenance]") {
   CHECK(parse_source("release match", "f").from_release);
   CHECK_FALSE(parse_source("release match", "f").stale);
   CHECK(parse_source("release stale", "f").stale);

@@ -6,7 +6,7 @@
 #include "approx.h"
 
 using knudsen::test::approx;
-namespace pl = knudsen::pipeline;
+namespace pl = knudsen::analysis;
 
 namespace {
 pl::System system_of(int N, double e) {
@@ -14,7 +14,7 @@ pl::System system_of(int N, double e) {
 }
 }  // namespace
 
-TEST_CASE("Footnote 27's 5 % energy loss allows the footnote's own numbers", "[pipeline][claims]") {
+TEST_CASE("Footnote 27's 5 % energy loss allows the footnote's own numbers", "[analysis][claims]") {
   const pl::System s = system_of(567, 0.9999);  // Fig. 7's parameters, as footnote 27 says
   const pl::Band b = pl::energy_loss_band(s);
   CAPTURE(b.lo, b.hi);
@@ -28,7 +28,7 @@ TEST_CASE("Footnote 27's 5 % energy loss allows the footnote's own numbers", "[p
   CHECK(b.why.find("approximately 5%") != std::string::npos);
 }
 
-TEST_CASE("Footnote 27's plateau band holds both of its forms", "[pipeline][claims]") {
+TEST_CASE("Footnote 27's plateau band holds both of its forms", "[analysis][claims]") {
   for (const auto& s : {system_of(567, 0.9999), system_of(187, 0.9999), system_of(187, 0.999)}) {
     const pl::Band b = pl::footnote27_band(s);
     CAPTURE(s.N, s.e, b.lo, b.hi);
@@ -47,7 +47,7 @@ TEST_CASE("Footnote 27's plateau band holds both of its forms", "[pipeline][clai
 }
 
 TEST_CASE("Eq. (17) at the boundary region's resolution allows both one-rod densities",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   const pl::System s = system_of(187, 0.9999);
   const double x1 = s.x1_packed();
   SECTION("a boundary region around x1 holds the free length and the centre's range") {
@@ -69,7 +69,7 @@ TEST_CASE("Eq. (17) at the boundary region's resolution allows both one-rod dens
 }
 
 TEST_CASE("Always one rod in the gas allows under 1 % of the time with more",
-          "[pipeline][claims]") {
+          "[analysis][claims]") {
   const pl::Band b = pl::one_rod_band();
   CHECK(b.contains(0.0));
   CHECK(b.contains(0.0099));

@@ -7,10 +7,10 @@
 #include "approx.h"
 
 using knudsen::test::approx;
-namespace pl = knudsen::pipeline;
+namespace pl = knudsen::analysis;
 
 TEST_CASE("An error falling as a power of the CPU time has that power as its log-log slope",
-          "[pipeline]") {
+          "[analysis]") {
   const std::vector<double> cpu = {1, 10, 100, 1000};
   std::vector<double> err;
   for (double c : cpu) err.push_back(0.3 * std::pow(c, -0.5));
@@ -21,7 +21,7 @@ TEST_CASE("An error falling as a power of the CPU time has that power as its log
   }
 }
 
-TEST_CASE("The CPU time to reach an error interpolates the series in log-log", "[pipeline]") {
+TEST_CASE("The CPU time to reach an error interpolates the series in log-log", "[analysis]") {
   pl::WorkPrecisionSeries s;
   s.dur = {1, 2, 3};
   s.cpu = {1, 100, 10000};

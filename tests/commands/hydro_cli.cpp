@@ -91,10 +91,10 @@ TEST_CASE("A fit of C that runs to its bound is reported, and the checks on it f
                                          {"models",
                                           {std::filesystem::path(other).stem().string(),
                                            std::filesystem::path(fitted).stem().string()}}}}}};
-    const auto results = knudsen::pipeline::run_plan(
+    const auto results = knudsen::analysis::run_plan(
         plan_json, {std::filesystem::path(fitted).parent_path().string(), ""});
     REQUIRE(results.size() == 1);
-    INFO(knudsen::pipeline::describe(results[0]));
+    INFO(knudsen::analysis::describe(results[0]));
     CHECK_FALSE(results[0].passed);
     CHECK(results[0].converged);
     CHECK(results[0].relation.find("ran to its bound C = 1e+06") != std::string::npos);

@@ -13,7 +13,8 @@
 #include "report/report_numbers.h"
 
 using namespace knudsen::test;
-namespace pl = knudsen::pipeline;
+namespace analysis = knudsen::analysis;
+namespace report = knudsen::report;
 
 namespace {
 
@@ -83,11 +84,12 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
         {{"figure", "f"}, {"kind", "x-cm-bound"}, {"md", "run"}}}}};
 
   SECTION("the checks measure the same values against the same expectations") {
-    const auto ca = pl::run_plan(plan, {kUnitD.dir, ""}), cb = pl::run_plan(plan, {kHalfD.dir, ""});
+    const auto ca = analysis::run_plan(plan, {kUnitD.dir, ""}),
+               cb = analysis::run_plan(plan, {kHalfD.dir, ""});
     REQUIRE(ca.size() == cb.size());
     REQUIRE(ca.size() >= 8);
     for (std::size_t i = 0; i < ca.size(); ++i) {
-      INFO(pl::describe(ca[i]) << "\n" << pl::describe(cb[i]));
+      INFO(analysis::describe(ca[i]) << "\n" << analysis::describe(cb[i]));
       CHECK(cb[i].quantity == ca[i].quantity);
       CHECK(cb[i].value == approx(ca[i].value));
       CHECK(cb[i].expected == approx(ca[i].expected));
@@ -97,8 +99,8 @@ TEST_CASE("One dimensionless system gives the same fit, checks and numbers in tw
   }
 
   SECTION("the report's numbers are the same, timings aside") {
-    const auto na = pl::collect_report_numbers(plan, {kUnitD.dir, ""});
-    const auto nb = pl::collect_report_numbers(plan, {kHalfD.dir, ""});
+    const auto na = report::collect_report_numbers(plan, {kUnitD.dir, ""});
+    const auto nb = report::collect_report_numbers(plan, {kHalfD.dir, ""});
     const std::string ta = physics_numbers(na.numbers.text()),
                       tb = physics_numbers(nb.numbers.text());
     CHECK(ta.find("kn@run@ndil") != std::string::npos);

@@ -13,7 +13,8 @@
 #include "report/claims_json.h"
 #include "report/claims_text.h"
 
-using namespace knudsen::pipeline;
+using namespace knudsen::analysis;
+using namespace knudsen::report;
 using knudsen::test::claim;
 using knudsen::test::scene_rows;
 using knudsen::test::unconverged;
@@ -31,7 +32,7 @@ bool says(const std::string& tex, const std::string& what) {
 }
 }  // namespace
 
-TEST_CASE("A claim that is not settled says how long a run would settle it", "[pipeline][claims]") {
+TEST_CASE("A claim that is not settled says how long a run would settle it", "[report][claims]") {
   // 1 +- 0.1 against [0.9, 2]: the lower end 0.1 away, inside the 3-sigma range.
   Claim c = claim(1.0, 0.1, 0.9, 2.0);
   c.averaged_t0 = 1e6;
@@ -65,7 +66,7 @@ TEST_CASE("A claim that is not settled says how long a run would settle it", "[p
 }
 
 TEST_CASE("claims.json and the report's macros give every claim its verdict and route",
-          "[pipeline][claims]") {
+          "[report][claims]") {
   Claim by_error = claim(0.05, 0.001, 0.045, 0.055);
   by_error.key = by_error.group = "loss";
   by_error.source_text = "approximately 5%";
@@ -96,7 +97,7 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   CHECK(says(tex, "(through C)"));  // the list of disagreements
 }
 
-TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipeline][claims]") {
+TEST_CASE("The claims table's headline counts claims, the rows apart", "[report][claims]") {
   auto all = scene_rows({0.002, 0.054});
   Claim other = claim(0.5, 0.01, 0.4, 0.6);
   other.key = other.group = "linear";
@@ -109,7 +110,7 @@ TEST_CASE("The claims table's headline counts claims, the rows apart", "[pipelin
   CHECK(says(tex, "kn@claims@rowcounts\\endcsname{2 are confirmed, 1 disagrees"));
 }
 
-TEST_CASE("A row says in words why nothing decides it", "[pipeline][claims]") {
+TEST_CASE("A row says in words why nothing decides it", "[report][claims]") {
   CProfile a, b;
   a.lo = 500, a.hi = 700, a.fitted = 600, a.chi2_allowed = 1.1;
   b.lo = b.hi = NAN, b.fitted = 800;

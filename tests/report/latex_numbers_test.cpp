@@ -3,9 +3,9 @@
 
 #include <catch2/catch.hpp>
 
-namespace pl = knudsen::pipeline;
+namespace pl = knudsen::report;
 
-TEST_CASE("Report numbers are written as LaTeX", "[pipeline]") {
+TEST_CASE("Report numbers are written as LaTeX", "[report]") {
   SECTION("an error keeps two significant digits and the value the same decimals") {
     CHECK(pl::latex_pm(0.97211, 0.012684) == "0.972 \\pm 0.013");
   }

@@ -5,7 +5,8 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-using namespace knudsen::pipeline;
+using namespace knudsen::analysis;
+using namespace knudsen::report;
 
 namespace {
 Source from_release(bool stale) {
@@ -31,7 +32,7 @@ std::string value(const LatexNumbers& n, const std::string& stem, const std::str
 }  // namespace
 
 TEST_CASE("A report whose runs all come from the release says so, and a mixed one names both",
-          "[pipeline][provenance]") {
+          "[report][provenance]") {
   SECTION("every run taken from the release: paper fidelity, the release's binary named") {
     LatexNumbers n;
     provenance_numbers(n, {{"fig1", from_release(false)}, {"fig3a", from_release(false)}},

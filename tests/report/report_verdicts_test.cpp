@@ -36,7 +36,7 @@ std::vector<int> literal_verdicts(const std::string& tex) {
 
 }  // namespace
 
-TEST_CASE("A sentence of the report that spells out a verdict is found", "[pipeline][claims]") {
+TEST_CASE("A sentence of the report that spells out a verdict is found", "[report][claims]") {
   const std::string old_sentence =
       "(Figure~\\ref{fig:width}.) The hydrodynamic widening at fixed $C$ is confirmed (and "
       "checked in CI).\n";
@@ -48,7 +48,7 @@ TEST_CASE("A sentence of the report that spells out a verdict is found", "[pipel
   CHECK(literal_verdicts("a 5\\,\\% change is not settled\n") == std::vector<int>{1});
 }
 
-TEST_CASE("The report takes every verdict from the claims table", "[pipeline][claims]") {
+TEST_CASE("The report takes every verdict from the claims table", "[report][claims]") {
   const std::string path = std::string(KNUDSEN_SOURCE_DIR) + "/paper/report.tex";
   std::ifstream f(path);
   REQUIRE(f);

@@ -59,8 +59,7 @@ std::string refusal(F f) {
 }
 }  // namespace
 
-TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
-          "[pipeline][sweep]") {
+TEST_CASE("A sweep over N epsilon expands into one point per valid combination", "[runs][sweep]") {
   const Dir d;
   const Sweep s =
       read_sweep(d.sweep(sweep_text(R"("N": [2, 20], "N_epsilon": [0.01, 1, 3])")), d.scenes());
@@ -92,7 +91,7 @@ TEST_CASE("A sweep over N epsilon expands into one point per valid combination",
   }
 }
 
-TEST_CASE("Points beside the grid are added after it, by e or by N epsilon", "[pipeline][sweep]") {
+TEST_CASE("Points beside the grid are added after it, by e or by N epsilon", "[runs][sweep]") {
   const Dir d;
   const Sweep s = read_sweep(d.sweep(sweep_text(R"("N": [20], "N_epsilon": [0.1],
                             "points": [{"N": 187, "e": 0.999}, {"N": 5, "N_epsilon": 2}])")),
@@ -115,7 +114,7 @@ TEST_CASE("Points beside the grid are added after it, by e or by N epsilon", "[p
         }).find("key points must be") != std::string::npos);
 }
 
-TEST_CASE("A bad sweep file is refused with a message naming the key", "[pipeline][sweep]") {
+TEST_CASE("A bad sweep file is refused with a message naming the key", "[runs][sweep]") {
   const Dir d;
   auto msg = [&](const std::string& body) {
     return refusal([&] { read_sweep(d.sweep(body), d.scenes()); });
@@ -139,7 +138,7 @@ TEST_CASE("A bad sweep file is refused with a message naming the key", "[pipelin
   CHECK(msg(bad_start).find("key starts must be") != std::string::npos);
 }
 
-TEST_CASE("Editing a sweep rewrites only the points it changes", "[pipeline][sweep]") {
+TEST_CASE("Editing a sweep rewrites only the points it changes", "[runs][sweep]") {
   const Dir d;
   const std::string out = (d.path / "out").string();
   const Sweep a =

@@ -57,7 +57,7 @@ TEST_CASE("Rods that do not approach, or an e not in 0 < e <= 1, are refused",
 }
 
 TEST_CASE("The figure-data check of Fig. 2 fails worldlines that break the rule",
-          "[runs][collision][pipeline]") {
+          "[runs][collision]") {
   const runs::Worldlines w = runs::two_rod_collision({0.9, 1.0, -0.4, 1.0, 101});
   auto check = [&](const runs::Worldlines& lines, double e) {
     nlohmann::json j = runs::worldlines_to_json(lines);
@@ -65,11 +65,11 @@ TEST_CASE("The figure-data check of Fig. 2 fails worldlines that break the rule"
     const std::string dir = test::scratch("collision_check");
     REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
     std::ofstream(dir + "/worldlines.json") << j.dump();
-    const auto r = pipeline::run_check(
+    const auto r = analysis::run_check(
         {{"figure", "fig2"}, {"kind", "collision-rule"}, {"collision", "worldlines"}}, {dir, ""});
     std::remove((dir + "/worldlines.json").c_str());
     REQUIRE(r.size() == 3);
-    for (const auto& c : r) INFO(pipeline::describe(c));
+    for (const auto& c : r) INFO(analysis::describe(c));
     return r;
   };
   for (const auto& c : check(w, 0.9)) CHECK(c.passed);

@@ -19,7 +19,7 @@ int or_failed(const std::string& out, const std::string& args) {
 }  // namespace
 
 TEST_CASE("Only the engine's inelastic collapse is recorded as a failed point",
-          "[pipeline][sweep][or-failed]") {
+          "[tools][sweep][or-failed]") {
   SECTION("a collapse (N epsilon = 19) is recorded and the wrapper succeeds") {
     const std::string out = scratch("collapse.json");
     const std::string x = scratch("collapse-md.json");
