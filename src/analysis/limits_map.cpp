@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -10,6 +9,7 @@
 #include "analysis/run_data.h"
 #include "common/error.h"
 #include "common/json_file.h"
+#include "common/number_text.h"
 #include "common/output.h"
 #include "observers/cluster_state.h"
 #include "runs/gas_statistics.h"
@@ -21,13 +21,6 @@ namespace knudsen::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A constant of a criterion in the map's words: its shortest decimal form.
-std::string constant_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 nlohmann::json estimate_json(double value, double error, bool converged, const std::string& why) {
   nlohmann::json j = {
@@ -359,11 +352,11 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
       {"state",
        "fluidized: the dilute window's density exceeds one rod over the free length, 1/(L/d - "
        "N), by more than 2 slack (N - 1) rods (slack = " +
-           constant_text(observers::ClusterState::kSlack) +
+           number_text(observers::ClusterState::kSlack) +
            " of x1, the one-commuter state's slack read from the configuration: rods spread "
            "over the free length that put the cluster's mean distance from its packed places "
            "beyond it); else one commuter if the time fraction with k = 1 is at least " +
-           constant_text(kOneCommuterShare) + "; else several commuters"},
+           number_text(kOneCommuterShare) + "; else several commuters"},
       {"agree", "the starts give the same state and k = 1 fractions within 3 combined errors or " +
                     std::to_string(kStartsDiffer)},
       {"miss",

@@ -30,12 +30,6 @@ std::string settling_time(const Claim& c) {
 
 namespace {
 
-// A value of the table in math mode; an infinite end as such.
-std::string cell(double v, int digits) {
-  if (std::isinf(v)) return v > 0 ? "$\\infty$" : "$-\\infty$";
-  return "$" + latex_number(v, digits) + "$";
-}
-
 std::string verdict_word(Verdict v) {
   return v == Verdict::Confirmed   ? "confirmed"
          : v == Verdict::Disagrees ? "\\textbf{disagrees}"
@@ -51,7 +45,7 @@ std::string counts_clause(const int counts[3]) {
 }
 
 std::string value_cell(const Claim& c) {
-  std::string value = cell(c.value, c.digits);
+  std::string value = "$" + latex_bound(c.value, c.digits) + "$";
   if (c.error > 0 && std::isfinite(c.error) && std::isfinite(c.value))
     value = "$" + latex_pm(c.value, c.error) + "$";
   return value + (c.converged ? "" : "\\,(n.c.)");

@@ -31,10 +31,7 @@ std::string band_text(double lo, double hi, int digits, ToleranceSource src) {
   const char* letter = src == ToleranceSource::PaperNumber   ? "a"
                        : src == ToleranceSource::PaperFigure ? "b"
                                                              : "c";
-  const auto end = [&](double v) {
-    return std::isinf(v) ? std::string(v > 0 ? "\\infty" : "-\\infty") : latex_number(v, digits);
-  };
-  return "$[" + end(lo) + ", " + end(hi) + "]$ (" + letter + ")";
+  return "$[" + latex_bound(lo, digits) + ", " + latex_bound(hi, digits) + "]$ (" + letter + ")";
 }
 
 // The dilute window as the measured column says it.

@@ -31,6 +31,11 @@ std::string latex_number(double v, int digits) {
   return fixed(m, digits - 1) + "\\times10^{" + std::to_string(ex) + "}";
 }
 
+std::string latex_bound(double v, int digits) {
+  if (std::isinf(v)) return v > 0 ? "\\infty" : "-\\infty";
+  return latex_number(v, digits);
+}
+
 std::string latex_exact(double v, int digits) {
   std::string s = latex_number(v, digits);
   const std::size_t times = s.find("\\times");

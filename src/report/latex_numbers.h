@@ -12,6 +12,8 @@ namespace knudsen::report {
 // v with `digits` significant digits; large and small magnitudes, and integers of more digits
 // than kept from 1000 on, in scientific notation (534043 with one digit: 5\times10^{5}).
 std::string latex_number(double v, int digits = 3);
+// latex_number with an infinite value as such (\infty, -\infty): an end of an interval.
+std::string latex_bound(double v, int digits = 3);
 // An exactly known value (a parameter, a count, a bound) with up to `digits` significant
 // digits and no trailing zeros: 0.9999, not 0.999900; 87, not 87.0.
 std::string latex_exact(double v, int digits = 6);

@@ -1,13 +1,13 @@
 #include "report/limits_numbers.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <vector>
 
 #include "analysis/limits_map.h"
 #include "common/json_file.h"
+#include "common/number_text.h"
 #include "observers/cluster_state.h"
 
 namespace knudsen::report {
@@ -25,13 +25,9 @@ double code_of_state(const nlohmann::json& s) {
   if (s == "collapse") return 5;
   return 0;
 }
-// A value of a gnuplot table: six significant digits, or NaN, which gnuplot skips, where there
-// is none.
+// A value of a gnuplot table: its number_text, or NaN, which gnuplot skips, where there is none.
 std::string gnuplot_value(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return std::isfinite(v) ? number_text(v) : "NaN";
 }
 }  // namespace
 

@@ -13,6 +13,7 @@
 
 #include "common/error.h"
 #include "common/json_file.h"
+#include "common/number_text.h"
 #include "common/output.h"
 #include "engine/system.h"
 #include "runs/observables.h"
@@ -27,12 +28,6 @@ std::string shortest(double v) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;
   }
-  return buf;
-}
-
-std::string number_name(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
@@ -170,15 +165,15 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
     SweepPoint p;
     p.N = static_cast<long long>(n);
     p.L = L;
-    p.name = "N" + number_name(n) + (e_given ? "-e" : "-Ne") + number_name(v) +
-             (named_L ? "-L" + number_name(L) : "");
+    p.name = "N" + number_text(n) + (e_given ? "-e" : "-Ne") + number_text(v) +
+             (named_L ? "-L" + number_text(L) : "");
     if (e_given) {
       p.e = v;
     } else {
       const double eps = v / n;
       if (!(eps < 1)) {
-        s.left_out.push_back(p.name + ": N epsilon = " + number_name(v) +
-                             " needs epsilon = " + number_name(eps) + " >= 1");
+        s.left_out.push_back(p.name + ": N epsilon = " + number_text(v) +
+                             " needs epsilon = " + number_text(eps) + " >= 1");
         return;
       }
       p.e = std::sqrt(1 - eps);
