@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
 namespace {
 
 std::string fixed(double v, int decimals) {
@@ -29,6 +29,11 @@ std::string latex_number(double v, int digits) {
   }
   const double m = v / std::pow(10.0, ex);
   return fixed(m, digits - 1) + "\\times10^{" + std::to_string(ex) + "}";
+}
+
+std::string latex_bound(double v, int digits) {
+  if (std::isinf(v)) return v > 0 ? "\\infty" : "-\\infty";
+  return latex_number(v, digits);
 }
 
 std::string latex_exact(double v, int digits) {
@@ -118,4 +123,4 @@ std::string LatexNumbers::text() const {
   return t;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

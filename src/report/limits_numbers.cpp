@@ -1,16 +1,18 @@
 #include "report/limits_numbers.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <vector>
 
 #include "analysis/limits_map.h"
 #include "common/json_file.h"
+#include "common/number_text.h"
 #include "observers/cluster_state.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -23,13 +25,9 @@ double code_of_state(const nlohmann::json& s) {
   if (s == "collapse") return 5;
   return 0;
 }
-// A value of a gnuplot table: six significant digits, or NaN, which gnuplot skips, where there
-// is none.
+// A value of a gnuplot table: its number_text, or NaN, which gnuplot skips, where there is none.
 std::string gnuplot_value(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return std::isfinite(v) ? number_text(v) : "NaN";
 }
 }  // namespace
 
@@ -163,4 +161,4 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
   out.exact(stem, "fluidcount", static_cast<double>(fluids.size()));
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report

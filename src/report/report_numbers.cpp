@@ -11,9 +11,12 @@
 #include "analysis/work_precision.h"
 #include "common/error.h"
 #include "common/json_file.h"
+#include "report/checks_text.h"
 #include "runs/summaries.h"
 
-namespace knudsen::pipeline {
+namespace knudsen::report {
+
+using namespace analysis;
 namespace {
 
 double meta_number(const nlohmann::json& meta, const char* key) {
@@ -514,9 +517,8 @@ void check_numbers(LatexNumbers& out, const nlohmann::json& plan, const DataLoca
     const std::string stem = where.stem_of(c.file);
     table += latex_text(c.figure) +
              (stem.empty() ? std::string() : "\\newline\\texttt{" + latex_text(stem) + "}") +
-             " & " + (c.quantity_latex.empty() ? latex_text(c.quantity) : c.quantity_latex) +
-             " & $" + latex_number(c.value, 5) + "$ & $" + latex_number(c.expected, 5) + "$ & $" +
-             latex_number(c.tolerance, 2) + "$ & " +
+             " & " + check_quantity_latex(c) + " & $" + latex_number(c.value, 5) + "$ & $" +
+             latex_number(c.expected, 5) + "$ & $" + latex_number(c.tolerance, 2) + "$ & " +
              (!c.converged ? "not converged"
               : c.passed   ? "pass"
                            : "\\textbf{FAIL}") +
@@ -578,4 +580,4 @@ std::string width_table(const std::vector<WidthRow>& rows) {
   return t;
 }
 
-}  // namespace knudsen::pipeline
+}  // namespace knudsen::report
