@@ -774,6 +774,15 @@ std::vector<Claim> measure_claims(const nlohmann::json& plan, const DataLocation
                     {own ? model_half_point(*own) : NAN, other ? model_half_point(*other) : NAN},
                     half_crossing(mb.x, mb.n, mb.n_err).value));
   }
+  for (auto& c : out)
+    for (const auto& s : c.facts.stems) {
+      const auto it = runs_by_stem.find(s);
+      if (it == runs_by_stem.end()) continue;
+      const auto& params = it->second.m.meta.at("params");
+      if (!params.contains("init"))
+        throw UsageError(it->second.m.path + ": meta.params has no init (the run's start)");
+      c.starts.push_back(params.at("init").get<std::string>());
+    }
   return out;
 }
 

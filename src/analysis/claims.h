@@ -123,6 +123,11 @@ struct Claim {
   std::vector<double> replicas;
   bool through_c = false;
   Unsettled unsettled = Unsettled::None;  // why the error route cannot decide
+  // The start of the MD runs the row is measured on (their meta.params.init: "cluster", the
+  // packed start, or "homogeneous", the paper's), one per MD stem the row names in order; empty
+  // for a row on models alone. A statement about the steady state holds for the start its runs
+  // took; the report's section "From the paper's start" says which of them the other reaches.
+  std::vector<std::string> starts;
 };
 
 // The averaging time that would settle a not-settled claim: none for a settled claim or one

@@ -23,6 +23,18 @@ nlohmann::json rounded(double v) {
   std::snprintf(b, sizeof b, "%.7g", v);
   return std::stod(b);
 }
+
+// The starts of a row's MD runs as claims.json names them (null for a row on models alone).
+nlohmann::json start_names(const std::vector<std::string>& starts) {
+  if (starts.empty()) return nullptr;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : starts)
+    out.push_back(s == "cluster"       ? "packed (the release's start)"
+                  : s == "homogeneous" ? "homogeneous (the paper's start)"
+                                       : s);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_commuter) {
@@ -56,6 +68,7 @@ nlohmann::json claims_json(const std::vector<Claim>& claims, nlohmann::json one_
             c.source_text + (c.source_value.empty() ? "" : " (here " + c.source_value + ")")},
            {"verdict", verdict_name(d.verdict)},
            {"route", route_name(d.route)},
+           {"holds_for_start", start_names(c.starts)},
            {"sign_test_values", values},
            {"sign_test_values_are",
             c.through_c ? "the model at each replica's C" : "each replica's own value"},

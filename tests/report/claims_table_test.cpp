@@ -73,6 +73,7 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   Claim by_replicas = unconverged({3, 4, 5, 6, 7, 8, 9, 10}, -kInf, 2.0);
   by_replicas.key = by_replicas.group = "onec";
   by_replicas.through_c = true;
+  by_error.starts = {"cluster"};
   const std::vector<Claim> claims = {by_error, by_replicas};
   const auto j = claims_json(claims, nlohmann::json::object());
   REQUIRE(j.at("claims").size() == 2);
@@ -83,6 +84,10 @@ TEST_CASE("claims.json and the report's macros give every claim its verdict and 
   CHECK(a.at("tolerance_source").at("text") == "approximately 5%");
   CHECK(a.at("rows").at(0).at("route") == "error");
   CHECK(a.at("rows").at(0).at("time_to_settle").is_null());
+  // A row says which start its MD runs took; a row on models alone has none.
+  CHECK(a.at("rows").at(0).at("holds_for_start") ==
+        nlohmann::json::array({"packed (the release's start)"}));
+  CHECK(b.at("rows").at(0).at("holds_for_start").is_null());
   CHECK(b.at("verdict") == "disagrees");
   CHECK(b.at("rows").at(0).at("route") == "through C");
   CHECK(b.at("rows").at(0).at("allowed").at(0) == "-inf");
