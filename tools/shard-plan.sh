@@ -7,7 +7,8 @@
 #     writes the plan of one run as a makefile fragment. MODE scale: every replica averages the
 #     scene's duration times VALUE, with the scene's replicas. MODE cut, VALUE "S,K": the scene's
 #     total times S in at most K replicas, each longer by the scene's replicas over K where it has
-#     more (md --duration-scale S --replicas-at-most K). MODE total: VALUE t0 in all, split
+#     more. Both are md's own arithmetic (md --duration-scale S [--replicas-at-most K]), asked of
+#     the binary by knudsen md-plan. MODE total: VALUE t0 in all, split
 #     over the scene's replicas or, where one replica would need more than HOURS of CPU, over as
 #     many replicas as keep each within it. The replicas are then grouped into as few shards as
 #     keep each within HOURS, as evenly as possible.
@@ -49,15 +50,23 @@ plan() {
   local kn=$1 stem=$2 scene=$3 cal=$4 mode=$5 value=$6 hours=$7 out=$8
   local replicas=1
   if grep -q '"replicas"' "$scene"; then replicas=$("$kn" extract --in "$scene" --key /replicas); fi
-  local start_cpu cpu collisions averaged duration
+  local start_cpu cpu collisions averaged
   start_cpu=$("$kn" extract --in "$cal" --key /meta/cpu_seconds_transient)
   cpu=$("$kn" extract --in "$cal" --key /meta/cpu_seconds)
   collisions=$("$kn" extract --in "$cal" --key /meta/collisions)
   averaged=$("$kn" extract --in "$cal" --key /meta/averaged_time_t0)
-  duration=$("$kn" extract --in "$scene" --key /duration)
+  # The replicas and the averaging time of each that md runs at a scale or a cut.
+  local md_plan="" md_replicas="" md_duration=""
+  case "$mode" in
+    scale) md_plan=$("$kn" md-plan --scene "$scene" --duration-scale "$value") || exit 2 ;;
+    cut) md_plan=$("$kn" md-plan --scene "$scene" --duration-scale "${value%%,*}" \
+      --replicas-at-most "${value#*,}") || exit 2 ;;
+  esac
+  md_replicas=$(sed -n 's/^replicas //p' <<< "$md_plan")
+  md_duration=$(sed -n 's/^duration //p' <<< "$md_plan")
   awk -v stem="$stem" -v cal="$cal" -v mode="$mode" -v value="$value" -v hours="$hours" \
     -v rs="$replicas" -v start_cpu="$start_cpu" -v cpu="$cpu" -v coll="$collisions" \
-    -v averaged="$averaged" -v duration="$duration" '
+    -v averaged="$averaged" -v md_replicas="$md_replicas" -v md_duration="$md_duration" '
     function ceil(v) { return v == int(v) ? v : int(v) + 1 }
     BEGIN {
       if (!(cpu > start_cpu && coll > 0 && averaged > 0))
@@ -71,15 +80,9 @@ plan() {
         R = ceil(per_t0 * value / rate / (budget - start_cpu))
         if (R < rs) R = rs
         D = value / R
-      } else if (mode == "cut") {
-        # The scene total times S in at most K replicas, as md --duration-scale S
-        # --replicas-at-most K runs it (src/commands/md.cpp).
-        split(value, sk, ",")
-        R = rs < sk[2] + 0 ? rs : sk[2] + 0
-        D = duration * (sk[1] * (rs / R))
       } else {
-        R = rs
-        D = duration * value
+        R = md_replicas + 0
+        D = md_duration + 0
       }
       if (R > 4096) { printf "shard-plan: %s would need %d replicas (at most 4096): raise SHARD_HOURS\n", stem, R > "/dev/stderr"; exit 2 }
       c = start_cpu + per_t0 * D / rate   # CPU seconds of one replica

@@ -22,27 +22,41 @@
 namespace knudsen {
 namespace {
 
+// How many replicas md runs and what it multiplies the scene's duration by: --duration-scale,
+// and with --replicas-at-most K a run of more replicas cut to K, each longer by replicas over K so
+// that the total is kept. A level that cuts the averaging time cuts replicas before their
+// length: a replica's length decides which of the cluster's rare slow expansions it can meet, the
+// count only how well their scatter is known. md-plan prints it for the shard plan
+// (tools/shard-plan.sh).
+struct Averaging {
+  long long replicas = 1;
+  double scale = 1;
+};
+
+Averaging averaging_of(const Params& p) {
+  require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
+          std::to_string(p.integer("replicas")));
+  Averaging a{p.integer("replicas"), p.real("duration-scale")};
+  require(std::isfinite(a.scale) && a.scale > 0, "duration-scale", "> 0", to_text(a.scale));
+  if (p.has("replicas-at-most")) {
+    const long long most = p.integer("replicas-at-most");
+    require(most >= 1 && most <= 4096, "replicas-at-most", "in [1, 4096]", std::to_string(most));
+    if (a.replicas > most) {
+      a.scale *= static_cast<double>(a.replicas) / static_cast<double>(most);
+      a.replicas = most;
+    }
+  }
+  return a;
+}
+
 int run_md_command(int argc, char** argv) {
   Params p = Params::parse("md", commands::scene_specs("md"), argc, argv);
   runs::EnsembleConfig e;
   runs::MdConfig& c = e.md;
   c.system = commands::system_of(p);
-  require(p.integer("replicas") >= 1 && p.integer("replicas") <= 4096, "replicas", "in [1, 4096]",
-          std::to_string(p.integer("replicas")));
-  double scale = p.real("duration-scale");
-  require(std::isfinite(scale) && scale > 0, "duration-scale", "> 0", to_text(scale));
-  long long replicas = p.integer("replicas");
-  // A level that cuts the averaging time cuts replicas before their length: a replica's length
-  // decides which of the cluster's rare slow expansions it can meet, the count only how well
-  // their scatter is known. tools/shard-plan.sh makes the same split for a planned run.
-  if (p.has("replicas-at-most")) {
-    const long long most = p.integer("replicas-at-most");
-    require(most >= 1 && most <= 4096, "replicas-at-most", "in [1, 4096]", std::to_string(most));
-    if (replicas > most) {
-      scale *= static_cast<double>(replicas) / static_cast<double>(most);
-      replicas = most;
-    }
-  }
+  const Averaging averaging = averaging_of(p);
+  const long long replicas = averaging.replicas;
+  const double scale = averaging.scale;
   p.derive("bin", c.system.d > 0 ? c.system.d : c.system.L / 1000);
   p.derive("trace-every", p.real("duration") * scale / 4096);
   const double t0 = c.system.t0();
@@ -248,7 +262,29 @@ int run_md_command(int argc, char** argv) {
   return 0;
 }
 
+// md's parameters without its outputs: what md-plan reads of a run.
+std::vector<ParamSpec> plan_specs() {
+  std::vector<ParamSpec> specs;
+  for (auto& s : commands::scene_specs("md"))
+    if (s.name != "out") specs.push_back(std::move(s));
+  return specs;
+}
+
+// The replicas md would run and each one's averaging time in t0, one per line
+// ("replicas R", "duration D", D to round-trip precision), without running it.
+int run_md_plan_command(int argc, char** argv) {
+  const Params p = Params::parse("md-plan", plan_specs(), argc, argv);
+  const Averaging a = averaging_of(p);
+  const double duration = p.real("duration") * a.scale;
+  require(std::isfinite(duration) && duration > 0, "duration", "> 0 (in t0)", to_text(duration));
+  std::printf("replicas %lld\nduration %s\n", a.replicas, to_text(duration).c_str());
+  return 0;
+}
+
 const CommandRegistration reg{"md", "event-driven molecular dynamics of the rods", &run_md_command};
+const CommandRegistration plan_reg{
+    "md-plan", "the replicas and averaging time md would run with these flags (the shard plan)",
+    &run_md_plan_command};
 
 }  // namespace
 }  // namespace knudsen

@@ -82,6 +82,18 @@ TEST_CASE("A cut to fewer replicas keeps the total averaging time in longer ones
     CHECK(a["profile"] == b["profile"]);
     CHECK(a["meta"]["params"]["replicas-at-most"] == 2);
   }
+  SECTION("md-plan says the cut md makes, without running it") {
+    const std::string plan = scratch("md_cli_plan.txt");
+    REQUIRE(std::system((std::string(KNUDSEN_BINARY) +
+                         " md-plan --N 20 --L 200 --replicas 4 --duration 400 --duration-scale 0.5 "
+                         "--replicas-at-most 2 > " +
+                         plan)
+                            .c_str()) == 0);
+    std::ifstream in(plan);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text == "replicas 2\nduration 400\n");
+    std::remove(plan.c_str());
+  }
   SECTION("a run with no more replicas than the bound is left as it is") {
     REQUIRE(run_cli(base + "--replicas 2 --duration 400 --replicas-at-most 4 --out " + kA).status ==
             0);
