@@ -16,7 +16,7 @@
 
 #include "common/output.h"
 #include "runs/ensemble.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 
 using namespace knudsen;
 

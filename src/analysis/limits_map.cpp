@@ -13,7 +13,7 @@
 #include "common/output.h"
 #include "observers/cluster_state.h"
 #include "runs/gas_statistics.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 #include "runs/standard_error.h"
 #include "runs/summaries.h"
 

@@ -5,7 +5,7 @@
 
 #include "common/error.h"
 #include "common/output.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 
 namespace knudsen::analysis {
 namespace {

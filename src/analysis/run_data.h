@@ -1,7 +1,7 @@
 #pragma once
 // The outputs of `knudsen hydro` and `hybrid` as the pipeline reads them back: the system
 // parameters, the profile columns (null becomes NaN) and the meta block. md results are read by
-// runs/md_result.h. Reading fails with a UsageError naming the file, so a broken data file stops
+// runs/result_json.h. Reading fails with a UsageError naming the file, so a broken data file stops
 // `make check` with a message rather than a crash.
 #include <nlohmann/json.hpp>
 #include <string>
@@ -9,7 +9,7 @@
 
 #include "common/json_file.h"
 #include "engine/system.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 namespace knudsen::analysis {
 

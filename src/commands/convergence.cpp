@@ -7,8 +7,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "runs/md_output.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 namespace knudsen {
 namespace {

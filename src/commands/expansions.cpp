@@ -12,7 +12,7 @@
 #include "common/params.h"
 #include "runs/expansion_statistics.h"
 #include "runs/gas_statistics.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 #include "runs/summaries.h"
 
 namespace knudsen {

@@ -16,7 +16,7 @@
 #include "models/profile_sampling.h"
 #include "models/shooting_solver.h"
 #include "runs/jackknife.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 namespace knudsen::commands {
 namespace {

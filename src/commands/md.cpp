@@ -16,7 +16,7 @@
 #include "runs/ensemble.h"
 #include "runs/gas_statistics.h"
 #include "runs/interruption.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 #include "runs/run_control.h"
 
 namespace knudsen {

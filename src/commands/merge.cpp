@@ -8,8 +8,7 @@
 #include "common/output.h"
 #include "engine/system.h"
 #include "runs/gas_statistics.h"
-#include "runs/md_output.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 #include "runs/run_control.h"
 
 namespace knudsen {

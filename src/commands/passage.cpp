@@ -18,7 +18,7 @@
 #include "report/latex_numbers.h"
 #include "runs/first_passage.h"
 #include "runs/gas_statistics.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 namespace knudsen {
 namespace {

@@ -10,7 +10,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "common/params.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 #include "runs/summaries.h"
 
 namespace knudsen {

@@ -18,7 +18,7 @@
 namespace knudsen::models {
 
 // The MD density profile a fit reads, in the paper's units: bin centres x̃ (increasing), ñ and
-// its standard errors (runs/md_result.h reads them from an md result).
+// its standard errors (runs/result_json.h reads them from an md result).
 struct DensityProfile {
   std::vector<double> x, n, n_err;
 };

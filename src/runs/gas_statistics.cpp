@@ -8,7 +8,6 @@
 #include <tuple>
 
 #include "common/error.h"
-#include "runs/md_result.h"
 #include "runs/standard_error.h"
 
 namespace knudsen::runs {
@@ -158,36 +157,6 @@ GasEffect gas_effect(const std::vector<ReplicaRecord>& records, double t0) {
   g.temperature = ratio(ratio(vel2[1], occ[1]), ratio(vel2[0], occ[0]));
   g.spread = ratio(ratio(S[1], time[1]), ratio(S[0], time[0]));
   return g;
-}
-
-KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys) {
-  const MdResult ref = [&] {
-    try {
-      return read_md_result(path, MdContent::Records);
-    } catch (const UsageError& e) {
-      throw UsageError(std::string("flag --rare-reference: ") + e.what());
-    }
-  }();
-  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); };
-  const auto describe = [](const engine::System& s) {
-    char b[96];
-    std::snprintf(b, sizeof b, "N = %d, e = %.10g, L/d = %.10g", s.N, s.e, s.L / s.d);
-    return std::string(b);
-  };
-  if (ref.sys.N != sys.N || !same(ref.sys.e, sys.e) || !same(ref.sys.L * sys.d, sys.L * ref.sys.d))
-    throw UsageError("flag --rare-reference: " + path + " is a run of " + describe(ref.sys) +
-                     ", not of this run's " + describe(sys));
-  const GasStatistics g = gas_statistics(ref.records);
-  if (g.replicas == 0)
-    throw UsageError("flag --rare-reference: " + path +
-                     " recorded no gas count (a result of an "
-                     "older build)");
-  KnownGasRate k;
-  k.source = path;
-  k.episodes = static_cast<double>(g.episodes.size() + g.episodes_dropped);
-  k.time_t0 = g.time;
-  k.coverage = episode_coverage(ref.records, ref.sys.t0(), kAllBatches);
-  return k;
 }
 
 }  // namespace knudsen::runs

@@ -96,8 +96,4 @@ struct OneCommuter {
 OneCommuter one_commuter(const std::vector<ReplicaRecord>& records, const engine::System& s,
                          double bin);
 
-// The multi-commuter rate of the md result at `path`, a longer run of the system `sys` (the same
-// N, e and L/d; UsageError naming the flag otherwise, or when it recorded no gas count).
-KnownGasRate known_gas_rate(const std::string& path, const engine::System& sys);
-
 }  // namespace knudsen::runs

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 namespace knudsen::runs {
 

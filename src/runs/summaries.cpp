@@ -13,7 +13,6 @@
 #include "observers/blocking.h"
 #include "observers/gas_count.h"
 #include "observers/profile_statistics.h"
-#include "runs/ensemble.h"
 #include "runs/observables.h"
 
 namespace knudsen::runs {

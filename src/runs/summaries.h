@@ -40,14 +40,9 @@
 #include "engine/system.h"
 #include "observers/exact_profile.h"
 #include "observers/expansion_digest.h"
+#include "runs/replica_record.h"
 
 namespace knudsen::runs {
-
-// One value per batch of a replica: the window's summed bin sums, S, the E_exch peak and the
-// rods' mean centre.
-struct ObservableSeries {
-  std::vector<double> window_time, window_vel, window_vel2, spread, exch_peak, x_cm;
-};
 
 // The bins whose centres lie in the dilute window (runs/observables.h), as [first, last); the
 // bin next to the hot wall when the window holds none.
@@ -95,8 +90,6 @@ Summary summarise(const std::vector<ReplicaValue>& replicas);
 // The concentration test (above) on the summary of these values.
 constexpr double kConcentrationP = 0.01;
 void require_no_concentration(Summary& s, const std::vector<ReplicaValue>& replicas);
-
-struct ReplicaRecord;
 
 // Rare events: the slow states behind the error bars, counted as independent events.
 // Deep expansions: the cluster's edge more than kDeepDepth = 0.5 of the free length left of its

@@ -12,7 +12,7 @@
 #include "cli.h"
 #include "common/output.h"
 #include "runs/ensemble.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 #include "runs/small_run.h"
 
 using namespace knudsen;

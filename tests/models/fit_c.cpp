@@ -5,7 +5,7 @@
 #include "approx.h"
 #include "common/error.h"
 #include "hydro_fixtures.h"
-#include "runs/md_result.h"
+#include "runs/result_json.h"
 
 using knudsen::test::approx;
 using knudsen::test::problem;

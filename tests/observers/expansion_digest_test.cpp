@@ -10,7 +10,7 @@
 #include "approx.h"
 #include "common/output.h"
 #include "observers/gas_count.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 
 using namespace knudsen;
 using knudsen::test::approx;

@@ -5,8 +5,8 @@
 
 #include "approx.h"
 #include "runs/ensemble.h"
-#include "runs/md_output.h"
 #include "runs/replica.h"
+#include "runs/result_json.h"
 
 using namespace knudsen;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "approx.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 #include "runs/small_run.h"
 
 using namespace knudsen;

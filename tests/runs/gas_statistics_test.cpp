@@ -6,7 +6,7 @@
 #include <random>
 
 #include "approx.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 #include "runs/synthetic_records.h"
 
 using namespace knudsen;

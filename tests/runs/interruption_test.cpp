@@ -8,7 +8,7 @@
 #include "approx.h"
 #include "cli.h"
 #include "runs/ensemble.h"
-#include "runs/md_output.h"
+#include "runs/result_json.h"
 
 using namespace knudsen;
 
