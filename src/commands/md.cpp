@@ -82,29 +82,29 @@ int run_md_command(int argc, char** argv) {
             to_text(longest));
     e.max_duration = longest * t0;
   }
+  // A flag that acts on the rounds of --max-duration is refused without it.
+  const auto needs_rounds = [&](const std::string& flag, const std::string& why) {
+    require(p.has("max-duration"), "max-duration", "given with --" + flag + " (" + why + ")",
+            "unset");
+  };
   if (p.has("target-error")) {
     const double te = p.real("target-error");
     require(std::isfinite(te) && te > 0, "target-error", "> 0", to_text(te));
-    require(p.has("max-duration"), "max-duration",
-            "given with --target-error (the longest averaging time, in t0)", "unset");
+    needs_rounds("target-error", "the longest averaging time, in t0");
     // The error aimed at compares blocking with the replicas' scatter, which needs two.
     require(replicas >= 2, "replicas", "at least 2 with --target-error", std::to_string(replicas));
     e.target_error = te;
   }
   if (p.has("max-collisions")) {
     const double cap = p.real("max-collisions");
-    require(p.has("max-duration"), "max-duration",
-            "given with --max-collisions (the cap ends the rounds that --max-duration asks for)",
-            "unset");
+    needs_rounds("max-collisions", "the cap ends the rounds that --max-duration asks for");
     require(std::isfinite(cap) && cap >= 1 && cap <= 1e18, "max-collisions", "in [1, 1e18]",
             to_text(cap));
     e.max_collisions = cap;
   }
   if (p.has("after-clustering")) {
     const double after = p.real("after-clustering");
-    require(p.has("max-duration"), "max-duration",
-            "given with --after-clustering (the budget of a replica that does not cluster, in t0)",
-            "unset");
+    needs_rounds("after-clustering", "the budget of a replica that does not cluster, in t0");
     require(std::isfinite(after) && after > 0, "after-clustering", "> 0 (in t0)", to_text(after));
     e.after_clustering_t0 = after;
   }
