@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <numeric>
 #include <tuple>
 
-#include "common/error.h"
 #include "runs/standard_error.h"
 
 namespace knudsen::runs {
