@@ -1,9 +1,13 @@
 # The map of a sweep (knudsen map; report, "Beyond the paper"): every point at (N epsilon, N) on
 # log axes, with the line N epsilon = 1 dashed, coloured by (a) the fraction of time with one rod
-# alone in the gas, (b) its state, (c) the dilute density's excess over the one-commuter value
-# 1/(L/d - N), (d, e) the hydrodynamic model's miss of the MD density and temperature (at the
-# point's own fitted C), (f, g) the localized-exchange model's, (h) the fitted C. Open circles:
-# the two starts disagree. Bars in (a): where the one-commuter fraction falls through one half,
+# alone in the gas (packed start), (b) the verdict's state by first-passage times from both
+# starts (analysis/limits_map.h: one commuter, gas beside a cluster, fluid, coexisting states,
+# collapse, undetermined; the coexistence region is the band of colour 4), (c) log10 of the
+# clustering time tau_c from the homogeneous start (filled: its median; open triangles: the
+# lower bound where fewer than half of the replicas clustered), (d, e) the hydrodynamic model's
+# miss of the MD density and temperature (at the point's own fitted C), (f, g) the
+# localized-exchange model's, (h) the fitted C. Open circles: no single steady state (coexisting
+# or undetermined). Bars in (a): where the one-commuter fraction falls through one half,
 # bracketed by the neighbouring points. The Makefile passes table, bounds, kind and out.
 rows = 3.5
 load 'figures/style.gp'
@@ -34,19 +38,23 @@ plot table using 2:1:(finite($5)) with points pt 7 ps 1.3 lc palette notitle, \
      table @disagree, \
      bounds using 2:1:3:4 with xerrorbars pt 2 ps 1 lc rgb 'black' notitle
 
-eval panel('(b) state (the colour scale: caption)')
-set cbrange [0.5:5.5]
+eval panel('(b) verdict by first-passage times (the colour scale: caption)')
+set cbrange [0.5:6.5]
 set cbtics 1
-set palette maxcolors 5
-set palette defined (1 '#1f77b4', 2 '#ff7f0e', 3 '#2ca02c', 4 'gray60', 5 '#d62728')
+set palette maxcolors 6
+set palette defined (1 '#1f77b4', 2 '#ff7f0e', 3 '#2ca02c', 4 '#9467bd', 5 '#d62728', 6 'gray60')
 plot table using 2:1:($3 > 0 ? $3 : 1/0) with points pt 5 ps 1.3 lc palette notitle, table @disagree
 set palette maxcolors 0
 set palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')
 set autoscale cb
 set cbtics autofreq
 
-eval panel('(c) $\log_{10}$ of the dilute excess $|\tilde n/\tilde n_K - 1|$')
-plot table using 2:1:(finite(log10(abs($7)))) with points pt 7 ps 1.3 lc palette notitle, table @disagree
+eval panel('(c) $\log_{10}\tau_c/t_0$ from the homogeneous start (open: lower bound)')
+# A time below one window (1e3 t0, the state's resolution) is drawn at 1e3 t0.
+window(c) = valid(c) && column(c) == column(c) ? log10(column(c) > 1e3 ? column(c) : 1e3) : 1/0
+plot table using 2:1:(window(18)) with points pt 7 ps 1.3 lc palette notitle, \
+     table using 2:1:(window(19)) with points pt 8 ps 1.3 lc palette notitle, \
+     table @disagree
 
 eval panel('(d) hydrodynamics, density miss')
 plot table using 2:1:(finite($9)) with points pt 7 ps 1.3 lc palette notitle, table @disagree

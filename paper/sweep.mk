@@ -1,9 +1,10 @@
 # Sweeps (docs/sweeps.md): paper/sweeps/<name>.json names a base scene and axes over N, e (or
 # N epsilon) and L; knudsen sweep expands it into one point scene per combination, and every
-# point runs as ordinary MD from each start the sweep names: a relaxation run from the start,
-# then an averaging run with the transient that relaxation asked for, to the sweep's target
-# error or its cap in collisions, whichever comes first. Then the models at the point, and the
-# map (knudsen map) with its figure and the report's numbers.
+# point runs as ordinary MD from each start the sweep names, one first-passage run a start: from
+# the homogeneous start until every replica has clustered for good and averaged beyond it, or
+# its budget ends; from the packed start, to its budget (its escape time or a lower bound). The
+# budgets are in collisions and t0. Then the models at the point, and the map (knudsen map) with
+# its figure and the report's numbers.
 #
 #   make sweep [SWEEP=limits]         the map of paper/sweeps/$(SWEEP).json: data/sweeps/$(SWEEP)/
 #                                     map.json, figures/sweep-$(SWEEP).pdf
@@ -19,6 +20,7 @@
 # A point's scene and keys are rewritten only when they change, and are its runs' prerequisites,
 # so that editing a sweep re-runs exactly the points it changed. Under SCHEDULER=slurm every run
 # of a point goes to the scheduler, with the CPU its cap allows.
+RELEASE ?= results/paper
 SWEEP      ?= limits
 SWEEP_FILE := paper/sweeps/$(SWEEP).json
 SWEEP_DIR  := data/sweeps/$(SWEEP)
@@ -51,34 +53,26 @@ ifeq ($(SCHEDULER),slurm)
                  --retries $(SHARD_RETRIES) --margin $(SHARD_TIME_MARGIN) --flags '$(SLURM_FLAGS)' --
 endif
 
-# $(1) the point, $(2) the start: a pilot of SWEEP_PILOT t0 (one replica) gives the collision
-# rate from which the relaxation run's length is set, and the relaxation run's rate the
-# averaging run's (tools/sweep-durations.sh).
-SWEEP_PILOT := 20
+# $(1) the point, $(2) the start: one first-passage run (docs/sweeps.md), with the flags
+# knudsen sweep gives the start at that point (its budget in collisions and t0, and for the
+# homogeneous start --after-clustering); or, for a point with a release scene
+# (SWEEP_RELEASE_<point>), its packed start is the release's run of that scene, unpacked.
 define sweep_start_rule
-$(SWEEP_RUNS)/$(1)-$(2)-pilot.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1)-relax.txt | $(KNUDSEN)
+ifneq ($$(and $$(SWEEP_RELEASE_$(1)),$$(filter cluster,$(2))),)
+$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/keys/$(1).txt $(RELEASE)/data/$$(SWEEP_RELEASE_$(1))-paper.json.gz
 	@mkdir -p $(SWEEP_RUNS)
-	$$(call sweep_launch,$(1)-$(2)-pilot,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-pilot) \
+	gzip -dc $(RELEASE)/data/$(SWEEP_RELEASE_$(1))-paper.json.gz > $$@.tmp && mv $$@.tmp $$@
+else
+$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1).txt | $(KNUDSEN)
+	@mkdir -p $(SWEEP_RUNS)
+	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2),$$(call sweep_cap,$(1),$(2)),$(SWEEP_RUNS)/$(1)-$(2)) \
 	  tools/or-failed.sh $$@ -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 --seed $(RELAX_SEED_$(2)) \
-	  --duration $(SWEEP_PILOT) --replicas 1 --trace-every $(SWEEP_PILOT) \
-	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-pilot.ckpt) --quiet --out $$@
-$(SWEEP_RUNS)/$(1)-$(2)-relax.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(2)-pilot.json | $(KNUDSEN)
-	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2)-relax,$(SWEEP_RELAX_CAP),$(SWEEP_RUNS)/$(1)-$(2)-relax) \
-	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-pilot.json -- $(KNUDSEN) md --scene $$< --init $(2) --transient 0 \
-	  --seed $(RELAX_SEED_$(2)) $$$$(tools/sweep-durations.sh $(KNUDSEN) relax $(SWEEP_RUNS)/$(1)-$(2)-pilot.json \
-	  $(SWEEP_REPLICAS) $(SWEEP_RELAX_MIN) $(SWEEP_RELAX_MAX) $(SWEEP_RELAX_CAP)) \
-	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2)-relax.ckpt) --threads $(MD_THREADS) --quiet --out $$@
-$(SWEEP_RUNS)/$(1)-$(2)-relaxation.json: $(SWEEP_RUNS)/$(1)-$(2)-relax.json | $(KNUDSEN)
-	tools/or-failed.sh $$@ --from $$< -- $(KNUDSEN) relaxation --in $$< --out $$@
-$(SWEEP_RUNS)/$(1)-$(2).json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_DIR)/keys/$(1).txt $(SWEEP_RUNS)/$(1)-$(2)-relax.json \
-    $(SWEEP_RUNS)/$(1)-$(2)-relaxation.json | $(KNUDSEN)
-	$$(call md_lock,$$@) $$(call sweep_launch,$(1)-$(2),$(SWEEP_AVERAGE_CAP),$(SWEEP_RUNS)/$(1)-$(2)) \
-	  tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(2)-relax.json -- \
-	  sh -c 'tr=$$$$(tools/sweep-transient.sh $(KNUDSEN) $(SWEEP_RUNS)/$(1)-$(2)) && exec $(KNUDSEN) md --scene $$< --init $(2) \
-	  --transient $$$$tr $$$$(tools/sweep-durations.sh $(KNUDSEN) average $(SWEEP_RUNS)/$(1)-$(2)-relax.json $(SWEEP_REPLICAS) \
-	  $(SWEEP_AVERAGE_MIN) $(SWEEP_AVERAGE_MAX) $(SWEEP_AVERAGE_CAP) $$$$tr) $(SWEEP_TARGET) \
-	  $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2).ckpt) --threads $(MD_THREADS) --quiet --out $$@'
+	  $(SWEEP_FLAGS_$(1)_$(2)) $$(if $(SCHEDULER),--checkpoint $(SWEEP_RUNS)/$(1)-$(2).ckpt) \
+	  --threads $(MD_THREADS) --quiet --out $$@
+endif
 endef
+# The collision cap of a point's start (for the scheduler's time limit).
+sweep_cap = $(shell sed -n 's/^$(1) $(2) \([^ ]*\) .*/\1/p' $(SWEEP_DIR)/plan.txt)
 
 # $(1) the point: the models, fitted to (hydro-fit) or compared with the first start's run, and
 # the hydrodynamic model at the pipeline's one C (the release's, at FIDELITY=best).
@@ -118,19 +112,17 @@ figures/sweep-$(SWEEP).pdf: figures/sweep-map.gp figures/style.gp $(SWEEP_DIR)/m
 	rm -f figures/sweep-$(SWEEP).aux figures/sweep-$(SWEEP).log
 
 sweep-plan: $(SWEEP_DIR)/points.mk
-	@n=$(words $(SWEEP_POINTS)); s=$(words $(SWEEP_STARTS)); \
-	awk -v n=$$n -v s=$$s -v r=$(SWEEP_RELAX_CAP) -v a=$(SWEEP_AVERAGE_CAP) -v rate=$(SWEEP_RATE) -v cores=$(CORES) 'BEGIN { \
-	  runs = n * s; cpu = runs * (r + a) / rate; \
-	  printf "sweep-plan: %s: %d points taken from %s; to run: %d points x %d starts = %d relaxation and %d averaging runs\n", \
-	    "$(SWEEP)", $(words $(SWEEP_TAKEN)), "$(or $(SWEEP_PUBLISHED),no published map)", n, s, runs, runs; \
-	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g + %.3g collisions a start, %.3g collisions/CPU s), %.3g h on %d cores;\n", \
-	    cpu / 3600, r, a, rate, cpu / 3600 / cores, cores; \
-	  printf "sweep-plan: the averaging runs add their transients (the relaxation asks for them), " \
-	    "points that reach the target or collapse cost less\n" }'
+	@awk -v rate=$(SWEEP_RATE) -v cores=$(CORES) -v taken=$(words $(SWEEP_TAKEN)) \
+	  -v from="$(or $(SWEEP_PUBLISHED),no published map)" '!/^#/ { runs++; c += $$3; if ($$3 == 0) rel++ } \
+	  END { printf "sweep-plan: %s: %d points taken from %s; to run: %d first-passage runs (%d of them the release'"'"'s, no MD)\n", \
+	    "$(SWEEP)", taken, from, runs, rel; \
+	  printf "sweep-plan: at most %.3g CPU h by their caps (%.3g collisions, %.3g collisions/CPU s), %.3g h on %d cores;\n", \
+	    c / rate / 3600, c, rate, c / rate / 3600 / cores, cores; \
+	  printf "sweep-plan: a homogeneous start that clusters, and a point that collapses, cost less; the caps per run: $(SWEEP_DIR)/plan.txt\n" }' \
+	  $(SWEEP_DIR)/plan.txt
 
 # What the sweep takes and runs, for make all's banner.
-sweep_cap_hours = $(words $(SWEEP_POINTS)) * $(words $(SWEEP_STARTS)) * ($(SWEEP_RELAX_CAP) + $(SWEEP_AVERAGE_CAP)) / $(SWEEP_RATE) / 3600
-sweep_cap_text  = (at most $$(awk 'BEGIN { printf "%.2g", $(sweep_cap_hours) }') CPU h by the caps; make sweep-plan)
+sweep_cap_text  = (at most $$(awk '!/^\#/ { c += $$3 } END { printf "%.2g", c / $(SWEEP_RATE) / 3600 }' $(SWEEP_DIR)/plan.txt) CPU h by the caps; make sweep-plan)
 sweep-banner: $(SWEEP_DIR)/points.mk
 	@echo "make all: the sweep $(SWEEP) (report, Beyond the paper): $(words $(SWEEP_TAKEN)) points from" \
 	  "$(or $(SWEEP_PUBLISHED),no published map), $(words $(SWEEP_POINTS)) to run$(if $(SWEEP_POINTS), $(sweep_cap_text))"

@@ -6,7 +6,8 @@
 #         (the parameters the map records), and must give the state fingerprint the map holds;
 #   data: the map remade from the published points alone (knudsen map --published, every point
 #         taken) must be the published one, boundaries and all, and so must the report's numbers
-#         (PUBLISHED_DIR/numbers.tex).
+#         (PUBLISHED_DIR/numbers.tex); at the release's own points, the map's k >= 2 fraction
+#         (read from the release's run) must be the release's within errors.
 set -euo pipefail
 kn=$1 sweep=$2 scenes=$3 pub=$4 point=$5 work=$6
 die() { echo "limits-check: $*" >&2; exit 1; }
@@ -43,4 +44,12 @@ strip() { "$kn" extract --in "$1" --key /points > "$2.points" && "$kn" extract -
 strip "$pub/map.json" "$work/published" && strip "$work/map.json" "$work/remade"
 cmp -s "$work/published.bounds" "$work/remade.bounds" || die "the boundaries remade from the published points differ from the published ones ($work/remade.bounds, $work/published.bounds)"
 cmp -s "$pub/numbers.tex" "$work/numbers.tex" || { diff "$pub/numbers.tex" "$work/numbers.tex" | head -20; die "the report's numbers remade from the published points differ from $pub/numbers.tex"; }
+# At the release's own points the packed start is the release's run: the map's k >= 2 fraction
+# read from it must be the release's within errors (analysis/limits_map.cpp, release_check).
+for ((k = 0; ; k++)); do
+  name=$("$kn" extract --in "$work/map.json" --key "/points/$k/name" 2>/dev/null) || break
+  agree=$("$kn" extract --in "$work/map.json" --key "/points/$k/starts/cluster/release_check/agree" 2>/dev/null) || continue
+  [ "$agree" = true ] || die "$name: the map's k >= 2 fraction from the release's run differs from the release's ($("$kn" extract --in "$work/map.json" --key "/points/$k/starts/cluster/release_check"))"
+  echo "limits-check: $name: the map's k >= 2 fraction is the release's within errors"
+done
 echo "limits-check: the map remade from the $(grep -c . <<< "$(sed -n 's/^SWEEP_TAKEN := //p' "$work/sweep/points.mk" | tr ' ' '\n')") published points gives its boundaries and the report's numbers"

@@ -1,6 +1,7 @@
 #include "analysis/limits_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -98,42 +99,62 @@ void judge_start(nlohmann::json& j, int N) {
   j["one_commuter_share"] = j["state"] == "fluidized" ? 0.0 : k1;
 }
 
-// Whether the starts of a point agree, its status and its state.
-void decide_point(nlohmann::json& pj, std::size_t starts) {
-  std::vector<const nlohmann::json*> made;
-  for (const auto& [k, st] : pj["starts"].items())
-    if (!st.contains("failed")) made.push_back(&st);
-  const nlohmann::json& ref = *made.front();
-  bool agree = true, resolved = true;
-  for (const auto* op : made) {
-    const auto& o = *op;
-    resolved = resolved && o["relaxation"]["resolved"].get<bool>();
-    if (o["state"] != ref["state"]) agree = false;
-    const double a = number_at(o, "/gas/k1/value"), b = number_at(ref, "/gas/k1/value");
-    const double ea = number_at(o, "/gas/k1/error"), eb = number_at(ref, "/gas/k1/error");
-    const double tol = std::max(
-        kStartsDiffer, 3 * std::hypot(std::isfinite(ea) ? ea : 0, std::isfinite(eb) ? eb : 0));
-    if (!(std::abs(a - b) <= tol)) agree = false;
+// A start's passage as JSON: the median (or its lower bound), the relaxation time, the last
+// state and the time in each state.
+nlohmann::json passage_json(const StartPassage& sp) {
+  const auto& m = sp.passage;
+  nlohmann::json j = {
+      {"question", sp.start == "homogeneous" ? "clustering time tau_c (to one commuter for good)"
+                                             : "escape time tau_m (from one commuter for good)"},
+      {"replicas", m.replicas},
+      {"seen", m.seen},
+      {"changed", sp.changed()},
+      {"relaxation_t0", sp.relaxation_t0},
+      {"last_state", sp.last_state}};
+  if (m.known) {
+    j["median_t0"] = m.median;
+    j["interval_95_t0"] = {m.lower, number_or_null(m.upper)};
+  } else {
+    j["median_exceeds_t0"] = m.lower_bound;
   }
-  pj["agree"] = made.size() == starts && agree;
-  pj["status"] = made.size() < starts ? "a start failed"
-                 : agree              ? (resolved ? "relaxed" : "agree, relaxation unresolved")
-                 : resolved           ? "two coexisting states"
-                                      : "not relaxed";
-  pj["state"] = agree ? ref["state"] : nlohmann::json("undecided");
+  for (const auto& [k, v] : sp.time_fraction) j["time_fraction"][k] = number_or_null(v);
+  return j;
 }
 
-nlohmann::json start_json(const std::string& stem, const std::string& start) {
+// The passage of a packed start from a run without state records (the release's): it lasted
+// the run where its gas count saw no episode of k >= 2 as long as ClusterState::kPersist and
+// k = 1 held at least kOneCommuterShare of the time (StartPassage's comment), else it escaped at 0.
+StartPassage release_passage(const std::vector<runs::ReplicaRecord>& records) {
+  StartPassage sp;
+  sp.start = "cluster";
+  std::vector<runs::Passage> ps;
+  for (const auto& r : records) {
+    const auto& g = r.gas;
+    double longest = 0;
+    for (const auto& e : g.episodes)
+      longest = std::max(longest, std::isfinite(e.duration) ? e.duration : g.time - e.start);
+    const double k1 = g.time > 0 && !g.time_at_k.empty() ? g.time_at_k[0] / g.time : 0;
+    const bool lasted = longest < observers::ClusterState::kPersist && k1 >= kOneCommuterShare;
+    ps.push_back({lasted ? g.time : 0.0, !lasted});
+    ++sp.replicas;
+  }
+  sp.passage = runs::median_passage(ps);
+  sp.relaxation_t0 = observers::ClusterState::kPersist;
+  sp.last_state = "one_commuter";
+  return sp;
+}
+
+nlohmann::json start_json(const std::string& stem, const std::string& start, bool release,
+                          StartPassage& sp) {
   nlohmann::json j;
-  const std::string relax = stem + "-relaxation.json", run = stem + ".json";
-  const std::string relax_failed = failure_of(stem + "-relax.json");
-  if (!relax_failed.empty()) return {{"failed", relax_failed}};
-  const nlohmann::json rel = read_json_file(relax, "relaxation");
-  j["relaxation"] = {{"transient_needed_t0", rel.value("transient_needed_t0", nlohmann::json())},
-                     {"slowest", rel.value("slowest", std::string())}};
+  const std::string run = stem + ".json";
+  sp = StartPassage{};
+  sp.start = start;
   const std::string failed = failure_of(run);
   if (!failed.empty()) {
     j["failed"] = failed;
+    sp.failed = failed;
+    sp.collapsed = failed.find("inelastic collapse") != std::string::npos;
     return j;
   }
   // One parse of the run (some MB) for its bits, its profiles and its records.
@@ -150,41 +171,64 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   const auto records = runs::md_result_from_json(raw, run, runs::MdContent::Records).records;
   const auto& meta = m.meta;
   j["start"] = start;
+  j["source"] = release ? "release" : "run";
   j["transient_t0"] = meta.at("params").at("transient");
-  // Resolved: the relaxation's own rule asked for a finite transient within its run's length.
-  const auto& need = j["relaxation"]["transient_needed_t0"];
-  const nlohmann::json relax_meta =
-      read_json_file(stem + "-relax.json", "relaxation run").at("meta");
-  const nlohmann::json pilot_meta = read_json_file(stem + "-pilot.json", "sweep run").at("meta");
-  const double relax_len = relax_meta.at("averaged_time_per_replica_t0").get<double>();
-  j["relaxation"]["run_t0"] = relax_len;
-  j["relaxation"]["resolved"] = need.is_number() && need.get<double>() <= relax_len;
   j["averaged_time_per_replica_t0"] = meta.at("averaged_time_per_replica_t0");
   j["collisions"] = meta.at("collisions");
   j["cpu_seconds"] = meta.at("cpu_seconds");
-  // The binaries that made this start's runs and their CPU (provenance; the pilot's and the
-  // relaxation's too).
-  std::vector<std::string> versions;
-  double cpu = meta.at("cpu_seconds").get<double>();
-  for (const nlohmann::json* run_meta : {&pilot_meta, &relax_meta, &meta}) {
-    if (run_meta != &meta) cpu += run_meta->at("cpu_seconds").get<double>();
-    const std::string v = run_meta->at("version").get<std::string>();
-    if (std::find(versions.begin(), versions.end(), v) == versions.end()) versions.push_back(v);
-  }
-  j["versions"] = versions;
-  j["cpu_seconds_with_pilot_and_relaxation"] = cpu;
+  j["versions"] = {meta.at("version")};
+  // The release's run cost no CPU here.
+  j["cpu_seconds_with_pilot_and_relaxation"] = release ? 0.0 : meta.at("cpu_seconds").get<double>();
   j["argv"] = meta.at("argv");
   const std::string reason = meta.at("stop").at("reason").get<std::string>();
   j["stop"] = reason;
-  j["stopped_by"] = reason.rfind("target", 0) == 0          ? "target error"
-                    : reason.rfind("collision cap", 0) == 0 ? "CPU cap (collisions)"
-                    : reason.rfind("max-duration", 0) == 0  ? "max-duration"
-                                                            : reason;
+  j["stopped_by"] = reason.rfind("every replica clustered", 0) == 0 ? "clustered"
+                    : reason.rfind("collision cap", 0) == 0         ? "CPU cap (collisions)"
+                    : reason.rfind("max-duration", 0) == 0          ? "max-duration"
+                                                                    : reason;
+  sp = release ? release_passage(records) : start_passage(records, start);
+  j["passage"] = passage_json(sp);
+  if (release)
+    j["passage"]["from"] =
+        "the release's run, without state records: the gas count's episodes and k = 1 share";
+  // Homogeneous: the state after each replica's clustering time (runs::after_clustering).
+  if (start == "homogeneous") {
+    const auto a = runs::after_clustering(records, m.sys, m.bin * m.sys.d);
+    auto sum = [](const runs::Summary& x) {
+      return estimate_json(x.value, x.error, x.converged, x.reason());
+    };
+    nlohmann::json ac = {{"replicas", a.replicas}, {"time_t0", a.time_t0}};
+    if (a.replicas > 0) {
+      ac["dilute_n"] = sum(a.dilute_n);
+      ac["plateau_T"] = sum(a.plateau_T);
+      ac["spread_S"] = sum(a.spread_S);
+      ac["k2plus_bracket"] = {a.high_lo, a.high_hi};
+      const double nK = commuter_centre_density(m.sys);
+      ac["dilute_excess"] = estimate_json(a.dilute_n.value / nK - 1, a.dilute_n.error / nK,
+                                          a.dilute_n.converged, a.dilute_n.reason());
+    }
+    j["after_clustering"] = ac;
+  }
   const auto gs = runs::gas_statistics(records);
   const auto dist = runs::gas_episode_distributions(gs);
   const double episodes = static_cast<double>(gs.episodes.size() + gs.episodes_dropped);
   const nlohmann::json k = k_fractions(records, episodes);
   j["gas"] = k;
+  // At the release's own points: the map's k >= 2 fraction, read from the release's run, against
+  // the release's (meta.gas.time_fraction), within three of the replicas' standard errors
+  // (runs::high_fraction) or 1e-9 where they are equal by construction.
+  if (release) {
+    const double mine = number_at(k, "/k2/value") + number_at(k, "/k3plus/value");
+    const auto& tf = meta.at("gas").at("time_fraction");
+    const double theirs = 1 - tf.at(0).get<double>();
+    const runs::HighFraction h = runs::high_fraction(gs);
+    j["release_check"] = {
+        {"map_k2plus", mine},
+        {"release_k2plus", theirs},
+        {"error", number_or_null(h.error)},
+        {"agree",
+         std::abs(mine - theirs) <= std::max(1e-9, 3 * (std::isfinite(h.error) ? h.error : 0))}};
+  }
   j["episodes"] = {
       {"count", episodes},
       {"rate_per_t0", estimate_json(gs.time > 0 ? episodes / gs.time : kNaN,
@@ -209,6 +253,54 @@ nlohmann::json start_json(const std::string& stem, const std::string& start) {
   j["spread_S"] = estimate_json(md_summary(m, "spread_S"));
   judge_start(j, m.sys.N);
   return j;
+}
+
+// A start's passage read back from its digest (passage_json), so that a published point is
+// judged again by point_verdict without its runs.
+StartPassage passage_from_json(const nlohmann::json& pj, const std::string& start) {
+  StartPassage sp;
+  sp.start = start;
+  if (!pj.is_object()) return sp;
+  if (pj.contains("failed")) {
+    sp.failed = pj["failed"].get<std::string>();
+    sp.collapsed = sp.failed.find("inelastic collapse") != std::string::npos;
+    return sp;
+  }
+  if (!pj.contains("passage")) return sp;
+  const auto& q = pj["passage"];
+  auto& m = sp.passage;
+  m.replicas = q.value("replicas", 0);
+  m.seen = q.value("seen", 0);
+  m.known = q.value("changed", false);
+  if (m.known) {
+    m.median = q["median_t0"].get<double>();
+    m.lower = q["interval_95_t0"][0].get<double>();
+    m.upper = q["interval_95_t0"][1].is_number() ? q["interval_95_t0"][1].get<double>()
+                                                 : std::numeric_limits<double>::infinity();
+  } else {
+    m.lower_bound = q.value("median_exceeds_t0", 0.0);
+  }
+  sp.relaxation_t0 = q.value("relaxation_t0", 0.0);
+  sp.last_state = q.value("last_state", std::string());
+  if (q.contains("time_fraction"))
+    for (const auto& [k, v] : q["time_fraction"].items())
+      sp.time_fraction[k] = v.is_number() ? v.get<double>() : kNaN;
+  return sp;
+}
+
+// A point's verdict from the digests of its starts (point_verdict).
+void decide_point(nlohmann::json& pj) {
+  const nlohmann::json none;
+  auto at = [&](const char* st) -> const nlohmann::json& {
+    return pj.contains("starts") && pj["starts"].contains(st) ? pj["starts"][st] : none;
+  };
+  const PointVerdict v = point_verdict(passage_from_json(at("homogeneous"), "homogeneous"),
+                                       passage_from_json(at("cluster"), "cluster"));
+  pj["verdict"] = v.verdict;
+  pj["state"] = v.state;
+  pj["why"] = v.why;
+  pj["agree"] = v.verdict == "one steady state";
+  pj["status"] = v.verdict;
 }
 
 // How far a model misses the MD profile: density, the share of the rods misplaced,
@@ -265,6 +357,126 @@ std::string state_of(double dilute_excess, double k1, int N) {
   return k1 >= kOneCommuterShare ? "one commuter" : "several commuters";
 }
 
+StartPassage start_passage(const std::vector<runs::ReplicaRecord>& records,
+                           const std::string& start) {
+  using C = observers::ClusterState;
+  StartPassage sp;
+  sp.start = start;
+  std::vector<runs::Passage> passages;
+  std::vector<runs::Passage> firsts;  // the first change for good, for the relaxation time
+  std::map<std::string, int> last;
+  std::array<double, observers::kRodStates> time_in{};
+  double total = 0;
+  for (const auto& r : records) {
+    if (!r.state_recorded) continue;
+    const auto& st = r.state;
+    ++sp.replicas;
+    if (start == "homogeneous") {
+      passages.push_back({st.clustering, st.clustered});
+    } else if (!st.clustered) {
+      // Never one commuter for good: the packed state did not last a window run.
+      passages.push_back({0.0, true});
+    } else {
+      passages.push_back({st.escape, st.escaped});
+    }
+    firsts.push_back(st.passages.empty() ? runs::Passage{st.time, false}
+                                         : runs::Passage{st.passages.front().start, true});
+    ++last[observers::rod_state_name(st.last)];
+    for (int k = 0; k < observers::kRodStates; ++k) time_in[k] += st.time_in[k];
+    total += st.time;
+  }
+  sp.passage = runs::median_passage(passages);
+  const runs::MedianPassage first = runs::median_passage(firsts);
+  // Where fewer than half the replicas ever settled, the relaxation is at least their runs.
+  sp.relaxation_t0 = (first.known ? first.median : first.lower_bound) + C::kPersist;
+  int most = -1;
+  for (const auto& [name, n] : last)
+    if (n > most) most = n, sp.last_state = name;
+  for (int k = 0; k < observers::kRodStates; ++k)
+    sp.time_fraction[observers::rod_state_name(static_cast<observers::RodState>(k))] =
+        total > 0 ? time_in[k] / total : kNaN;
+  return sp;
+}
+
+namespace {
+std::string state_words(const std::string& rod_state) {
+  std::string w = rod_state;
+  std::replace(w.begin(), w.end(), '_', ' ');
+  return w == "gas beside cluster" ? "gas beside a cluster" : w;
+}
+std::string t0_text(double t) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.3g t0", t);
+  return b;
+}
+}  // namespace
+
+PointVerdict point_verdict(const StartPassage& h, const StartPassage& p) {
+  PointVerdict v;
+  if (h.collapsed || p.collapsed) {
+    v.verdict = v.state = "collapse";
+    v.why = std::string(h.collapsed ? "the homogeneous start" : "") +
+            (h.collapsed && p.collapsed ? " and " : "") + (p.collapsed ? "the packed start" : "") +
+            " stopped by inelastic collapse";
+    return v;
+  }
+  const bool hc = h.changed(), pc = p.changed();
+  if (hc && !pc) {
+    v.verdict = "one steady state";
+    v.state = "one commuter";
+    v.why = "homogeneous start clustered, median tau_c " + t0_text(h.passage.median) +
+            "; packed start persists beyond " + t0_text(p.persistence());
+  } else if (!hc && pc) {
+    v.verdict = "one steady state";
+    v.state = state_words(h.last_state.empty() ? "dense_fluid" : h.last_state);
+    if (v.state == "one commuter") v.state = "undetermined";  // cannot be: not clustered for good
+    v.why = "packed start escaped, median tau_m " + t0_text(p.passage.median) +
+            "; homogeneous start persists outside one commuter beyond " + t0_text(h.persistence());
+    if (v.state == "undetermined") v.verdict = "undetermined";
+  } else if (!hc && !pc) {
+    const bool long_h = h.persistence() >= kCoexist * p.relaxation_t0;
+    const bool long_p = p.persistence() >= kCoexist * h.relaxation_t0;
+    v.verdict = v.state = long_h && long_p ? "coexisting states" : "undetermined";
+    if (v.state == "coexisting states") v.state = "coexisting";
+    v.why = "homogeneous start persists outside one commuter beyond " + t0_text(h.persistence()) +
+            " (" + (long_h ? "at least " : "less than ") + number_text(kCoexist) +
+            " times the packed start's relaxation, " + t0_text(p.relaxation_t0) +
+            "); packed start persists beyond " + t0_text(p.persistence()) + " (" +
+            (long_p ? "at least " : "less than ") + number_text(kCoexist) +
+            " times the homogeneous start's, " + t0_text(h.relaxation_t0) + ")";
+  } else {
+    v.verdict = v.state = "undetermined";
+    v.why = "both starts left their state (the states alternate): median tau_c " +
+            t0_text(h.passage.median) + ", median tau_m " + t0_text(p.passage.median);
+  }
+  return v;
+}
+
+ClusteringFit fit_clustering_rate(const std::vector<std::pair<double, double>>& ne_tau) {
+  std::vector<std::pair<double, double>> use;
+  for (const auto& [ne, tau] : ne_tau)
+    if (std::isfinite(tau) && tau >= observers::ClusterState::kWindow && ne > 0)
+      use.push_back({ne, tau});
+  std::sort(use.begin(), use.end());
+  if (use.size() > static_cast<std::size_t>(kFitPoints)) use.resize(kFitPoints);
+  ClusteringFit f;
+  f.points = static_cast<int>(use.size());
+  if (use.size() < 2) return f;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [x, tau] : use) {
+    const double y = 1 / tau;
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double n = static_cast<double>(use.size());
+  const double den = n * sxx - sx * sx;
+  if (!(den > 0)) return f;
+  const double slope = (n * sxy - sx * sy) / den, icpt = (sy - slope * sx) / n;
+  if (!(slope > 0)) return f;
+  f.a = slope;
+  f.x_c = -icpt / slope;
+  return f;
+}
+
 nlohmann::json map_boundaries(const nlohmann::json& points) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<long long> Ns;
@@ -304,40 +516,67 @@ nlohmann::json map_boundaries(const nlohmann::json& points) {
              {"falling", fb < fa}});
       }
     }
-    // Fluidization from both starts: the largest N epsilon at which a start ends fluidized, and
-    // the next point at which every start ran and none did; epsilon_crit lies between.
-    auto fluid = [](const nlohmann::json* p) {
-      if (!p->contains("starts")) return false;
-      for (const auto& [k, v] : (*p)["starts"].items())
-        if (v.value("state", "") == "fluidized") return true;
-      return false;
-    };
+    // epsilon_crit along N by decided points only (point_verdict): below it the homogeneous
+    // start does not cluster (one steady state outside one commuter, or coexisting states),
+    // above it it does (one steady state, one commuter). The bracket is the largest decided
+    // N epsilon without clustering below the smallest decided one with it; undetermined points
+    // and collapse do not count. The fit (fit_clustering_rate) over the clustered points.
     auto clustered = [](const nlohmann::json* p) {
-      if (!p->contains("starts") || (*p)["starts"].empty()) return false;
-      for (const auto& [k, v] : (*p)["starts"].items())
-        if (!v.contains("state") || v["state"] == "fluidized") return false;
-      return true;
+      return p->value("verdict", "") == "one steady state" &&
+             p->value("state", "") == "one commuter";
     };
-    b["fluidization"] = nullptr;
-    std::size_t last = row.size();
+    auto not_clustered = [](const nlohmann::json* p) {
+      const std::string v = p->value("verdict", "");
+      return v == "coexisting states" ||
+             (v == "one steady state" && p->value("state", "") != "one commuter");
+    };
+    b["epsilon_crit"] = nullptr;
+    std::size_t first = row.size();
     for (std::size_t i = 0; i < row.size(); ++i)
-      if (fluid(row[i])) last = i;
-    if (last < row.size()) {
-      nlohmann::json f = {{"N_epsilon_fluid", ne(row[last])}, {"epsilon_fluid", ne(row[last]) / N}};
-      for (std::size_t i = last + 1; i < row.size(); ++i)
-        if (clustered(row[i])) {
-          f["N_epsilon_clustered"] = ne(row[i]);
-          f["epsilon_clustered"] = ne(row[i]) / N;
+      if (clustered(row[i])) {
+        first = i;
+        break;
+      }
+    nlohmann::json ec = nlohmann::json::object();
+    if (first < row.size()) {
+      ec["N_epsilon_clustered"] = ne(row[first]);
+      ec["epsilon_clustered"] = ne(row[first]) / N;
+      for (std::size_t i = first; i-- > 0;)
+        if (not_clustered(row[i])) {
+          ec["N_epsilon_not_clustered"] = ne(row[i]);
+          ec["epsilon_not_clustered"] = ne(row[i]) / N;
+          ec["not_clustered_verdict"] = (*row[i])["verdict"];
           break;
         }
-      b["fluidization"] = f;
+    } else {
+      for (std::size_t i = row.size(); i-- > 0;)
+        if (not_clustered(row[i])) {
+          ec["N_epsilon_not_clustered"] = ne(row[i]);
+          ec["epsilon_not_clustered"] = ne(row[i]) / N;
+          ec["not_clustered_verdict"] = (*row[i])["verdict"];
+          break;
+        }
     }
-    b["starts_disagree"] = nlohmann::json::array();
-    // Points where every start ran and the starts disagree (not those where a start failed).
+    std::vector<std::pair<double, double>> taus;
     for (const auto* p : row)
-      if (p->contains("agree") && !(*p)["agree"].get<bool>() &&
-          p->value("status", "") != "a start failed")
-        b["starts_disagree"].push_back(ne(p));
+      if (clustered(p)) {
+        const double tau = number_at(*p, "/starts/homogeneous/passage/median_t0");
+        taus.push_back({ne(p), tau});
+        ec["tau_c"].push_back({{"N_epsilon", ne(p)}, {"median_t0", number_or_null(tau)}});
+      }
+    const ClusteringFit fit = fit_clustering_rate(taus);
+    ec["fit"] = {{"form", "1/tau_c = a (N epsilon - x_c)"},
+                 {"points", fit.points},
+                 {"a", number_or_null(fit.a)},
+                 {"x_c", number_or_null(fit.x_c)},
+                 {"epsilon_crit", number_or_null(fit.x_c / static_cast<double>(N))}};
+    if (!ec.empty()) b["epsilon_crit"] = ec;
+    b["coexisting"] = nlohmann::json::array();
+    b["undetermined"] = nlohmann::json::array();
+    for (const auto* p : row) {
+      if (p->value("verdict", "") == "coexisting states") b["coexisting"].push_back(ne(p));
+      if (p->value("verdict", "") == "undetermined") b["undetermined"].push_back(ne(p));
+    }
     out.push_back(b);
   }
   return out;
@@ -349,6 +588,19 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
   map["sweep"] = s.name;
   map["base"] = s.base;
   map["criteria"] = {
+      {"verdict",
+       "by first-passage times from both starts (analysis/limits_map.h, point_verdict): one "
+       "steady state (the homogeneous start clusters for good and the packed one persists, or "
+       "the packed start escapes and the homogeneous one persists outside one commuter), "
+       "coexisting states (both persist, each at least " +
+           number_text(kCoexist) +
+           " times the other's relaxation time), collapse, or undetermined (both lower bounds)"},
+      {"epsilon_crit",
+       "bracketed by decided points only: the largest N epsilon whose homogeneous start does not "
+       "cluster below the smallest where it does; fit 1/tau_c = a (N epsilon - x_c) over the "
+       "lowest " +
+           std::to_string(kFitPoints) + " clustered points with tau_c >= " +
+           number_text(observers::ClusterState::kWindow) + " t0"},
       {"state",
        "fluidized: the dilute window's density exceeds one rod over the free length, 1/(L/d - "
        "N), by more than 2 slack (N - 1) rods (slack = " +
@@ -357,8 +609,6 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
            "over the free length that put the cluster's mean distance from its packed places "
            "beyond it); else one commuter if the time fraction with k = 1 is at least " +
            number_text(kOneCommuterShare) + "; else several commuters"},
-      {"agree", "the starts give the same state and k = 1 fractions within 3 combined errors or " +
-                    std::to_string(kStartsDiffer)},
       {"miss",
        "density: the share of the rods misplaced, integral of |n_model - n_MD| dx over 2N; "
        "temperature: rms of T_model - T_MD over the MD bins (T in T0)"}};
@@ -373,13 +623,9 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
       auto& q = map["points"].back();
       q["source"] = "release";
       // Judged again by this map's criteria, from the digests the published map holds.
-      bool any = false;
       for (auto& [k, st] : q["starts"].items())
-        if (!st.contains("failed")) {
-          judge_start(st, p.N);
-          any = true;
-        }
-      if (any) decide_point(q, s.starts.size());
+        if (!st.contains("failed")) judge_start(st, p.N);
+      decide_point(q);
       continue;
     }
     nlohmann::json pj = {{"name", p.name},
@@ -390,22 +636,19 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
                          {"L", p.L},
                          {"N_epsilon", p.N_epsilon()},
                          {"epsilon", 1 - p.e * p.e}};
+    if (!p.release.empty()) pj["release_scene"] = p.release;
     std::vector<nlohmann::json> made;
     for (const auto& st : s.starts) {
-      pj["starts"][st] = start_json(runs + "/" + p.name + "-" + st, st);
+      StartPassage sp;
+      pj["starts"][st] =
+          start_json(runs + "/" + p.name + "-" + st, st, st == "cluster" && !p.release.empty(), sp);
       if (!pj["starts"][st].contains("failed")) made.push_back(pj["starts"][st]);
     }
+    decide_point(pj);
     if (made.empty()) {
-      bool collapse = false;
-      for (const auto& [k, st] : pj["starts"].items())
-        collapse =
-            collapse || st.value("failed", "").find("inelastic collapse") != std::string::npos;
-      pj["status"] = "failed";
-      pj["state"] = collapse ? "collapse" : "failed";
       map["points"].push_back(pj);
       continue;
     }
-    decide_point(pj, s.starts.size());
     const nlohmann::json& ref = made.front();
     const std::string first = runs + "/" + p.name + "-" + ref["start"].get<std::string>() + ".json";
     pj["models_against"] = ref["start"];
@@ -426,21 +669,22 @@ MapTally map_tally(const nlohmann::json& map) {
   for (const auto& p : map["points"]) {
     ++t.points;
     const std::string s = p["state"].get<std::string>();
-    const bool one_failed = p.value("status", "") == "a start failed";
-    t.one_start += one_failed;
-    if (one_failed) continue;
+    int failed_starts = 0;
+    for (const auto& [k, st] : p["starts"].items()) failed_starts += st.contains("failed");
+    t.one_start += failed_starts == 1;
     t.one_commuter += s == "one commuter";
-    t.several += s == "several commuters";
-    t.fluidized += s == "fluidized";
-    t.undecided += s == "undecided";
-    t.failed += s == "failed";
+    t.several += s == "gas beside a cluster";
+    t.fluidized += s == "dense fluid" || s == "dilute fluid";
+    t.coexisting += s == "coexisting";
+    t.undetermined += s == "undetermined";
+    t.undecided += s == "coexisting" || s == "undetermined";
     t.collapse += s == "collapse";
     t.from_release += p.value("source", "") == "release";
     t.agree += p.value("agree", false);
     for (const auto& [k, st] : p["starts"].items()) {
       if (st.contains("cpu_seconds_with_pilot_and_relaxation"))
         t.cpu_seconds += st["cpu_seconds_with_pilot_and_relaxation"].get<double>();
-      t.by_target += st.value("stopped_by", "") == "target error";
+      t.by_target += st.value("stopped_by", "") == "clustered";
       t.by_cap += st.value("stopped_by", "") == "CPU cap (collisions)";
       if (!st.contains("averaged_time_per_replica_t0")) continue;
       const double a = st["averaged_time_per_replica_t0"].get<double>();

@@ -11,7 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "runs/ensemble.h"
+#include "runs/first_passage.h"
 #include "runs/sweep.h"
 
 namespace knudsen::analysis {
@@ -35,6 +38,81 @@ std::string state_of(double dilute_excess, double k1, int N);
 // three combined errors or kStartsDiffer, whichever is larger.
 inline constexpr double kStartsDiffer = 0.05;
 
+// --- The point's verdict by first-passage times (issue 39, "A map that decides by the same
+// times").
+//
+// Each start runs once (docs/sweeps.md) with the state of the rods read from the configuration
+// (observers/cluster_state.h: one commuter, or not, changed "for good" after
+// ClusterState::kPersist t0 of windows of one kind). A start's question:
+//   homogeneous  does it reach one commuter? its clustering time tau_c per replica, seen or
+//                censored at the end of the replica's run;
+//   cluster      does the packed state last? its escape time tau_m per replica (from the start
+//                of the run; a replica that never was one commuter for good escaped at 0), seen
+//                or censored. A packed start taken from a run without state records (the
+//                release's) counts as lasting its whole run where the gas count saw no episode
+//                of k >= 2 as long as kPersist and the run's one-commuter share is at least
+//                kOneCommuterShare, and as escaped at 0 otherwise.
+// Over the replicas, the median by Kaplan-Meier with its Brookmeyer-Crowley interval, or the
+// lower bound it exceeds (runs/first_passage.h). A start *changed* when its median passage is
+// known (at least half of its replicas passed), and *persists* otherwise, for at least the lower
+// bound. Its *relaxation time* is how long its own state took to be established for good:
+// the median start of its first change for good, plus kPersist (the windows that confirm it).
+struct StartPassage {
+  std::string start;  // cluster or homogeneous
+  bool collapsed = false;
+  std::string failed;  // the run's failure, where it could not be made
+  int replicas = 0;
+  runs::MedianPassage passage;  // tau_c (homogeneous) or tau_m (cluster)
+  double relaxation_t0 = 0;
+  // The state the replicas were in at their last sample, the most common one
+  // (observers::rod_state_name), and the time fractions in each state over the run.
+  std::string last_state;
+  std::map<std::string, double> time_fraction;
+  bool changed() const { return passage.known; }
+  double persistence() const { return passage.known ? 0 : passage.lower_bound; }
+};
+StartPassage start_passage(const std::vector<runs::ReplicaRecord>& records,
+                           const std::string& start);
+
+// A point's verdict from both starts (point_verdict), one of
+//   "one steady state"   both starts end in the same state: the homogeneous start clustered and
+//                        the packed start persists (state "one commuter"; tau_c with its
+//                        interval, and the packed persistence's lower bound), or the packed
+//                        start escaped and the homogeneous one persists outside the
+//                        one-commuter state (its state: the homogeneous start's last state;
+//                        tau_m, and the homogeneous persistence's lower bound);
+//   "coexisting states"  both persist, each for at least kCoexist times the other's relaxation
+//                        time (the persistence given);
+//   "collapse"           a start was stopped by inelastic collapse (tools/or-failed.sh);
+//   "undetermined"       otherwise: both persist, one of them not long enough, or both changed
+//                        (the states alternate); both lower bounds or times are given.
+// A dense homogeneous gas is never one commuter: only the configuration's state decides, and a
+// gas is not packed (delta > ClusterState::kSlack x1) however long the gas count's k = 1 holds.
+// kCoexist = 10: a state that outlives ten relaxations of the other start is not on its way to
+// it at the rate the other start's own state formed (the issue's "stated multiple").
+inline constexpr double kCoexist = 10;
+struct PointVerdict {
+  std::string verdict;  // one steady state, coexisting states, collapse, undetermined
+  std::string state;    // one commuter, gas beside a cluster, dense fluid, dilute fluid,
+                        // coexisting, collapse, undetermined
+  std::string why;
+};
+PointVerdict point_verdict(const StartPassage& homogeneous, const StartPassage& packed);
+
+// The edge where tau_c diverges along one N: 1/tau_c = a (N epsilon - x_c), the clustering rate
+// vanishing linearly at x_c = N epsilon_crit (tau_c ~ (N epsilon - x_c)^-1), fitted by least
+// squares in 1/tau_c to the (at most kFitPoints) lowest-N-epsilon points whose homogeneous start
+// clustered with a median tau_c of at least ClusterState::kWindow (a faster one is not
+// resolved). `x_c` and `a` are NaN with fewer than two such points or a slope that is not
+// positive.
+inline constexpr int kFitPoints = 3;
+struct ClusteringFit {
+  int points = 0;
+  double a = std::numeric_limits<double>::quiet_NaN();
+  double x_c = std::numeric_limits<double>::quiet_NaN();
+};
+ClusteringFit fit_clustering_rate(const std::vector<std::pair<double, double>>& ne_tau);
+
 // Reads every point's files under `dir` (runs/<point>-<start>{-relax,-relaxation,}.json and the
 // models runs/<point>-{hydro-fit,hydro-C,hybrid}.json) and makes the map; a file holding
 // {"failed": message} (tools/or-failed.sh) is a run that could not be made, said so in the map
@@ -44,20 +122,22 @@ nlohmann::json limits_map(const runs::Sweep& s, const std::string& dir,
                           const nlohmann::json& published = nullptr);
 
 // The boundaries along each N of the map's points, in N epsilon: where the k = 1 fraction (of
-// the start the models use) falls or rises through one half, interpolated linearly in
-// log N epsilon between the two bracketing points, and epsilon_crit, bracketed by the last
-// fluidized point and the next one, which is not. Points without a run are skipped.
+// each start) falls or rises through one half, interpolated linearly in log N epsilon between
+// the two bracketing points; epsilon_crit, bracketed by decided points only and fitted
+// (fit_clustering_rate); and the coexisting and undetermined points. Points without a run are
+// skipped.
 nlohmann::json map_boundaries(const nlohmann::json& points);
 
-// The map's points counted by state, by how their runs stopped and what they cost. A point where
-// a start failed (its packed start collapsed) is counted in `one_start` alone, since its state
-// is that of one start.
+// The map's points counted by state (several: gas beside a cluster; fluidized: a dense or dilute
+// fluid; undecided: coexisting or undetermined), by how their runs stopped and what they cost.
+// `one_start`: the points where one start failed (the point is "collapse").
 struct MapTally {
   int points = 0, one_start = 0;
   int one_commuter = 0, several = 0, fluidized = 0, undecided = 0, failed = 0, collapse = 0;
-  int from_release = 0, agree = 0;
-  int by_target = 0, by_cap = 0;  // starts stopped by their target error, by the collision cap
-  double cpu_seconds = 0;         // pilots and relaxations included
+  int coexisting = 0, undetermined = 0;
+  int from_release = 0, agree = 0;  // agree: one steady state
+  int by_target = 0, by_cap = 0;    // starts whose every replica clustered, stopped by the cap
+  double cpu_seconds = 0;           // pilots and relaxations included
   // The averaging time a replica had (t0), lowest and highest: over the runs stopped by
   // max-duration, and over all runs at each N (NaN where there is none).
   std::pair<double, double> max_duration{std::numeric_limits<double>::quiet_NaN(),

@@ -17,12 +17,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The verdict's state (analysis/limits_map.h, point_verdict) as a colour of the map's figure.
 double code_of_state(const nlohmann::json& s) {
   if (s == "one commuter") return 1;
-  if (s == "several commuters") return 2;
-  if (s == "fluidized") return 3;
-  if (s == "undecided") return 4;
+  if (s == "gas beside a cluster") return 2;
+  if (s == "dense fluid" || s == "dilute fluid") return 3;
+  if (s == "coexisting") return 4;
   if (s == "collapse") return 5;
+  if (s == "undetermined") return 6;
   return 0;
 }
 // A value of a gnuplot table: its number_text, or NaN, which gnuplot skips, where there is none.
@@ -33,10 +35,10 @@ std::string gnuplot_value(double v) {
 
 std::string map_table(const nlohmann::json& map) {
   std::ostringstream o;
-  o << "# N N_epsilon state(1 one commuter, 2 several, 3 fluidized, 4 undecided, 5 collapse, 0 "
-       "failed) agree"
+  o << "# N N_epsilon state(1 one commuter, 2 gas beside a cluster, 3 fluid, 4 coexisting, 5 "
+       "collapse, 6 undetermined, 0 failed) one_steady_state"
        " k1 k1_err excess excess_err miss_n_hydro miss_T_hydro miss_n_hybrid miss_T_hybrid C"
-       " C_err k2 k3plus\n";
+       " C_err k2 k3plus k1_other tau_c tau_c_exceeds tau_m tau_m_exceeds\n";
   for (const auto& p : map["points"]) {
     const std::string st =
         p.contains("models_against") ? p["models_against"].get<std::string>() : std::string();
@@ -61,7 +63,11 @@ std::string map_table(const nlohmann::json& map) {
       << gnuplot_value(number_at(models, "/hydro_fit/C/value")) << " "
       << gnuplot_value(number_at(models, "/hydro_fit/C/error")) << " "
       << gnuplot_value(number_at(run, "/gas/k2/value")) << " "
-      << gnuplot_value(number_at(run, "/gas/k3plus/value")) << " " << gnuplot_value(other) << "\n";
+      << gnuplot_value(number_at(run, "/gas/k3plus/value")) << " " << gnuplot_value(other) << " "
+      << gnuplot_value(number_at(p, "/starts/homogeneous/passage/median_t0")) << " "
+      << gnuplot_value(number_at(p, "/starts/homogeneous/passage/median_exceeds_t0")) << " "
+      << gnuplot_value(number_at(p, "/starts/cluster/passage/median_t0")) << " "
+      << gnuplot_value(number_at(p, "/starts/cluster/passage/median_exceeds_t0")) << "\n";
   }
   return o.str();
 }
@@ -95,6 +101,9 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
   out.exact(stem, "several", t.several);
   out.exact(stem, "fluidized", t.fluidized);
   out.exact(stem, "undecided", t.undecided);
+  out.exact(stem, "coexisting", t.coexisting);
+  out.exact(stem, "undetermined", t.undetermined);
+  out.exact(stem, "coexist", kCoexist);
   out.exact(stem, "failed", t.failed);
   out.exact(stem, "collapse", t.collapse);
   out.exact(stem, "fromrelease", t.from_release);
@@ -114,22 +123,30 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
                        (c["falling"].get<bool>() ? "falling" : "rising") + " between " +
                        latex_exact(c["lo"].get<double>(), 3) + " and " +
                        latex_exact(c["hi"].get<double>(), 3) + ")");
-    if (!b["fluidization"].is_null()) {
-      const auto& f = b["fluidization"];
-      std::string t = N + ": a start ends fluidized up to $N\\varepsilon = " +
-                      latex_exact(f["N_epsilon_fluid"].get<double>(), 3) + "$";
-      if (f.contains("N_epsilon_clustered"))
-        t += ", both clustered from $" + latex_exact(f["N_epsilon_clustered"].get<double>(), 3) +
-             "$ on, so $" + latex_number(f["epsilon_fluid"].get<double>(), 2) +
+    if (!b["epsilon_crit"].is_null()) {
+      const auto& f = b["epsilon_crit"];
+      std::string t = N + ": ";
+      const bool lo = f.contains("N_epsilon_not_clustered"), hi = f.contains("N_epsilon_clustered");
+      if (lo && hi)
+        t += "$" + latex_number(f["epsilon_not_clustered"].get<double>(), 2) +
              " < \\varepsilon_{\\mathrm{crit}} \\le " +
-             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$";
-      else
-        t += ", and no point above has both starts clustered";
-      fluids.push_back(t);
+             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$ ($N\\varepsilon$ from " +
+             latex_exact(f["N_epsilon_not_clustered"].get<double>(), 3) + " to " +
+             latex_exact(f["N_epsilon_clustered"].get<double>(), 3) + ")";
+      else if (hi)
+        t += "the homogeneous start clusters down to $N\\varepsilon = " +
+             latex_exact(f["N_epsilon_clustered"].get<double>(), 3) + "$, no decided point below";
+      else if (lo)
+        t += "no decided point clusters; the homogeneous start does not up to $N\\varepsilon = " +
+             latex_exact(f["N_epsilon_not_clustered"].get<double>(), 3) + "$";
+      const double xc = number_at(f, "/fit/x_c");
+      if (std::isfinite(xc))
+        t += ", fitted $N\\varepsilon_{\\mathrm{crit}} = " + latex_number(xc, 2) + "$ (" +
+             latex_exact(number_at(f, "/fit/points"), 1) + " points)";
+      if (lo || hi) fluids.push_back(t);
     }
     std::vector<std::string> at;
-    for (const auto& v : b["starts_disagree"])
-      at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
+    for (const auto& v : b["coexisting"]) at.push_back("$" + latex_exact(v.get<double>(), 3) + "$");
     if (!at.empty()) disagree.push_back(N + " at $N\\varepsilon =$ " + latex_join(at));
   }
   // Per point (key: the point's name in letters and digits, e.g. N187Ne01 for N187-Ne0.1): its
@@ -140,6 +157,17 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
     const std::string k = latex_key(p["name"].get<std::string>());
     out.set(stem, k + "state", latex_text(p["state"].get<std::string>()));
     out.set(stem, k + "status", latex_text(p.value("status", "")));
+    // The first-passage times: tau_c from the homogeneous start, the packed start's tau_m, each
+    // a median with its interval or a lower bound.
+    for (const auto& [start, name] : {std::pair{"homogeneous", "tauc"}, {"cluster", "taum"}}) {
+      const auto at = "/starts/" + std::string(start) + "/passage";
+      const double med = number_at(p, at + "/median_t0");
+      const double lb = number_at(p, at + "/median_exceeds_t0");
+      if (std::isfinite(med))
+        out.set(stem, k + name, "$" + latex_number(med, 2) + "\\,t_0$");
+      else if (std::isfinite(lb))
+        out.set(stem, k + name, "$>" + latex_number(lb, 2) + "\\,t_0$");
+    }
     if (!p.contains("models_against")) continue;
     const auto& run = p["starts"][p["models_against"].get<std::string>()];
     const double f1 = number_at(run, "/gas/k1/value"), e1 = number_at(run, "/gas/k1/error");

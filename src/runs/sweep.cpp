@@ -70,29 +70,26 @@ struct Reader {
   }
 };
 
-SweepRuns read_runs(const nlohmann::json& j, const std::string& where, bool target) {
+// The keys of a run, over `runs` (the default, or a budget's override of some of them).
+void read_run_keys(const Reader& r, SweepRuns& runs, bool all) {
+  auto set = [&](const char* key, double& v, double lo, const std::string& allowed) {
+    if (all || r.j.contains(key)) v = r.real(key, lo, 1e18, allowed);
+  };
+  set("duration", runs.duration, 1e-9, "> 0 (the first round, in t0)");
+  set("max-duration", runs.max_duration, 1e-9, "> 0 (the budget in t0)");
+  set("max-collisions", runs.max_collisions, 1, "in [1, 1e18] (the budget in collisions)");
+  if (r.j.contains("after-clustering"))
+    runs.after_clustering =
+        r.real("after-clustering", 1e-9, 1e15, "> 0 (t0 averaged after the clustering time)");
+  if (!(runs.max_duration >= runs.duration))
+    r.fail("max-duration", ">= duration (the budget in t0)");
+}
+
+SweepRuns read_runs(const nlohmann::json& j, const std::string& where) {
   const Reader r{j, where};
-  if (target)
-    r.only({"duration", "max-duration", "max-collisions", "target-error", "observable"});
-  else
-    r.only({"duration", "max-duration", "max-collisions"});
+  r.only({"duration", "max-duration", "max-collisions", "after-clustering"});
   SweepRuns runs;
-  runs.duration = r.real("duration", 1e-9, 1e15, "> 0 (the first round, in t0)");
-  runs.max_duration =
-      r.real("max-duration", runs.duration, 1e15, ">= duration (the longest averaging, in t0)");
-  runs.max_collisions = r.real("max-collisions", 1, 1e18, "in [1, 1e18] (the run's cap)");
-  if (target) {
-    runs.target_error = r.real("target-error", 1e-12, 1e6, "> 0");
-    const auto& names = runs::observable_names();
-    if (!j.contains("observable") || !j.at("observable").is_string() ||
-        std::find(names.begin(), names.end(), j.at("observable").get<std::string>()) ==
-            names.end()) {
-      std::string list;
-      for (const auto& a : names) list += (list.empty() ? "" : ", ") + a;
-      r.fail("observable", "one of " + list);
-    }
-    runs.observable = j.at("observable").get<std::string>();
-  }
+  read_run_keys(r, runs, true);
   return runs;
 }
 
@@ -111,16 +108,32 @@ void write_if_changed(const std::string& path, const std::string& text) {
 std::string SweepRuns::flags() const {
   std::string f = "--duration " + shortest(duration) + " --max-duration " + shortest(max_duration) +
                   " --max-collisions " + shortest(max_collisions);
-  if (target_error > 0)
-    f += " --target-error " + shortest(target_error) + " --observable " + observable;
+  if (after_clustering > 0) f += " --after-clustering " + shortest(after_clustering);
+  // The x_CM trace of replica 0 at 4096 samples over the budget (md's default, 4096 over the
+  // first round, would keep 2e8 samples over a budget of 5e7 t0 at N = 2).
+  f += " --trace-every " + shortest(max_duration / 4096);
   return f;
+}
+
+SweepRuns runs_for(const Sweep& s, const SweepPoint& p, const std::string& start) {
+  SweepRuns r = s.passage.at(start);
+  for (const auto& b : s.budgets)
+    if (b.N == p.N && (b.start.empty() || b.start == start) &&
+        (b.N_epsilon.empty() ||
+         std::count_if(b.N_epsilon.begin(), b.N_epsilon.end(), [&](double x) {
+           return std::abs(x - p.N_epsilon()) <= 1e-12 * std::max(1.0, x);
+         }))) {
+      read_run_keys(Reader{b.keys, "budget"}, r, false);
+      r.why = b.why;
+    }
+  return r;
 }
 
 Sweep read_sweep(const std::string& path, const std::string& scenes) {
   const nlohmann::json j = read_json_file(path, "sweep file", true);
   const Reader r{j, "sweep file " + path};
-  r.only({"_", "base", "N", "e", "N_epsilon", "L", "points", "starts", "replicas", "relaxation",
-          "averaging"});
+  r.only({"_", "base", "N", "e", "N_epsilon", "L", "points", "starts", "replicas", "passage",
+          "budgets"});
   Sweep s;
   s.path = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -154,15 +167,58 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
   const double R = r.real("replicas", 2, 4096, "an integer in [2, 4096]");
   if (R != std::floor(R)) r.fail("replicas", "an integer in [2, 4096]");
   s.replicas = static_cast<long long>(R);
-  if (!j.contains("relaxation")) r.fail("relaxation", "an object (the relaxation runs' rounds)");
-  if (!j.contains("averaging")) r.fail("averaging", "an object (the averaging runs' rounds)");
-  s.relaxation = read_runs(j.at("relaxation"), "sweep file " + path + ", relaxation", false);
-  s.averaging = read_runs(j.at("averaging"), "sweep file " + path + ", averaging", true);
+  // Each start's one run: passage.<start> for every start the sweep names.
+  const std::string passage_allowed =
+      "an object with one run per start (duration, max-duration, max-collisions, and for the "
+      "homogeneous start after-clustering)";
+  if (!j.contains("passage") || !j.at("passage").is_object()) r.fail("passage", passage_allowed);
+  {
+    const Reader pr{j.at("passage"), "sweep file " + path + ", passage"};
+    pr.only({"cluster", "homogeneous"});
+    for (const auto& st : s.starts) {
+      if (!j.at("passage").contains(st)) r.fail("passage", passage_allowed + " (no " + st + ")");
+      s.passage[st] = read_runs(j.at("passage").at(st), "sweep file " + path + ", passage." + st);
+    }
+  }
+  // Budgets other than the default, each with its reason: {"N": n, "start": s (optional),
+  // "why": text, and any of the run's keys}.
+  if (j.contains("budgets")) {
+    const std::string allowed =
+        "a list of objects, each with N, why and some of duration, max-duration, max-collisions, "
+        "after-clustering (and optionally start, and N_epsilon: a list of the points it is for)";
+    if (!j.at("budgets").is_array()) r.fail("budgets", allowed);
+    for (const auto& q : j.at("budgets")) {
+      const Reader br{q, "sweep file " + path + ", budgets"};
+      br.only({"N", "N_epsilon", "start", "why", "duration", "max-duration", "max-collisions",
+               "after-clustering"});
+      SweepBudget b;
+      b.N = static_cast<long long>(br.real("N", 2, 1e6, "an integer >= 2"));
+      if (q.contains("N_epsilon")) b.N_epsilon = br.reals("N_epsilon", 0, 1e6, ">= 0");
+      if (q.contains("start")) {
+        if (!q.at("start").is_string() ||
+            !std::count(s.starts.begin(), s.starts.end(), q.at("start").get<std::string>()))
+          br.fail("start", "one of the sweep's starts");
+        b.start = q.at("start").get<std::string>();
+      }
+      if (!q.contains("why") || !q.at("why").is_string() || q.at("why").get<std::string>().empty())
+        br.fail("why", "the reason for the budget (text)");
+      b.why = q.at("why").get<std::string>();
+      b.keys = q;
+      s.budgets.push_back(b);
+      for (const auto& st : s.starts)  // checked now, so that a bad budget is refused here
+        if (b.start.empty() || b.start == st) {
+          SweepRuns t = s.passage.at(st);
+          read_run_keys(Reader{q, "sweep file " + path + ", budgets"}, t, false);
+        }
+    }
+  }
 
   std::set<std::string> names;
   // One point: N, an e or an N epsilon (by_e), and L where the sweep names one (named).
-  auto add = [&](double n, double v, bool e_given, double L, bool named_L) {
+  auto add = [&](double n, double v, bool e_given, double L, bool named_L,
+                 const std::string& release = "") {
     SweepPoint p;
+    p.release = release;
     p.N = static_cast<long long>(n);
     p.L = L;
     p.name = "N" + number_text(n) + (e_given ? "-e" : "-Ne") + number_text(v) +
@@ -197,11 +253,12 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
   // N and one of e, N_epsilon, and optionally L.
   if (j.contains("points")) {
     const std::string allowed =
-        "a list of objects, each with N and exactly one of e, N_epsilon (and optionally L)";
+        "a list of objects, each with N and exactly one of e, N_epsilon (and optionally L, and "
+        "release: the scene of the release whose run is the point's packed start)";
     if (!j.at("points").is_array()) r.fail("points", allowed);
     for (const auto& q : j.at("points")) {
       const Reader pr{q, "sweep file " + path + ", points"};
-      pr.only({"N", "e", "N_epsilon", "L"});
+      pr.only({"N", "e", "N_epsilon", "L", "release"});
       const double n = pr.real("N", 2, 1e6, "an integer >= 2");
       if (n != std::floor(n)) pr.fail("N", "an integer >= 2");
       if (q.contains("e") == q.contains("N_epsilon")) r.fail("points", allowed);
@@ -209,7 +266,14 @@ Sweep read_sweep(const std::string& path, const std::string& scenes) {
       const double v = qe ? pr.real("e", 1e-300, 1, "in (0, 1]")
                           : pr.real("N_epsilon", 0, 1e6, ">= 0 (N (1 - e^2))");
       const bool named_L = q.contains("L");
-      add(n, v, qe, named_L ? pr.real("L", 1e-300, 1e15, "> 0") : base_L, named_L);
+      std::string release;
+      if (q.contains("release")) {
+        if (!q.at("release").is_string() || q.at("release").get<std::string>().empty() ||
+            !std::count(s.starts.begin(), s.starts.end(), "cluster"))
+          pr.fail("release", "the name of a release scene (for a sweep with the cluster start)");
+        release = q.at("release").get<std::string>();
+      }
+      add(n, v, qe, named_L ? pr.real("L", 1e-300, 1e15, "> 0") : base_L, named_L, release);
     }
   }
   return s;
@@ -225,15 +289,20 @@ nlohmann::json point_scene(const Sweep& s, const SweepPoint& p) {
   j["L"] = p.L;
   j["replicas"] = s.replicas;
   j["transient"] = 0;
-  j["duration"] = s.averaging.duration;
+  j["duration"] = s.passage.begin()->second.duration;
   return j;
 }
 
 std::string point_key_text(const Sweep& s, const SweepPoint& p) {
-  std::string starts;
-  for (const auto& st : s.starts) starts += " " + st;
-  return dump_json(point_scene(s, p)) + "\nstarts" + starts + "\nrelaxation " +
-         s.relaxation.flags() + "\naveraging " + s.averaging.flags() + "\n";
+  std::string t = dump_json(point_scene(s, p)) + "\nstarts";
+  for (const auto& st : s.starts) t += " " + st;
+  t += "\n";
+  for (const auto& st : s.starts)
+    t += st + " " +
+         (st == "cluster" && !p.release.empty() ? "release " + p.release
+                                                : runs_for(s, p, st).flags()) +
+         "\n";
+  return t;
 }
 
 std::string point_key(const Sweep& s, const SweepPoint& p) {
@@ -263,25 +332,36 @@ void write_expansion(const Sweep& s, const std::string& dir, const nlohmann::jso
   for (const auto& p : s.points) {
     write_if_changed(dir + "/points/" + p.name + ".json", dump_json(point_scene(s, p)));
     write_if_changed(dir + "/keys/" + p.name + ".txt", point_key_text(s, p));
-    // The part the pilot and relaxation runs depend on, so that a change of the averaging alone
-    // re-runs the averaging alone.
-    write_if_changed(dir + "/keys/" + p.name + "-relax.txt",
-                     dump_json(point_scene(s, p)) + "\nrelaxation " + s.relaxation.flags() + "\n");
     (std::count(taken.begin(), taken.end(), p.name) ? take : run) += " " + p.name;
   }
+  // Each start's flags, and the collisions the runs to make may take at most: the budget's cap,
+  // plus the first round where that alone may pass it (md runs the first round whatever it costs;
+  // its cost is not known before the run, so the plan counts the cap).
+  std::string flags, plan = "# point start max_collisions max_duration_t0 why\n";
+  for (const auto& p : s.points) {
+    const bool to_run = !std::count(taken.begin(), taken.end(), p.name);
+    if (!p.release.empty()) flags += "SWEEP_RELEASE_" + p.name + " := " + p.release + "\n";
+    for (const auto& st : s.starts) {
+      const SweepRuns r = runs_for(s, p, st);
+      flags += "SWEEP_FLAGS_" + p.name + "_" + st + " := " + r.flags() + "\n";
+      if (!to_run) continue;
+      const bool released = st == "cluster" && !p.release.empty();
+      plan += p.name + " " + st + " " + (released ? "0" : shortest(r.max_collisions)) + " " +
+              shortest(r.max_duration) + " " +
+              (released        ? "the release's run"
+               : r.why.empty() ? "default"
+                               : "budget") +
+              "\n";
+    }
+  }
+  write_if_changed(dir + "/plan.txt", plan);
   std::string mk = "# Made by knudsen sweep from " + s.path + "; do not edit.\n";
   mk += "SWEEP_POINTS :=" + run + "\n";
   mk += "SWEEP_TAKEN :=" + take + "\n";
   mk += "SWEEP_STARTS :=";
   for (const auto& st : s.starts) mk += " " + st;
   mk += "\nSWEEP_REPLICAS := " + std::to_string(s.replicas) + "\n";
-  for (const auto& [name, r] : {std::pair{"RELAX", &s.relaxation}, {"AVERAGE", &s.averaging}}) {
-    mk += std::string("SWEEP_") + name + "_MIN := " + shortest(r->duration) + "\n";
-    mk += std::string("SWEEP_") + name + "_MAX := " + shortest(r->max_duration) + "\n";
-    mk += std::string("SWEEP_") + name + "_CAP := " + shortest(r->max_collisions) + "\n";
-  }
-  mk += "SWEEP_TARGET := --target-error " + shortest(s.averaging.target_error) + " --observable " +
-        s.averaging.observable + "\n";
+  mk += flags;
   mk += "SWEEP_BASE := " + s.base + "\n";
   write_file_atomically(dir + "/points.mk", mk);
   std::string left;

@@ -42,29 +42,8 @@ TEST_CASE("The one-commuter share's half is interpolated in log N epsilon, start
     CHECK(c["hi"] == 1);
     CHECK(c["falling"] == true);
   }
-  CHECK(b[0]["fluidization"].is_null());
-  CHECK(b[0]["starts_disagree"].empty());
-}
-
-TEST_CASE("Fluidization is bracketed from both starts", "[analysis][limits]") {
-  // The homogeneous start stays fluid up to 1e-2, where the packed one is not: epsilon_crit lies
-  // above 1e-2 / N, and at or below the next point, where both are clustered.
-  const nlohmann::json points = {point(187, 1e-4, 0.0, "fluidized", 0.0, "fluidized"),
-                                 point(187, 1e-3, 1.0, "one commuter", 0.0, "fluidized"),
-                                 point(187, 1e-2, 1.0, "one commuter", 0.0, "fluidized"),
-                                 point(187, 1e-1, 0.95, "one commuter", 0.96, "one commuter"),
-                                 point(567, 1e-2, 0.8, "one commuter", 0.8, "one commuter")};
-  const auto b = map_boundaries(points);
-  REQUIRE(b.size() == 2);
-  REQUIRE(b[0]["N"] == 187);
-  const auto& f = b[0]["fluidization"];
-  CAPTURE(f.dump());
-  CHECK(f["N_epsilon_fluid"] == 1e-2);
-  CHECK(f["N_epsilon_clustered"] == 1e-1);
-  CHECK(f["epsilon_clustered"].get<double>() == approx(1e-1 / 187));
-  CHECK(b[0]["starts_disagree"] == nlohmann::json({1e-3, 1e-2}));
-  CHECK(b[1]["fluidization"].is_null());
-  CHECK(b[1]["half_one_commuter"].empty());
+  CHECK(b[0]["coexisting"].empty());
+  CHECK(b[0]["undetermined"].empty());
 }
 
 TEST_CASE("A start's state is read from its dilute window and its gas count",
@@ -87,25 +66,31 @@ TEST_CASE("A start's state is read from its dilute window and its gas count",
   }
 }
 
-TEST_CASE("The map's tally counts a point with a failed start apart from the states",
-          "[analysis][limits]") {
+TEST_CASE("The map's tally counts the points by their verdict's state", "[analysis][limits]") {
   nlohmann::json ok = point(20, 0.1, 0.9, "one commuter", 0.9, "one commuter");
   ok["state"] = "one commuter";
-  ok["status"] = "relaxed";
+  ok["verdict"] = "one steady state";
+  ok["agree"] = true;
   ok["source"] = "release";
   ok["starts"]["cluster"]["stopped_by"] = "max-duration";
   ok["starts"]["cluster"]["averaged_time_per_replica_t0"] = 2e4;
-  ok["starts"]["homogeneous"]["stopped_by"] = "target error";
+  ok["starts"]["homogeneous"]["stopped_by"] = "clustered";
   ok["starts"]["homogeneous"]["averaged_time_per_replica_t0"] = 5e3;
   ok["starts"]["homogeneous"]["cpu_seconds_with_pilot_and_relaxation"] = 7.0;
-  nlohmann::json half = point(20, 1, 0.3, "several commuters", 0.3, "several commuters");
-  half["state"] = "several commuters";
-  half["status"] = "a start failed";
-  const nlohmann::json map = {{"points", {ok, half}}, {"left_out", {"N2-Ne10"}}};
+  nlohmann::json half = point(567, 3, 0.3, "one commuter", 0.3, "one commuter");
+  half["state"] = "collapse";
+  half["agree"] = false;
+  half["starts"]["cluster"] = {{"failed", "knudsen md: error: inelastic collapse at t = 1"}};
+  nlohmann::json both = point(187, 0.01, 1, "one commuter", 0, "fluidized");
+  both["state"] = "coexisting";
+  const nlohmann::json map = {{"points", {ok, half, both}}, {"left_out", {"N2-Ne10"}}};
   const MapTally t = map_tally(map);
-  CHECK(t.points == 2);
+  CHECK(t.points == 3);
   CHECK(t.one_start == 1);
+  CHECK(t.collapse == 1);
   CHECK(t.one_commuter == 1);
+  CHECK(t.coexisting == 1);
+  CHECK(t.undecided == 1);
   CHECK(t.several == 0);
   CHECK(t.from_release == 1);
   CHECK(t.agree == 1);

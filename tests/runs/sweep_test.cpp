@@ -38,9 +38,9 @@ struct Dir {
 };
 
 const std::string kRuns =
-    R"("relaxation": {"duration": 10, "max-duration": 100, "max-collisions": 1e6},
-       "averaging": {"duration": 10, "max-duration": 100, "max-collisions": 1e6,
-                     "target-error": 0.05, "observable": "dilute-n"})";
+    R"("passage": {"cluster": {"duration": 10, "max-duration": 100, "max-collisions": 1e6},
+                   "homogeneous": {"duration": 10, "max-duration": 100, "max-collisions": 2e6,
+                                   "after-clustering": 50}})";
 
 std::string sweep_text(const std::string& axes) {
   return R"({"base": "base", "starts": ["cluster", "homogeneous"], "replicas": 4, )" + axes + ", " +
@@ -155,7 +155,7 @@ TEST_CASE("Editing a sweep rewrites only the points it changes", "[runs][sweep]"
   CHECK(fs::exists(out + "/points/N50-Ne0.1.json"));
   CHECK(point_key(b, b.points[1]) == key_before);
   Sweep c = b;
-  c.averaging.target_error = 0.1;
+  c.passage["homogeneous"].after_clustering = 60;
   CHECK(point_key(c, c.points[1]) != key_before);
 
   SECTION("and a published map's points of the same key are taken, the others run") {
@@ -172,4 +172,28 @@ TEST_CASE("Editing a sweep rewrites only the points it changes", "[runs][sweep]"
     CHECK(text.find("SWEEP_TAKEN := N5-Ne0.1\n") != std::string::npos);
   }
   CHECK(fs::exists(key20));
+}
+
+TEST_CASE("A budget changes the runs of the points it names, with its reason",
+          "[runs][sweep]") {
+  const Dir d;
+  const Sweep s = read_sweep(d.sweep(sweep_text(R"("N": [20, 50], "N_epsilon": [0.01, 0.1],
+      "budgets": [{"N": 20, "why": "cheap", "max-duration": 500},
+                  {"N": 20, "start": "homogeneous", "N_epsilon": [0.01], "max-collisions": 5e6,
+                   "why": "at the edge"}])")),
+                             d.scenes());
+  REQUIRE(s.points.size() == 4);
+  const auto h = runs_for(s, s.points[0], "homogeneous");  // N20-Ne0.01
+  CHECK(h.max_duration == 500);
+  CHECK(h.max_collisions == 5e6);
+  CHECK(h.after_clustering == 50);
+  CHECK(h.why == "at the edge");
+  CHECK(h.flags().find("--after-clustering 50") != std::string::npos);
+  const auto c = runs_for(s, s.points[0], "cluster");
+  CHECK(c.max_duration == 500);
+  CHECK(c.max_collisions == 1e6);
+  CHECK(c.flags().find("after-clustering") == std::string::npos);
+  CHECK(runs_for(s, s.points[1], "homogeneous").max_collisions == 2e6);  // N20-Ne0.1
+  CHECK(runs_for(s, s.points[2], "homogeneous").max_duration == 100);    // N50: the default
+  CHECK(point_key(s, s.points[0]) != point_key(s, s.points[1]));
 }
