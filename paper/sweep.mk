@@ -74,8 +74,10 @@ endef
 # The collision cap of a point's start (for the scheduler's time limit).
 sweep_cap = $(shell sed -n 's/^$(1) $(2) \([^ ]*\) .*/\1/p' $(SWEEP_DIR)/plan.txt)
 
-# $(1) the point: the models, fitted to (hydro-fit) or compared with the first start's run, and
-# the hydrodynamic model at the pipeline's one C (the release's, at FIDELITY=best).
+# $(1) the point: the models, fitted to (hydro-fit) or compared with the first start's run, the
+# hydrodynamic model at the pipeline's one C (the release's, at FIDELITY=best), and the hybrid
+# with the wall's plateau (T0, Eq. 16) and with the plateau the MD follows (footnote 27,
+# [1 - (1 - e)/2]^{2(N-1)} T0).
 define sweep_point_rule
 $(SWEEP_RUNS)/$(1)-hydro-fit.json: $(SWEEP_DIR)/points/$(1).json $(SWEEP_RUNS)/$(1)-$(SWEEP_MODEL_START).json | $(KNUDSEN)
 	tools/or-failed.sh $$@ --from $(SWEEP_RUNS)/$(1)-$(SWEEP_MODEL_START).json -- \
@@ -84,6 +86,8 @@ $(SWEEP_RUNS)/$(1)-hydro-C.json: $(SWEEP_DIR)/points/$(1).json $(C_FILE) | $(KNU
 	tools/or-failed.sh $$@ -- $(KNUDSEN) hydro --scene $$< --C $$(fitted_C) --out $$@
 $(SWEEP_RUNS)/$(1)-hybrid.json: $(SWEEP_DIR)/points/$(1).json | $(KNUDSEN)
 	tools/or-failed.sh $$@ -- $(KNUDSEN) hybrid --scene $$< --out $$@
+$(SWEEP_RUNS)/$(1)-hybrid-footnote.json: $(SWEEP_DIR)/points/$(1).json | $(KNUDSEN)
+	tools/or-failed.sh $$@ -- $(KNUDSEN) hybrid --scene $$< --plateau footnote --out $$@
 endef
 
 $(foreach p,$(SWEEP_POINTS),$(foreach s,$(SWEEP_STARTS),$(eval $(call sweep_start_rule,$(p),$(s)))))
@@ -91,7 +95,7 @@ $(foreach p,$(SWEEP_POINTS),$(eval $(call sweep_point_rule,$(p))))
 .PRECIOUS: $(SWEEP_RUNS)/%.json
 
 SWEEP_MD := $(foreach p,$(SWEEP_POINTS),$(foreach s,$(SWEEP_STARTS),$(SWEEP_RUNS)/$(p)-$(s).json))
-SWEEP_MODELS := $(foreach p,$(SWEEP_POINTS),$(foreach m,hydro-fit hydro-C hybrid,$(SWEEP_RUNS)/$(p)-$(m).json))
+SWEEP_MODELS := $(foreach p,$(SWEEP_POINTS),$(foreach m,hydro-fit hydro-C hybrid hybrid-footnote,$(SWEEP_RUNS)/$(p)-$(m).json))
 SWEEP_MAP := $(SWEEP_DIR)/map.json
 SWEEP_OUT := $(SWEEP_MAP) $(SWEEP_DIR)/map.dat $(SWEEP_DIR)/boundaries.dat paper/generated/sweep-$(SWEEP)-numbers.tex
 

@@ -179,8 +179,11 @@ nlohmann::json start_json(const std::string& stem, const std::string& start, boo
   j["versions"] = {meta.at("version")};
   // The release's run cost no CPU here.
   j["cpu_seconds_with_pilot_and_relaxation"] = release ? 0.0 : meta.at("cpu_seconds").get<double>();
-  j["argv"] = meta.at("argv");
-  const std::string reason = meta.at("stop").at("reason").get<std::string>();
+  // The release's runs are older than meta.argv and meta.stop: a fixed duration.
+  j["argv"] = meta.value("argv", nlohmann::json());
+  const std::string reason = meta.contains("stop")
+                                 ? meta.at("stop").at("reason").get<std::string>()
+                                 : std::string("duration reached");
   j["stop"] = reason;
   j["stopped_by"] = reason.rfind("every replica clustered", 0) == 0 ? "clustered"
                     : reason.rfind("collision cap", 0) == 0         ? "CPU cap (collisions)"
@@ -327,7 +330,10 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
   const struct {
     const char* key;
     const char* file;
-  } models[] = {{"hydro_fit", "hydro-fit"}, {"hydro_release_C", "hydro-C"}, {"hybrid", "hybrid"}};
+  } models[] = {{"hydro_fit", "hydro-fit"},
+                {"hydro_release_C", "hydro-C"},
+                {"hybrid", "hybrid"},
+                {"hybrid_footnote27", "hybrid-footnote"}};
   for (const auto& mo : models) {
     const std::string path = runs + "/" + point + "-" + mo.file + ".json";
     const std::string failed = failure_of(path);
@@ -337,7 +343,7 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
     }
     const ModelData d = load_model(path);
     nlohmann::json o = miss(m, d);
-    if (std::string(mo.key) != "hybrid") o["spread_S"] = number_or_null(model_spread(d));
+    if (std::string(mo.key).rfind("hybrid", 0) != 0) o["spread_S"] = number_or_null(model_spread(d));
     if (std::string(mo.key) == "hydro_fit") {
       o["C"] = estimate_json(fitted_C(d));
       // A fit that ran to its bracket's bound found no C: no value to map.
@@ -374,8 +380,12 @@ StartPassage start_passage(const std::vector<runs::ReplicaRecord>& records,
     if (start == "homogeneous") {
       passages.push_back({st.clustering, st.clustered});
     } else if (!st.clustered) {
-      // Never one commuter for good: the packed state did not last a window run.
-      passages.push_back({0.0, true});
+      // Never one commuter for good: escaped at its first change for good to another state, or,
+      // where there was none (a run shorter than kPersist), censored at the run's end.
+      const auto other = std::find_if(st.passages.begin(), st.passages.end(),
+                                      [](const auto& q) { return !q.one_commuter; });
+      passages.push_back(other != st.passages.end() ? runs::Passage{other->start, true}
+                                                    : runs::Passage{st.time, false});
     } else {
       passages.push_back({st.escape, st.escaped});
     }
@@ -421,6 +431,19 @@ PointVerdict point_verdict(const StartPassage& h, const StartPassage& p) {
     return v;
   }
   const bool hc = h.changed(), pc = p.changed();
+  // The start that persists must have been watched at least as long as the other took to change.
+  if (hc != pc) {
+    const StartPassage& moved = hc ? h : p;
+    const StartPassage& stayed = hc ? p : h;
+    if (stayed.persistence() < moved.passage.median) {
+      v.verdict = v.state = "undetermined";
+      v.why = std::string(hc ? "homogeneous start clustered, median tau_c "
+                             : "packed start escaped, median tau_m ") +
+              t0_text(moved.passage.median) + ", but the " + (hc ? "packed" : "homogeneous") +
+              " start was watched only " + t0_text(stayed.persistence());
+      return v;
+    }
+  }
   if (hc && !pc) {
     v.verdict = "one steady state";
     v.state = "one commuter";

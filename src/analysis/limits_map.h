@@ -47,8 +47,9 @@ inline constexpr double kStartsDiffer = 0.05;
 //   homogeneous  does it reach one commuter? its clustering time tau_c per replica, seen or
 //                censored at the end of the replica's run;
 //   cluster      does the packed state last? its escape time tau_m per replica (from the start
-//                of the run; a replica that never was one commuter for good escaped at 0), seen
-//                or censored. A packed start taken from a run without state records (the
+//                of the run; a replica that never was one commuter for good escaped at its first
+//                change for good to another state, and is censored at its run's end where it
+//                had none, a run shorter than kPersist), seen or censored. A packed start taken from a run without state records (the
 //                release's) counts as lasting its whole run where the gas count saw no episode
 //                of k >= 2 as long as kPersist and the run's one-commuter share is at least
 //                kOneCommuterShare, and as escaped at 0 otherwise.
@@ -81,6 +82,9 @@ StartPassage start_passage(const std::vector<runs::ReplicaRecord>& records,
 //                        start escaped and the homogeneous one persists outside the
 //                        one-commuter state (its state: the homogeneous start's last state;
 //                        tau_m, and the homogeneous persistence's lower bound);
+//                        The start that persists must have been watched at least as long as
+//                        the other took to change (its lower bound at least the other's
+//                        median), or the point is undetermined;
 //   "coexisting states"  both persist, each for at least kCoexist times the other's relaxation
 //                        time (the persistence given);
 //   "collapse"           a start was stopped by inelastic collapse (tools/or-failed.sh);

@@ -38,7 +38,8 @@ std::string map_table(const nlohmann::json& map) {
   o << "# N N_epsilon state(1 one commuter, 2 gas beside a cluster, 3 fluid, 4 coexisting, 5 "
        "collapse, 6 undetermined, 0 failed) one_steady_state"
        " k1 k1_err excess excess_err miss_n_hydro miss_T_hydro miss_n_hybrid miss_T_hybrid C"
-       " C_err k2 k3plus k1_other tau_c tau_c_exceeds tau_m tau_m_exceeds\n";
+       " C_err k2 k3plus k1_other tau_c tau_c_exceeds tau_m tau_m_exceeds miss_n_hybrid_fn27"
+       " miss_T_hybrid_fn27 miss_n_hydro_C miss_T_hydro_C\n";
   for (const auto& p : map["points"]) {
     const std::string st =
         p.contains("models_against") ? p["models_against"].get<std::string>() : std::string();
@@ -67,7 +68,11 @@ std::string map_table(const nlohmann::json& map) {
       << gnuplot_value(number_at(p, "/starts/homogeneous/passage/median_t0")) << " "
       << gnuplot_value(number_at(p, "/starts/homogeneous/passage/median_exceeds_t0")) << " "
       << gnuplot_value(number_at(p, "/starts/cluster/passage/median_t0")) << " "
-      << gnuplot_value(number_at(p, "/starts/cluster/passage/median_exceeds_t0")) << "\n";
+      << gnuplot_value(number_at(p, "/starts/cluster/passage/median_exceeds_t0")) << " "
+      << gnuplot_value(number_at(models, "/hybrid_footnote27/density")) << " "
+      << gnuplot_value(number_at(models, "/hybrid_footnote27/temperature")) << " "
+      << gnuplot_value(number_at(models, "/hydro_release_C/density")) << " "
+      << gnuplot_value(number_at(models, "/hydro_release_C/temperature")) << "\n";
   }
   return o.str();
 }
@@ -180,6 +185,12 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
     out.number(stem, k + "missThydro", number_at(p, "/models/hydro_fit/temperature"), 2);
     out.number(stem, k + "missnhybrid", number_at(p, "/models/hybrid/density"), 2);
     out.number(stem, k + "missThybrid", number_at(p, "/models/hybrid/temperature"), 2);
+    // The hybrid with the plateau the MD follows (footnote 27), and hydrodynamics at the one C.
+    out.number(stem, k + "missnhybridfn", number_at(p, "/models/hybrid_footnote27/density"), 2);
+    out.number(stem, k + "missThybridfn", number_at(p, "/models/hybrid_footnote27/temperature"),
+               2);
+    out.number(stem, k + "missnhydroC", number_at(p, "/models/hydro_release_C/density"), 2);
+    out.number(stem, k + "missThydroC", number_at(p, "/models/hydro_release_C/temperature"), 2);
     out.number(stem, k + "C", number_at(p, "/models/hydro_fit/C/value"), 2);
   }
   out.set(stem, "disagreeat", disagree.empty() ? "none" : latex_join(disagree));

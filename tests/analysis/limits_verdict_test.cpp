@@ -79,6 +79,13 @@ TEST_CASE("A start's passage: the median over replicas, or the lower bound it ex
     CHECK(sp.passage.median == 0);
     CHECK(sp.last_state == "gas_beside_cluster");
   }
+  SECTION("packed: a run too short to confirm any state is censored, not an escape") {
+    auto r = record(3e3, false, 3e3);
+    r.state.passages.clear();
+    const auto sp = start_passage(four(r), "cluster");
+    CHECK_FALSE(sp.changed());
+    CHECK(sp.persistence() == 3e3);
+  }
 }
 
 TEST_CASE("The point's verdict from both starts", "[analysis][limits][verdict]") {
@@ -116,6 +123,12 @@ TEST_CASE("The point's verdict from both starts", "[analysis][limits][verdict]")
     CHECK(undetermined.why.find("less than 10 times") != std::string::npos);
     // The homogeneous start's gas count reads k = 1 throughout: it does not matter.
     CHECK(point_verdict(h_short, p).state != "one commuter");
+  }
+  SECTION("a persisting start watched for less than the other took to change: undetermined") {
+    const auto h = start_passage(four(record(3e5, true, 4e4)), "homogeneous");
+    const auto v = point_verdict(h, start_passage(packed_lasting(2e4), "cluster"));
+    CHECK(v.verdict == "undetermined");
+    CHECK(v.why.find("watched only 2e+04 t0") != std::string::npos);
   }
   SECTION("both starts leave their state: undetermined") {
     const auto h = start_passage(four(record(3e5, true, 4e4)), "homogeneous");
