@@ -121,20 +121,17 @@ nlohmann::json passage_json(const StartPassage& sp) {
   return j;
 }
 
-// The passage of a packed start from a run without state records (the release's): it lasted
-// the run where its gas count saw no episode of k >= 2 as long as ClusterState::kPersist and
-// k = 1 held at least kOneCommuterShare of the time (StartPassage's comment), else it escaped at 0.
+// The passage of a packed start from a run without state records (the release's): a replica
+// lasted its run where k = 1 held at least kOneCommuterShare of its time (StartPassage's
+// comment), else it escaped at 0.
 StartPassage release_passage(const std::vector<runs::ReplicaRecord>& records) {
   StartPassage sp;
   sp.start = "cluster";
   std::vector<runs::Passage> ps;
   for (const auto& r : records) {
     const auto& g = r.gas;
-    double longest = 0;
-    for (const auto& e : g.episodes)
-      longest = std::max(longest, std::isfinite(e.duration) ? e.duration : g.time - e.start);
     const double k1 = g.time > 0 && !g.time_at_k.empty() ? g.time_at_k[0] / g.time : 0;
-    const bool lasted = longest < observers::ClusterState::kPersist && k1 >= kOneCommuterShare;
+    const bool lasted = k1 >= kOneCommuterShare;
     ps.push_back({lasted ? g.time : 0.0, !lasted});
     ++sp.replicas;
   }
@@ -181,9 +178,8 @@ nlohmann::json start_json(const std::string& stem, const std::string& start, boo
   j["cpu_seconds_with_pilot_and_relaxation"] = release ? 0.0 : meta.at("cpu_seconds").get<double>();
   // The release's runs are older than meta.argv and meta.stop: a fixed duration.
   j["argv"] = meta.value("argv", nlohmann::json());
-  const std::string reason = meta.contains("stop")
-                                 ? meta.at("stop").at("reason").get<std::string>()
-                                 : std::string("duration reached");
+  const std::string reason = meta.contains("stop") ? meta.at("stop").at("reason").get<std::string>()
+                                                   : std::string("duration reached");
   j["stop"] = reason;
   j["stopped_by"] = reason.rfind("every replica clustered", 0) == 0 ? "clustered"
                     : reason.rfind("collision cap", 0) == 0         ? "CPU cap (collisions)"
@@ -343,7 +339,8 @@ nlohmann::json models_json(const std::string& runs, const std::string& point,
     }
     const ModelData d = load_model(path);
     nlohmann::json o = miss(m, d);
-    if (std::string(mo.key).rfind("hybrid", 0) != 0) o["spread_S"] = number_or_null(model_spread(d));
+    if (std::string(mo.key).rfind("hybrid", 0) != 0)
+      o["spread_S"] = number_or_null(model_spread(d));
     if (std::string(mo.key) == "hydro_fit") {
       o["C"] = estimate_json(fitted_C(d));
       // A fit that ran to its bracket's bound found no C: no value to map.
@@ -485,18 +482,41 @@ ClusteringFit fit_clustering_rate(const std::vector<std::pair<double, double>>& 
   ClusteringFit f;
   f.points = static_cast<int>(use.size());
   if (use.size() < 2) return f;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [x, tau] : use) {
-    const double y = 1 / tau;
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  // For a given x_c, log a is the mean of -log tau - log(x - x_c); the residual is the scatter
+  // about it. x_c = x_min (1 - 10^-u), u in [0, 9] on a grid, then refined by golden section.
+  const double xmin = use.front().first;
+  auto fit_at = [&](double xc, double* log_a) {
+    double mean = 0;
+    for (const auto& [x, tau] : use) mean += -std::log(tau) - std::log(x - xc);
+    mean /= static_cast<double>(use.size());
+    double r = 0;
+    for (const auto& [x, tau] : use) {
+      const double d = -std::log(tau) - std::log(x - xc) - mean;
+      r += d * d;
+    }
+    if (log_a) *log_a = mean;
+    return r;
+  };
+  auto xc_of = [&](double u) { return xmin * (1 - std::pow(10.0, -u)); };
+  constexpr int kGrid = 4500;
+  double best_u = 0, best = fit_at(0, nullptr);
+  for (int i = 1; i <= kGrid; ++i) {
+    const double u = 9.0 * i / kGrid, r = fit_at(xc_of(u), nullptr);
+    if (r < best) best = r, best_u = u;
   }
-  const double n = static_cast<double>(use.size());
-  const double den = n * sxx - sx * sx;
-  if (!(den > 0)) return f;
-  const double slope = (n * sxy - sx * sy) / den, icpt = (sy - slope * sx) / n;
-  if (!(slope > 0)) return f;
-  f.a = slope;
-  f.x_c = -icpt / slope;
+  double lo = std::max(0.0, best_u - 9.0 / kGrid), hi = std::min(9.0, best_u + 9.0 / kGrid);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 100; ++it) {
+    const double u1 = hi - g * (hi - lo), u2 = lo + g * (hi - lo);
+    if (fit_at(xc_of(u1), nullptr) < fit_at(xc_of(u2), nullptr))
+      hi = u2;
+    else
+      lo = u1;
+  }
+  double log_a = 0;
+  f.x_c = xc_of((lo + hi) / 2);
+  fit_at(f.x_c, &log_a);
+  f.a = std::exp(log_a);
   return f;
 }
 

@@ -49,10 +49,11 @@ inline constexpr double kStartsDiffer = 0.05;
 //   cluster      does the packed state last? its escape time tau_m per replica (from the start
 //                of the run; a replica that never was one commuter for good escaped at its first
 //                change for good to another state, and is censored at its run's end where it
-//                had none, a run shorter than kPersist), seen or censored. A packed start taken from a run without state records (the
-//                release's) counts as lasting its whole run where the gas count saw no episode
-//                of k >= 2 as long as kPersist and the run's one-commuter share is at least
-//                kOneCommuterShare, and as escaped at 0 otherwise.
+//                had none, a run shorter than kPersist), seen or censored. A packed start
+//                taken from a run without state records (the release's) counts, replica by
+//                replica, as lasting its whole run where k = 1 held at least
+//                kOneCommuterShare of its time (the gas count alone: the map's older rule),
+//                and as escaped at 0 otherwise.
 // Over the replicas, the median by Kaplan-Meier with its Brookmeyer-Crowley interval, or the
 // lower bound it exceeds (runs/first_passage.h). A start *changed* when its median passage is
 // known (at least half of its replicas passed), and *persists* otherwise, for at least the lower
@@ -105,10 +106,10 @@ PointVerdict point_verdict(const StartPassage& homogeneous, const StartPassage& 
 
 // The edge where tau_c diverges along one N: 1/tau_c = a (N epsilon - x_c), the clustering rate
 // vanishing linearly at x_c = N epsilon_crit (tau_c ~ (N epsilon - x_c)^-1), fitted by least
-// squares in 1/tau_c to the (at most kFitPoints) lowest-N-epsilon points whose homogeneous start
-// clustered with a median tau_c of at least ClusterState::kWindow (a faster one is not
-// resolved). `x_c` and `a` are NaN with fewer than two such points or a slope that is not
-// positive.
+// squares in log tau_c (tau_c spans decades) over x_c in [0, the lowest N epsilon), to the (at
+// most kFitPoints) lowest-N-epsilon points whose homogeneous start clustered with a median tau_c
+// of at least ClusterState::kWindow (a faster one is not resolved). x_c = 0 means no edge above
+// zero: tau_c ~ 1/(N epsilon). `x_c` and `a` are NaN with fewer than two such points.
 inline constexpr int kFitPoints = 3;
 struct ClusteringFit {
   int points = 0;

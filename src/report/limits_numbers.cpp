@@ -187,8 +187,7 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
     out.number(stem, k + "missThybrid", number_at(p, "/models/hybrid/temperature"), 2);
     // The hybrid with the plateau the MD follows (footnote 27), and hydrodynamics at the one C.
     out.number(stem, k + "missnhybridfn", number_at(p, "/models/hybrid_footnote27/density"), 2);
-    out.number(stem, k + "missThybridfn", number_at(p, "/models/hybrid_footnote27/temperature"),
-               2);
+    out.number(stem, k + "missThybridfn", number_at(p, "/models/hybrid_footnote27/temperature"), 2);
     out.number(stem, k + "missnhydroC", number_at(p, "/models/hydro_release_C/density"), 2);
     out.number(stem, k + "missThydroC", number_at(p, "/models/hydro_release_C/temperature"), 2);
     out.number(stem, k + "C", number_at(p, "/models/hydro_fit/C/value"), 2);

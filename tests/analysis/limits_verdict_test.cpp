@@ -20,9 +20,8 @@ constexpr double kPersist = observers::ClusterState::kPersist;
 
 // A replica's record: clustered (or censored) at `tc`, escaped (or censored) at `te`, observed
 // for `T`, ending in `last`, with a time fraction `k1` at k = 1 in the gas count.
-runs::ReplicaRecord record(double T, bool clustered, double tc, bool escaped = false,
-                           double te = 0, RodState last = RodState::kOneCommuter,
-                           double k1 = 1.0) {
+runs::ReplicaRecord record(double T, bool clustered, double tc, bool escaped = false, double te = 0,
+                           RodState last = RodState::kOneCommuter, double k1 = 1.0) {
   runs::ReplicaRecord r;
   r.state_recorded = true;
   auto& s = r.state;
@@ -40,7 +39,9 @@ runs::ReplicaRecord record(double T, bool clustered, double tc, bool escaped = f
   r.gas.time_at_k = {k1 * T, (1 - k1) * T};
   return r;
 }
-std::vector<runs::ReplicaRecord> four(const runs::ReplicaRecord& r) { return {r, r, r, r}; }
+std::vector<runs::ReplicaRecord> four(const runs::ReplicaRecord& r) {
+  return {r, r, r, r};
+}
 
 // A homogeneous start that stays a dense gas for T: the gas count sees k = 1 all the time (no
 // gap wide enough), but the configuration is not packed.
@@ -72,9 +73,8 @@ TEST_CASE("A start's passage: the median over replicas, or the lower bound it ex
     CHECK(sp.relaxation_t0 == approx(kPersist));
   }
   SECTION("packed: a replica that was never one commuter for good escaped at 0") {
-    const auto sp = start_passage(four(record(1e5, false, 1e5, false, 0,
-                                              RodState::kGasBesideCluster, 0.2)),
-                                  "cluster");
+    const auto sp = start_passage(
+        four(record(1e5, false, 1e5, false, 0, RodState::kGasBesideCluster, 0.2)), "cluster");
     CHECK(sp.changed());
     CHECK(sp.passage.median == 0);
     CHECK(sp.last_state == "gas_beside_cluster");
@@ -92,8 +92,8 @@ TEST_CASE("The point's verdict from both starts", "[analysis][limits][verdict]")
   SECTION("a dense homogeneous gas is never one commuter, however long k = 1 holds") {
     // The packed start escapes to the gas; the homogeneous start stays a dense gas.
     const auto h = start_passage(dense_gas(5e5), "homogeneous");
-    const auto p = start_passage(four(record(5e5, true, 0, true, 2e4, RodState::kDenseFluid, 1.0)),
-                                 "cluster");
+    const auto p =
+        start_passage(four(record(5e5, true, 0, true, 2e4, RodState::kDenseFluid, 1.0)), "cluster");
     const auto v = point_verdict(h, p);
     CHECK(v.verdict == "one steady state");
     CHECK(v.state == "dense fluid");
@@ -132,8 +132,8 @@ TEST_CASE("The point's verdict from both starts", "[analysis][limits][verdict]")
   }
   SECTION("both starts leave their state: undetermined") {
     const auto h = start_passage(four(record(3e5, true, 4e4)), "homogeneous");
-    const auto p = start_passage(four(record(3e5, true, 0, true, 5e4, RodState::kDenseFluid)),
-                                 "cluster");
+    const auto p =
+        start_passage(four(record(3e5, true, 0, true, 5e4, RodState::kDenseFluid)), "cluster");
     CHECK(point_verdict(h, p).verdict == "undetermined");
   }
   SECTION("a start stopped by inelastic collapse makes the point collapse") {
@@ -154,8 +154,13 @@ TEST_CASE("The clustering rate's fit finds a known edge", "[analysis][limits][ve
   const auto f = fit_clustering_rate(pts);
   // The three lowest N epsilon are used (kFitPoints); the fourth, far from the edge, is not.
   CHECK(f.points == 3);
-  CHECK(f.x_c == approx(xc, 1e-9));
-  CHECK(f.a == approx(a, 1e-9));
+  CHECK(f.x_c == approx(xc, 1e-6));
+  CHECK(f.a == approx(a, 1e-5));
+  SECTION("tau_c ~ 1/(N epsilon) has its edge at zero") {
+    const auto g = fit_clustering_rate({{0.001, 1e6}, {0.01, 1e5}, {0.1, 1e4}});
+    CHECK(std::abs(g.x_c) < 1e-9);
+    CHECK(g.a == approx(1e-3, 1e-5));
+  }
   SECTION("with fewer than two resolved points there is no fit") {
     const auto g = fit_clustering_rate({{0.06, 1 / (a * 0.01)}, {1.0, 10.0}});
     CHECK(g.points == 1);

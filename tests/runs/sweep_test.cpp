@@ -174,8 +174,7 @@ TEST_CASE("Editing a sweep rewrites only the points it changes", "[runs][sweep]"
   CHECK(fs::exists(key20));
 }
 
-TEST_CASE("A budget changes the runs of the points it names, with its reason",
-          "[runs][sweep]") {
+TEST_CASE("A budget changes the runs of the points it names, with its reason", "[runs][sweep]") {
   const Dir d;
   const Sweep s = read_sweep(d.sweep(sweep_text(R"("N": [20, 50], "N_epsilon": [0.01, 0.1],
       "budgets": [{"N": 20, "why": "cheap", "max-duration": 500},
