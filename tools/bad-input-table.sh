@@ -35,7 +35,7 @@ rm -f run.ckpt.tmp.* ./*.probe.*
 # Sweep files: a base scene and a valid sweep to spoil one key at a time.
 mkdir -p scenes
 printf '{"N": 20, "e": 0.99, "duration": 10}' > scenes/base.json
-runs='"relaxation": {"duration": 10, "max-duration": 100, "max-collisions": 1e6}, "averaging": {"duration": 10, "max-duration": 100, "max-collisions": 1e6, "target-error": 0.05, "observable": "dilute-n"}'
+runs='"passage": {"cluster": {"duration": 10, "max-duration": 100, "max-collisions": 1e6}}'
 printf '{"base": "base", "N": [20], "N_epsilon": [0.1], "starts": ["cluster"], "replicas": 4, "axis": [1], %s}' "$runs" > sweep-unknown.json
 printf '{"base": "base", "N": [20], "N_epsilon": [0.1], "e": [0.9], "starts": ["cluster"], "replicas": 4, %s}' "$runs" > sweep-both.json
 printf '{"base": "base", "N": [20], "e": [0], "starts": ["cluster"], "replicas": 4, %s}' "$runs" > sweep-e.json

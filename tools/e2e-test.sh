@@ -108,19 +108,17 @@ echo "test-e2e: a second make waited for the running MD and took its result; kil
 # 5. A sweep of one's own: two points of N = 2 from one start, short runs.
 cat > paper/sweeps/mine.json << 'EOF'
 {"base": "fig5-N187", "N": [2], "N_epsilon": [0.01, 1], "starts": ["cluster"], "replicas": 2,
- "relaxation": {"duration": 100, "max-duration": 1000, "max-collisions": 1e6},
- "averaging": {"duration": 500, "max-duration": 2000, "max-collisions": 2e6, "target-error": 0.05,
-               "observable": "dilute-n"}}
+ "passage": {"cluster": {"duration": 500, "max-duration": 2000, "max-collisions": 2e6}}}
 EOF
 mk sweep SWEEP=mine > "$work/sweep.log" 2>&1 || { tail -30 "$work/sweep.log"; fail "make sweep SWEEP=mine failed (log: $work/sweep.log)"; }
 [ -f figures/sweep-mine.pdf ] && [ -f data/sweeps/mine/map.json ] || fail "make sweep SWEEP=mine made no map or figure (log: $work/sweep.log)"
-[ "$(md_runs "$work/sweep.log" | grep -c .)" -eq 6 ] \
-  || fail "a sweep of 2 points from one start should run 6 MD runs (pilot, relaxation, averaging each): $(md_runs "$work/sweep.log")"
+[ "$(md_runs "$work/sweep.log" | grep -c .)" -eq 2 ] \
+  || fail "a sweep of 2 points from one start should run 2 MD runs (one first-passage run each): $(md_runs "$work/sweep.log")"
 sed -i 's/"N_epsilon": \[0.01, 1\]/"N_epsilon": [0.01, 0.3]/' paper/sweeps/mine.json
 mk sweep SWEEP=mine > "$work/sweep-edit.log" 2>&1 || fail "make sweep after the edit failed (log: $work/sweep-edit.log)"
 ran=$(md_runs "$work/sweep-edit.log")
-[ "$(grep -c . <<< "$ran")" -eq 3 ] && [ -z "$(grep -v 'N2-Ne0.3' <<< "$ran")" ] \
-  || fail "editing one axis value should run that point's 3 MD runs, nothing else; it ran: $ran"
+[ "$(grep -c . <<< "$ran")" -eq 1 ] && [ -z "$(grep -v 'N2-Ne0.3' <<< "$ran")" ] \
+  || fail "editing one axis value should run that point's one MD run, nothing else; it ran: $ran"
 echo "test-e2e: a sweep of one's own made its map; editing one value ran exactly its point"
 cd / && rm -rf "$work"
 echo "test-e2e: passed"

@@ -135,9 +135,9 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
       if (lo && hi)
         t += "$" + latex_number(f["epsilon_not_clustered"].get<double>(), 2) +
              " < \\varepsilon_{\\mathrm{crit}} \\le " +
-             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$ ($N\\varepsilon$ from " +
-             latex_exact(f["N_epsilon_not_clustered"].get<double>(), 3) + " to " +
-             latex_exact(f["N_epsilon_clustered"].get<double>(), 3) + ")";
+             latex_number(f["epsilon_clustered"].get<double>(), 2) + "$ ($N\\varepsilon$ from $" +
+             latex_exact(f["N_epsilon_not_clustered"].get<double>(), 3) + "$ to $" +
+             latex_exact(f["N_epsilon_clustered"].get<double>(), 3) + "$)";
       else if (hi)
         t += "the homogeneous start clusters down to $N\\varepsilon = " +
              latex_exact(f["N_epsilon_clustered"].get<double>(), 3) + "$, no decided point below";
