@@ -1,7 +1,9 @@
 #include "report/limits_numbers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -117,6 +119,31 @@ void map_numbers(const nlohmann::json& map, const std::string& stem, LatexNumber
   out.exact(stem, "bycap", t.by_cap);
   out.number(stem, "cpuhours", t.cpu_seconds / 3600, 2);
   out.exact(stem, "leftout", t.left_out);
+  // Per N, over its undetermined points: how long the homogeneous start ran (t0 a replica) and
+  // what one t0 of it cost (collisions a replica), the measure of its budget.
+  std::map<long long, std::pair<double, double>> undet_time, undet_rate;
+  auto widen = [](std::map<long long, std::pair<double, double>>& m, long long N, double v) {
+    auto& r = m.try_emplace(N, v, v).first->second;
+    r = {std::min(r.first, v), std::max(r.second, v)};
+  };
+  for (const auto& p : map["points"]) {
+    if (p["state"] != "undetermined" || !p["starts"].contains("homogeneous")) continue;
+    const auto& h = p["starts"]["homogeneous"];
+    const double time = number_at(h, "/averaged_time_per_replica_t0");
+    const double cost = number_at(h, "/collisions") / number_at(h, "/passage/replicas");
+    if (!(time > 0) || !std::isfinite(cost)) continue;
+    const long long N = p["N"].get<long long>();
+    widen(undet_time, N, time);
+    widen(undet_rate, N, cost / time);
+  }
+  for (const auto& [N, r] : undet_time) {
+    out.number(stem, "N" + std::to_string(N) + "undethomtlo", r.first, 2);
+    out.number(stem, "N" + std::to_string(N) + "undethomthi", r.second, 2);
+  }
+  for (const auto& [N, r] : undet_rate) {
+    out.number(stem, "N" + std::to_string(N) + "undethomratelo", r.first, 2);
+    out.number(stem, "N" + std::to_string(N) + "undethomratehi", r.second, 2);
+  }
   // Per N: the crossings of one half and the fluidization bracket, as sentences' fragments.
   std::vector<std::string> halves, fluids, disagree;
   for (const auto& b : map["boundaries"]) {
