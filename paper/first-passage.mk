@@ -17,13 +17,9 @@ PAPER_START_DIR := results/paper-start
 # fig5-N187 runs with 1d6fa816ba94, whose expansion digest is bounded (the earlier binary's list
 # of expansions grew by millions of entries while several rods were in the gas).
 PAPER_START_COMMIT := 1d6fa816ba94
-PAPER_START_COMMIT_fig1 := 53be2ecf9273
-PAPER_START_COMMIT_fig3a := 53be2ecf9273
-PAPER_START_COMMIT_fig3b := 53be2ecf9273
-PAPER_START_COMMIT_fig4-e0.999 := 53be2ecf9273
-PAPER_START_COMMIT_fig4-e0.9995 := 53be2ecf9273
-PAPER_START_COMMIT_fig5-N567 := 53be2ecf9273
-paper_start_commit = $(or $(PAPER_START_COMMIT_$(1)),$(PAPER_START_COMMIT))
+PAPER_START_EARLIER := 53be2ecf9273
+PAPER_START_BY_EARLIER := fig1 fig3a fig3b fig4-e0.999 fig4-e0.9995 fig5-N567 packed
+paper_start_commit = $(if $(filter $(1),$(PAPER_START_BY_EARLIER)),$(PAPER_START_EARLIER),$(PAPER_START_COMMIT))
 PAPER_START_TREE := build-paper-start
 # The first round is 5e7 / 2^12 t0, so that the doubling rounds end exactly at the paper's 5e7.
 PAPER_START_FLAGS := --init homogeneous --transient 0 --duration 12207.03125 --max-duration 5e7 \
@@ -42,8 +38,8 @@ PAPER_START_PACKED_FLAGS := --init cluster --transient 0 --duration 12207.03125 
 PAPER_START_THREADS ?= 1
 PAPER_START_LAUNCH ?=
 
-# Everything a scene's result depends on besides its scene, rewritten only when it changes.
-PAPER_START_COMMIT_packed := 53be2ecf9273
+# Everything a scene's result depends on besides its scene, rewritten only when it changes (the
+# packed-start reference is 53be2ecf9273's, as `packed` above).
 paper_start_key = mkdir -p $(dir $(1)) && { echo '$(2)' | cmp -s - $(1) || echo '$(2)' > $(1); }
 $(foreach s,$(PAPER_START_SCENES),$(shell $(call paper_start_key,$(PAPER_START_DIR)/keys/$(s).txt,$(call paper_start_commit,$(s)) $(PAPER_START_FLAGS))))
 $(shell $(call paper_start_key,$(PAPER_START_DIR)/packed/key.txt,$(call paper_start_commit,packed) $(PAPER_START_PACKED_FLAGS)))
